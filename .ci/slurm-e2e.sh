@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End-to-end test of `fairway sweep slurm-script` on a real one-node Slurm
-# (issue 8). Installs slurm-wlm and munge if they are missing, starts munged,
+# Installs slurm-wlm and munge if they are missing, starts munged,
 # slurmctld and slurmd on localhost, submits the generated script for a small
 # study, checks that the merged runs.csv and summary.csv are byte-identical
 # to a local unsharded run, and stops the daemons it started by their pids.
@@ -81,29 +81,7 @@ done
 sinfo -h -o '%t' 2>/dev/null | grep -q idle || fail "the Slurm node did not come up"
 
 echo "== a small study, locally and on Slurm"
-cat >"$work/study.toml" <<'TOML'
-name = "slurm-e2e"
-seed = 5
-
-[fairway]
-width_over_s = 2.0
-
-[fleet]
-length = { kind = "fixed", lpp_m = 25.0 }
-speed = { kind = "regression", residual_sd = 0.063 }
-
-[time]
-dt_s = 2.0
-warmup_h = 0.3
-measure_h = 0.3
-
-[sweep]
-replicates = 3
-
-[sweep.axes]
-"fairway.width_over_s" = [1.0, 2.5, 4.0]
-"entry.policy" = ["earliest", "random"]
-TOML
+cp tests/fixtures/tiny-sweep.toml "$work/study.toml"
 start=$(date +%s%N)
 "$FAIRWAY" sweep "$work/study.toml" --out "$work/local" --threads 2 >/dev/null 2>&1 || fail "local sweep failed"
 local_ms=$(( ($(date +%s%N) - start) / 1000000 ))

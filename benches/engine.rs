@@ -1,4 +1,4 @@
-//! Engine cost on one thread (issue 5): one step of saturated fairways with
+//! Engine cost on one thread: one step of saturated fairways with
 //! about 100, 1 000, 10 000 and 100 000 ships present, the blocking test
 //! (analytic fast path against the parry query), and a full Keihin run.
 //! Throughput is in ship-updates (ship-steps), so criterion's "elem/s" is
@@ -7,8 +7,8 @@
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use fairway::blocking::rule::PlacedArea;
 use fairway::blocking::shapes::{HALF_ELLIPSE_EDGES, half_ellipse_polygon};
-use fairway::engine::Simulation;
 use fairway::scenario::{DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, overrides, resolve};
+use fairway::sim::engine::Simulation;
 use parry2d::math::{Pose, Vector};
 use parry2d::query::PointQuery;
 use std::hint::black_box;
@@ -84,8 +84,7 @@ fn blocking_test(c: &mut Criterion) {
 
 fn keihin_run(c: &mut Criterion) {
     let scenario = resolve::parse(DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML).unwrap();
-    let updates = fairway::run::run(&scenario, &mut |_, _| {})
-        .unwrap()
+    let updates = fairway::sim::run::run(&scenario, &mut |_, _| {})
         .summary
         .ship_updates;
     let mut group = c.benchmark_group("engine/keihin_full_run");
@@ -94,7 +93,7 @@ fn keihin_run(c: &mut Criterion) {
     group.bench_function("earliest", |b| {
         b.iter_batched(
             || scenario.clone(),
-            |s| fairway::run::run(&s, &mut |_, _| {}),
+            |s| fairway::sim::run::run(&s, &mut |_, _| {}),
             BatchSize::SmallInput,
         )
     });

@@ -3,8 +3,8 @@
 //! number of candidate rows, `2h/d`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use fairway::model::strip::best_staggered;
-use fairway::theory::{CapacityCase, CapacityTheory};
+use fairway::model::traffic::strip::best_staggered;
+use fairway::model::traffic::theory::{CapacityCase, CapacityTheory};
 use std::hint::black_box;
 
 fn capacity_case(c: &mut Criterion) {

@@ -1,5 +1,5 @@
-"""Regenerate src/model/wind_tables.rs from ../shared/spec/models.md §3."""
-md = open('../shared/spec/models.md').read()
+"""Regenerate src/model/wind/tables.rs from docs/models.md §3."""
+md = open('docs/models.md').read()
 
 
 def table_after(title):
@@ -19,7 +19,7 @@ def num(c):
     return 0.0 if c in ('—', '-', '') else float(c)
 
 
-out = ["//! Wind-force coefficient tables (`models.md` §3), generated from the\n//! Markdown tables of `models.md` by a script and checked by hand in\n//! `model::wind` tests. A dash in the paper is 0.\n//!\n//! Do not edit by hand: the tables are the paper's, digit for digit.\n\n// 3.14 is Isherwood's A1 at 150°, not π.\n#![allow(clippy::approx_constant)]\n"]
+out = ["//! Wind-force coefficient tables (`docs/models.md` §3), generated from the\n//! Markdown tables of `docs/models.md` by a script and checked by hand in\n//! `model::wind` tests. A dash in the paper is 0.\n//!\n//! Do not edit by hand: the tables are the paper's, digit for digit.\n\n// 3.14 is Isherwood's A1 at 150°, not π.\n#![allow(clippy::approx_constant)]\n"]
 for name, title, n in [("ISHERWOOD_CX", "Table 3: A_n for C_X.", 7), ("ISHERWOOD_CY", "Table 4: B_n for C_Y.", 7), ("ISHERWOOD_CN", "Table 5: C_n for C_N.", 6)]:
     rows = table_after(title)
     out.append(f"/// {title} Rows: angle (deg), then the {n} coefficients, then SE.")
@@ -30,7 +30,7 @@ for name, title, n in [("ISHERWOOD_CX", "Table 3: A_n for C_X.", 7), ("ISHERWOOD
         out.append("    [" + ", ".join(repr(v) for v in vals) + "],")
     out.append("];\n")
 rows = [r for r in table_after("Table 6: Isherwood's mean ship parameters by type.") if r[0] != '–']
-out.append("/// Table 6: Isherwood's mean parameters by type (rows 1–11, loading\n/// conditions in the reconstructed physical order of `models.md` §3.2):\n/// `2A_L/LOA², 2A_T/B², LOA/B, S/LOA, C/LOA, A_SS/A_L, M`.")
+out.append("/// Table 6: Isherwood's mean parameters by type (rows 1–11, loading\n/// conditions in the reconstructed physical order of `docs/models.md` §3.2):\n/// `2A_L/LOA², 2A_T/B², LOA/B, S/LOA, C/LOA, A_SS/A_L, M`.")
 out.append(f"pub const TABLE_6: [[f64; 7]; {len(rows)}] = [")
 for r in rows:
     out.append("    [" + ", ".join(repr(num(c)) for c in r[2:]) + f"], // {r[0]} {r[1]}")
@@ -44,4 +44,4 @@ for name, title, pad in [("UEDA_ABSMAX_CX", "Absolute-max, C_X (Table 11):", 0),
         assert len(vals) == 7, (name, r)
         out.append("    [" + ", ".join(repr(v) for v in vals) + f"], // {r[0]}")
     out.append("];\n")
-open('src/model/wind_tables.rs', 'w').write("\n".join(out))
+open('src/model/wind/tables.rs', 'w').write("\n".join(out))

@@ -1,11 +1,13 @@
-//! The analytic blocking test for aligned areas (heading 0, `simulator.md`
+//! The analytic blocking test for aligned areas (heading 0, `docs/simulator.md`
 //! §2).
 //!
 //! Ship `j`'s area, in its bow frame (`ξ` ahead, `η` to port), is
 //! `{ ξ ≤ 0, (ξ/r_j)² + (η/s_j)² < 1 }`. On a straight fairway every ship
 //! heads along `+x`, so the frame is a translation and the test is a few
-//! multiplications: this is the fast path that `simulator.md` allows, and
-//! `tests/issue_3_blocking_parry.rs` checks it against the parry query.
+//! multiplications: this is the fast path that `docs/simulator.md` allows, and
+//! `tests/it/blocking_vs_parry.rs` checks it against the parry query.
+
+use crate::model::frame::Heading;
 
 /// Along-track gap (m) kept inside every bound: behind the edge of an area,
 /// and behind the bow of a ship that may not be drawn level with (the area
@@ -45,26 +47,22 @@ impl PlacedArea {
         (xi / self.r_m).powi(2) + (eta / self.s_m).powi(2) < 1.0
     }
 
-    /// Whether `(x_m, y_m)` lies inside this area turned by a heading whose
-    /// cosine and sine are `cos_h`, `sin_h` (the ship's own frame: ξ ahead
-    /// along the heading, η to port). Heading 0 (`cos_h = 1`, `sin_h = 0`)
-    /// is [`PlacedArea::contains`].
+    /// Whether `(x_m, y_m)` lies inside this area turned by its ship's
+    /// `heading` (the bow frame of [`crate::model::frame`]). Heading 0 is
+    /// [`PlacedArea::contains`].
     ///
     /// ```
     /// use fairway::blocking::rule::PlacedArea;
+    /// use fairway::model::frame::Heading;
     /// let area = PlacedArea { x_m: 0.0, y_m: 0.0, r_m: 100.0, s_m: 10.0 };
     /// // Heading 90°: the area now lies along −y.
-    /// assert!(area.contains_turned(0.0, -50.0, 0.0, 1.0));
-    /// assert!(!area.contains_turned(-50.0, 0.0, 0.0, 1.0));
+    /// let north = Heading { cos: 0.0, sin: 1.0 };
+    /// assert!(area.contains_turned(0.0, -50.0, north));
+    /// assert!(!area.contains_turned(-50.0, 0.0, north));
     /// ```
-    pub fn contains_turned(&self, x_m: f64, y_m: f64, cos_h: f64, sin_h: f64) -> bool {
-        let (dx, dy) = (x_m - self.x_m, y_m - self.y_m);
-        let xi = cos_h * dx + sin_h * dy;
-        if xi > 0.0 {
-            return false;
-        }
-        let eta = -sin_h * dx + cos_h * dy;
-        (xi / self.r_m).powi(2) + (eta / self.s_m).powi(2) < 1.0
+    pub fn contains_turned(&self, x_m: f64, y_m: f64, heading: Heading) -> bool {
+        let (xi, eta) = heading.to_bow_frame(x_m - self.x_m, y_m - self.y_m);
+        xi <= 0.0 && (xi / self.r_m).powi(2) + (eta / self.s_m).powi(2) < 1.0
     }
 
     /// Depth of the area behind the bow at lateral offset `eta_m`:

@@ -1,4 +1,4 @@
-//! Blocking areas and hulls as `parry2d` shapes (`simulator.md` §2).
+//! Blocking areas and hulls as `parry2d` shapes (`docs/simulator.md` §2).
 //!
 //! parry has no ellipse, so the half ellipse is a convex polygon that
 //! **contains** it: its edges are tangent to the ellipse, and it lies inside

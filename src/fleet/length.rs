@@ -1,4 +1,4 @@
-//! Ship-length distributions of a fleet (`simulator.md` §1 "Sampling").
+//! Ship-length distributions of a fleet (`docs/simulator.md` §1 "Sampling").
 
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};

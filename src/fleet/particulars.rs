@@ -1,5 +1,5 @@
 //! A ship's particulars, from its length through Fujii's regressions
-//! (`models.md` §1.2–1.4).
+//! (`docs/models.md` §1.2–1.4).
 //!
 //! Rows used: full-load speed (eq. 4); the register-plus-wooden rows for
 //! gross tonnage, breadth and depth, because they reach down to `λ = 1.2`;
@@ -8,12 +8,12 @@
 use rand::Rng;
 
 use super::residual::{DEFAULT_TRUNCATION_SD, ResidualError, TruncatedNormal};
-use crate::model::loa::loa_from_lpp;
 use crate::model::regression::{
     ADVANCE, BREADTH_WIDE, DEPTH_WIDE, FULL_LOAD_SPEED, GROSS_TONNAGE_WIDE, Regression,
     STOPPING_DISTANCE, TACTICAL_DIAMETER, TRANSFER, TURNING_RADIUS,
 };
-use crate::model::speed::SPEED_RESIDUAL_SD_LOG10;
+use crate::model::traffic::loa::loa_from_lpp;
+use crate::model::traffic::speed::SPEED_RESIDUAL_SD_LOG10;
 use crate::model::units::lambda_from_lpp;
 
 /// The Table 2 rows a ship is sampled from, in sampling order.
@@ -98,6 +98,16 @@ pub struct ShipParticulars {
 }
 
 impl ShipParticulars {
+    /// The main dimensions, for the drift model.
+    pub fn hull(&self) -> crate::model::wind::drift::HullDimensions {
+        crate::model::wind::drift::HullDimensions {
+            lpp_m: self.lpp_m,
+            loa_m: self.loa_m,
+            breadth_m: self.breadth_m,
+            depth_m: self.depth_m,
+        }
+    }
+
     /// The Table 2 medians for a ship of length `lpp_m`.
     ///
     /// ```

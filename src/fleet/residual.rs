@@ -1,5 +1,5 @@
-//! Log-normal residuals about the Table 2 medians (`models.md` §1.2–1.3,
-//! `simulator.md` §1).
+//! Log-normal residuals about the Table 2 medians (`docs/models.md` §1.2–1.3,
+//! `docs/simulator.md` §1).
 //!
 //! A sampled quantity is `Y = 10^(a λ + b + ε)` with `ε` normal, mean 0 and
 //! the row's SD in log10 units, truncated at `± 3 SD`. Fujii notes that the

@@ -1,9 +1,9 @@
-//! Desired speeds of a fleet (`simulator.md` §1 "Desired speed").
+//! Desired speeds of a fleet (`docs/simulator.md` §1 "Desired speed").
 
 use rand::Rng;
 
 use super::residual::{DEFAULT_TRUNCATION_SD, ResidualError, TruncatedNormal};
-use crate::model::speed::regression_speed_kn;
+use crate::model::traffic::speed::regression_speed_kn;
 
 /// How each ship's desired speed `V0` is set.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

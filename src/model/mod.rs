@@ -1,24 +1,14 @@
-//! The papers' models as pure functions: Fujii's traffic capacity
-//! (`models.md` §1), Nomoto–Motora's manoeuvring (§2) and Ueda/Isherwood's
-//! wind forces (§3).
+//! The papers' models as pure functions, one folder per paper: Fujii's
+//! traffic capacity ([`traffic`], `docs/models.md` §1), Nomoto and Motora's
+//! manoeuvring ([`manoeuvring`], §2) and Ueda's and Isherwood's wind forces
+//! ([`wind`], §3). [`units`], the Table 2 [`regression`]s and the bow
+//! [`frame`] are shared by all three.
 //!
 //! One module per concept, each citing its equation. No state, no I/O.
 
-pub mod avoidance;
-pub mod blocking;
-pub mod capacity;
-pub mod drift;
-pub mod headway;
-pub mod lanes;
-pub mod loa;
-pub mod manoeuvre;
-pub mod nomoto;
-pub mod packing;
+pub mod frame;
+pub mod manoeuvring;
 pub mod regression;
-pub mod rudder;
-pub mod speed;
-pub mod steering;
-pub mod strip;
+pub mod traffic;
 pub mod units;
 pub mod wind;
-pub mod wind_tables;

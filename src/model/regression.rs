@@ -1,4 +1,4 @@
-//! Fujii's size regressions (`models.md` §1.2–1.3, Table 2), held as data.
+//! Fujii's size regressions (`docs/models.md` §1.2–1.3, Table 2), held as data.
 //!
 //! Each row has the form `log10 Y = a λ + b`, with `λ = log10(Lpp / 1 m)`,
 //! a residual standard deviation `SD` in log10 units, the number of ships and
@@ -7,7 +7,7 @@
 //!
 //! # References
 //! Y. Fujii, "Navigational traffic phenomena on narrow straits, B-I",
-//! Table 2 and eq. 4 (restated in `models.md` §1.2–1.3).
+//! Table 2 and eq. 4 (restated in `docs/models.md` §1.2–1.3).
 
 /// What a Table 2 row predicts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]

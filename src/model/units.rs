@@ -3,7 +3,7 @@
 //! SI units are used inside the crate; knots and hours appear only at the
 //! input/output boundary, and always with the unit in the name.
 
-/// Metres in one nautical mile (`models.md` notation table: 1 kn = 1852 m/h).
+/// Metres in one nautical mile (`docs/models.md` notation table: 1 kn = 1852 m/h).
 pub const METRES_PER_NAUTICAL_MILE: f64 = 1852.0;
 
 /// Seconds in one hour.
@@ -31,7 +31,7 @@ pub fn mps_to_kn(speed_mps: f64) -> f64 {
 }
 
 /// `λ = log10(Lpp / 1 m)`, the length variable of Fujii's regressions
-/// (`models.md` notation table).
+/// (`docs/models.md` notation table).
 ///
 /// ```
 /// let lambda = fairway::model::units::lambda_from_lpp(100.0);
@@ -44,6 +44,27 @@ pub fn lambda_from_lpp(lpp_m: f64) -> f64 {
 /// `Lpp = 10^λ` metres, the inverse of [`lambda_from_lpp`].
 pub fn lpp_from_lambda(lambda: f64) -> f64 {
     10f64.powf(lambda)
+}
+
+/// A finite number written as text (command-line values, `MIN:MAX` and
+/// angle lists), with a message naming the text when it is not one.
+///
+/// ```
+/// use fairway::model::units::parse_finite;
+/// assert_eq!(parse_finite(" 2.5 "), Ok(2.5));
+/// assert_eq!(parse_finite("x"), Err("`x` is not a number".to_string()));
+/// assert_eq!(parse_finite("inf"), Err("`inf` is not a finite number".to_string()));
+/// ```
+pub fn parse_finite(text: &str) -> Result<f64, String> {
+    let value: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{text}` is not a number"))?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` is not a finite number"))
+    }
 }
 
 #[cfg(test)]

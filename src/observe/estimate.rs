@@ -1,6 +1,6 @@
 //! Estimating the blocking area back from follower positions.
 //!
-//! # Method (the line of maximum density, `models.md` §1.5)
+//! # Method (the line of maximum density, `docs/models.md` §1.5)
 //! Positions are scaled by the leader's length.
 //! 1. **`s`** from followers nearly abreast (`−0.5 Lpp ≤ ξ < 0`): none may
 //!    be closer across than the boundary, so `s` is the 5 % quantile of

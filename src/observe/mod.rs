@@ -1,11 +1,13 @@
-//! Observation analysis (issue 9, `models.md` §1.5, §1.12): follower bows in
+//! Observation analysis (`docs/models.md` §1.5, §1.12): follower bows in
 //! the leader's bow frame, from tracks or from a run, their density map, and
 //! the blocking area estimated back from the line of maximum density.
 //!
 //! - [`tracks`] reads a track CSV and pairs each follower with its leader.
 //! - [`estimate`] fits `r` and `s` with bootstrap confidence intervals.
 //! - [`density`] bins the pairs into a map.
+//! - [`analysis`] is one whole analysis, as `fairway observe` runs it.
 
+pub mod analysis;
 pub mod density;
 pub mod estimate;
 pub mod tracks;
@@ -38,6 +40,30 @@ pub struct Class {
     pub max: f64,
 }
 
+impl std::str::FromStr for Class {
+    type Err = String;
+
+    /// `MIN:MAX`, finite numbers with `MIN ≤ MAX`.
+    ///
+    /// ```
+    /// use fairway::observe::Class;
+    /// assert_eq!("20:30".parse(), Ok(Class { min: 20.0, max: 30.0 }));
+    /// assert!("30:20".parse::<Class>().is_err());
+    /// assert!("20".parse::<Class>().is_err());
+    /// ```
+    fn from_str(text: &str) -> Result<Self, String> {
+        let (a, b) = text
+            .split_once(':')
+            .ok_or_else(|| format!("`{text}` is not MIN:MAX"))?;
+        let number = crate::model::units::parse_finite;
+        let (min, max) = (number(a)?, number(b)?);
+        if min > max {
+            return Err(format!("`{text}`: MIN must not exceed MAX"));
+        }
+        Ok(Self { min, max })
+    }
+}
+
 impl Class {
     /// Whether `value` lies in the class.
     pub fn contains(&self, value: f64) -> bool {
@@ -59,7 +85,7 @@ pub fn filter(pairs: &[Pair], lpp: Option<Class>, speed: Option<Class>) -> Vec<P
         .collect()
 }
 
-/// Observation effort (`models.md` §1.12): pair samples per hour of input,
+/// Observation effort (`docs/models.md` §1.12): pair samples per hour of input,
 /// and the hours of observation that give 100, 300 and 500 of them.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Effort {

@@ -10,14 +10,11 @@
 //! At each time, a follower's leader is the nearest ship (by distance
 //! between bows) in whose bow frame the follower's bow lies behind
 //! (`ξ < 0`) within the paper's window: up to 20 follower lengths behind and
-//! 10 to each side (`models.md` §1.5).
+//! 10 to each side (`docs/models.md` §1.5).
 
 use super::{ObserveError, Pair};
-
-/// How far behind the leader a follower may be, in follower lengths.
-pub const WINDOW_BEHIND_LPP: f64 = 20.0;
-/// How far to each side, in follower lengths.
-pub const WINDOW_SIDE_LPP: f64 = 10.0;
+use crate::model::frame::Heading;
+use crate::sim::measure::relative::{BowPose, nearest_leader};
 
 /// One track point.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
@@ -140,48 +137,39 @@ pub fn parse_relative_positions(source_name: &str, text: &str) -> Result<Vec<Pai
     Ok(out)
 }
 
-/// `(ξ, η)` of `follower`'s bow in `leader`'s bow frame.
-pub fn relative(leader: &TrackPoint, follower: &TrackPoint) -> (f64, f64) {
-    let (dx, dy) = (follower.x_m - leader.x_m, follower.y_m - leader.y_m);
-    let h = leader.heading_deg.to_radians();
-    (h.cos() * dx + h.sin() * dy, -h.sin() * dx + h.cos() * dy)
+fn pose(p: &TrackPoint) -> BowPose {
+    BowPose {
+        x_m: p.x_m,
+        y_m: p.y_m,
+        heading: Heading::from_rad(p.heading_deg.to_radians()),
+        lpp_m: p.lpp_m,
+    }
 }
 
-/// Every follower–leader pair in `points`.
+/// Every follower–leader pair in `points`: at each sample time, each ship
+/// with its nearest leader ([`nearest_leader`]).
 pub fn pairs(points: &[TrackPoint]) -> Vec<Pair> {
     let mut sorted: Vec<&TrackPoint> = points.iter().collect();
     sorted.sort_by(|a, b| a.t_s.total_cmp(&b.t_s).then(a.ship_id.cmp(&b.ship_id)));
     let mut out = Vec::new();
-    let mut start = 0;
-    while start < sorted.len() {
-        let t = sorted[start].t_s;
-        let end = start + sorted[start..].iter().take_while(|p| p.t_s == t).count();
-        let group = &sorted[start..end];
+    for group in sorted.chunk_by(|a, b| a.t_s == b.t_s) {
         for follower in group {
-            let leader = group
+            let candidates = group
                 .iter()
                 .filter(|l| l.ship_id != follower.ship_id)
-                .filter_map(|l| {
-                    let (xi, eta) = relative(l, follower);
-                    let inside = xi < 0.0
-                        && xi >= -WINDOW_BEHIND_LPP * follower.lpp_m
-                        && eta.abs() <= WINDOW_SIDE_LPP * follower.lpp_m;
-                    inside.then_some((xi.hypot(eta), xi, eta, l.lpp_m, l.speed_kn))
-                })
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            if let Some((_, xi_m, eta_m, leader_lpp_m, leader_speed_kn)) = leader {
+                .map(|l| (*l, pose(l)));
+            if let Some((leader, xi_m, eta_m)) = nearest_leader(&pose(follower), candidates) {
                 out.push(Pair {
                     xi_m,
                     eta_m,
                     follower_lpp_m: follower.lpp_m,
-                    leader_lpp_m,
+                    leader_lpp_m: leader.lpp_m,
                     follower_speed_kn: follower.speed_kn,
-                    leader_speed_kn,
-                    t_s: t,
+                    leader_speed_kn: leader.speed_kn,
+                    t_s: follower.t_s,
                 });
             }
         }
-        start = end;
     }
     out
 }

@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use crate::theory::CapacityTheory;
+use crate::model::traffic::theory::CapacityTheory;
 
 /// A detailed, labelled report of one case.
 pub fn render_case(t: &CapacityTheory) -> String {
@@ -170,7 +170,7 @@ fn push_warnings(out: &mut String, cases: &[CapacityTheory]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::theory::CapacityCase;
+    use crate::model::traffic::theory::CapacityCase;
 
     #[test]
     fn case_report_names_every_theory() {

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::design::{ManoeuvreReport, RudderReport};
+use crate::study::design::{ManoeuvreReport, RudderReport};
 
 /// The rudder-area table.
 pub fn render_rudder(r: &RudderReport) -> String {

@@ -10,13 +10,13 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-use crate::model::blocking::BlockingArea;
-use crate::model::packing::{
+use crate::model::traffic::blocking::BlockingArea;
+use crate::model::traffic::packing::{
     HEX_PACKING_NUMBER, LANE_PACKING_NUMBER, RSA_JAMMING_FRACTION, packing_number_from_fraction,
 };
-use crate::model::strip::strip_packing;
+use crate::model::traffic::strip::strip_packing;
+use crate::model::traffic::theory::{CapacityCase, CapacityTheory};
 use crate::scenario::Scenario;
-use crate::theory::{CapacityCase, CapacityTheory};
 
 /// Picture size, px.
 const SIZE_PX: (u32, u32) = (1400, 1000);

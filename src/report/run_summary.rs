@@ -3,8 +3,8 @@
 
 use std::fmt::Write;
 
-use crate::run::RunOutput;
 use crate::scenario::Scenario;
+use crate::sim::run::RunOutput;
 
 /// The terminal summary of one run.
 pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use crate::engine::ship::Ship;
+use crate::fleet::ship::Ship;
 use crate::scenario::Scenario;
 
 /// Picture width, px.
@@ -37,7 +37,7 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
         px(x1_m) - px(x0_m),
         width_m * scale
     );
-    let b_m = scenario.reference_bank_clearance_m();
+    let b_m = scenario.reference.bank_clearance_m;
     for y_m in [b_m, width_m - b_m] {
         let _ = writeln!(
             svg,
@@ -99,7 +99,7 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
 /// gate, inside the fairway.
 pub fn snapshot_window_m(scenario: &Scenario) -> (f64, f64) {
     let length_m = scenario.fairway.length_m;
-    let span_m = (12.0 * scenario.reference_area().r_m)
+    let span_m = (12.0 * scenario.reference.area.r_m)
         .max(scenario.fairway.width_m * 1.5)
         .min(length_m);
     let x0_m = (scenario.measure.gate_x_m - span_m / 2.0).clamp(0.0, length_m - span_m);

@@ -3,25 +3,14 @@
 
 use std::fmt::Write;
 
-/// Renders `summary.csv` (header and rows) as a table.
-pub fn render(header: &[String], rows: &[Vec<String>]) -> String {
-    let col = |name: &str| header.iter().position(|h| h == name);
-    let (Some(n), Some(lpp)) = (col("n"), col("reference_lpp_m")) else {
-        return String::new();
-    };
-    let axis_end = n;
-    let get = |row: &Vec<String>, name: &str| {
-        col(name)
-            .and_then(|c| row[c].parse::<f64>().ok())
-            .unwrap_or(f64::NAN)
-    };
+use crate::sweep::shard::Status;
+use crate::sweep::summary::GridSummary;
+
+/// Renders the grid points of a sweep whose axes are `axis_keys`.
+pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
     let mut out = String::new();
-    let axes: Vec<&String> = header[1..axis_end].iter().collect();
-    let labels: Vec<String> = axes
-        .iter()
-        .map(|a| a.rsplit('.').next().unwrap_or(a).to_string())
-        .collect();
-    for label in &labels {
+    for key in axis_keys {
+        let label = key.rsplit('.').next().unwrap_or(key);
         let _ = write!(out, "{label:>14} ");
     }
     let _ = writeln!(
@@ -29,29 +18,48 @@ pub fn render(header: &[String], rows: &[Vec<String>]) -> String {
         "{:>3} {:>7} {:>8} {:>20} {:>9} {:>9} {:>7} {:>7} {:>7}",
         "n", "Lpp_m", "W/s", "flow/h (95% CI)", "eq10/h", "strip/h", "÷eq10", "÷strip", "ρrs"
     );
+    let mean = |row: &GridSummary, name: &str| row.estimate(name).map_or(f64::NAN, |e| e.mean);
     for row in rows {
-        for cell in &row[1..axis_end] {
+        for cell in &row.axis_values {
             let _ = write!(out, "{cell:>14} ");
         }
+        let flow = row
+            .estimate("flow_ships_per_h")
+            .expect("a summarised metric");
         let ci = format!(
             "{:.1} ({:.1}–{:.1})",
-            get(row, "flow_ships_per_h_mean"),
-            get(row, "flow_ships_per_h_ci95_low"),
-            get(row, "flow_ships_per_h_ci95_high")
+            flow.mean, flow.ci95_low, flow.ci95_high
         );
         let _ = writeln!(
             out,
             "{:>3} {:>7.1} {:>8.2} {:>20} {:>9.1} {:>9.1} {:>7.3} {:>7.3} {:>7.3}",
-            row[n],
-            row[lpp].parse::<f64>().unwrap_or(f64::NAN),
-            get(row, "width_over_s"),
+            row.n(),
+            row.first.reference_lpp_m,
+            row.first.width_over_s,
             ci,
-            get(row, "eq10_ships_per_h"),
-            get(row, "strip_ships_per_h"),
-            get(row, "ratio_to_eq10_mean"),
-            get(row, "ratio_to_strip_mean"),
-            get(row, "packing_rs_mean")
+            row.first.eq10_ships_per_h,
+            row.first.strip_ships_per_h,
+            mean(row, "ratio_to_eq10"),
+            mean(row, "ratio_to_strip"),
+            mean(row, "packing_rs")
         );
+    }
+    out
+}
+
+/// The report of `fairway sweep status` for the folder `dir`.
+pub fn render_status(dir: &str, status: &Status) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "{dir}: {} shards", status.shards);
+    let _ = writeln!(out, "  complete:   {:?}", status.complete);
+    let _ = writeln!(out, "  missing:    {:?}", status.missing);
+    for (index, why) in &status.mismatched {
+        let _ = writeln!(out, "  mismatched: {index}: {why}");
+    }
+    if status.is_complete() {
+        let _ = writeln!(out, "all shards complete: run `fairway sweep merge {dir}`");
+    } else {
+        let _ = writeln!(out, "resubmit with --array={}", status.resubmit_list());
     }
     out
 }

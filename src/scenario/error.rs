@@ -1,5 +1,5 @@
 //! Scenario errors: every one names the file, the line and column, and the
-//! key (`simulator.md` §6 "Bad input").
+//! key (`docs/simulator.md` §6 "Bad input").
 
 use std::ops::Range;
 

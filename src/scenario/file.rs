@@ -4,8 +4,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use super::EntryPolicy;
 use super::ParticularsMode;
-use crate::engine::entry::EntryPolicy;
 
 /// A scenario file as written.
 #[derive(Debug, Clone, Deserialize)]

@@ -1,125 +1,41 @@
-//! Scenarios: what one simulation run is (`simulator.md` §1–5).
+//! Scenarios: what one simulation run is (`docs/simulator.md` §1–5).
 //!
 //! Two stages, as in the style guide. [`file`] is what serde reads from TOML,
 //! with `deny_unknown_fields` and spans; [`resolve`] validates it into a
 //! [`Scenario`], whose values are SI and checked, so the engine never fails
-//! and never parses. [`overrides`] applies `--set dotted.key=value`.
+//! and never parses. [`overrides`] applies `--set dotted.key=value`;
+//! [`spec`] holds the parts of a resolved scenario.
+//!
+//! A scenario is resolved once: it holds its reference ship and the theory
+//! of its case, so running a valid scenario cannot fail.
 
 pub mod error;
 pub mod file;
 pub mod overrides;
 pub mod resolve;
+pub mod spec;
 
 use serde::Serialize;
 
-use crate::engine::demand::DemandModel;
-use crate::engine::entry::EntryPolicy;
-use crate::engine::spawn::ShipFactory;
-use crate::fleet::length::LengthDistribution;
-use crate::fleet::particulars::Residuals;
-use crate::fleet::speed::SpeedModel;
-use crate::measure::MeasureSpec;
-use crate::model::blocking::{BlockingArea, BlockingParams};
-use crate::model::speed::regression_speed_kn;
-use crate::theory::{CapacityCase, CapacityTheory, TheoryError};
+use crate::fleet::factory::ShipFactory;
+use crate::fleet::particulars::{Residuals, ShipParticulars};
+use crate::model::manoeuvring::manoeuvre::default_indices;
+use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
+use crate::model::traffic::speed::regression_speed_kn;
+use crate::model::traffic::theory::{CapacityCase, CapacityTheory, TheoryError};
+use crate::model::units::kn_to_mps;
+use crate::model::wind::drift::{SteadyWind, WindEffect, wind_effect};
 
 pub use error::ScenarioError;
+pub use spec::{
+    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
+    MeasureSpec, ParticularsMode, TimeSpec,
+};
 
 /// The built-in default scenario: the Keihin canal, 250 m wide, 25 m ships.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../../scenarios/keihin-canal.toml");
 /// The name used for the built-in default in messages.
 pub const DEFAULT_SCENARIO_SOURCE: &str = "scenarios/keihin-canal.toml (built in)";
-
-/// The fairway: a straight channel (`simulator.md` §1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct FairwaySpec {
-    /// Navigable width `W`, m.
-    pub width_m: f64,
-    /// Length `Lf`, m; ships leave when the bow passes it.
-    pub length_m: f64,
-    /// Bow clearance from each bank, m; `None`: each ship's `s/2`.
-    pub bank_clearance_m: Option<f64>,
-}
-
-/// Whether particulars other than length and speed scatter.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ParticularsMode {
-    /// Table 2 medians.
-    Median,
-    /// Log-normal residuals with each row's SD.
-    Sampled,
-}
-
-/// The fleet.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FleetSpec {
-    /// Length distribution.
-    pub length: LengthDistribution,
-    /// Desired-speed model.
-    pub speed: SpeedModel,
-    /// Scatter of breadth, LOA and the rest.
-    pub particulars: ParticularsMode,
-}
-
-/// Entry policy and its parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct EntrySpec {
-    /// The policy.
-    pub policy: EntryPolicy,
-    /// Lane spacing for `lanes`, m; `None`: `s` of the reference ship.
-    pub lane_spacing_m: Option<f64>,
-}
-
-/// Time stepping.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct TimeSpec {
-    /// Time step, s.
-    pub dt_s: f64,
-    /// Warm-up before measuring, h.
-    pub warmup_h: f64,
-    /// Measurement window, h.
-    pub measure_h: f64,
-    /// How the fairway starts.
-    pub initial: InitialState,
-}
-
-/// A steady wind over the fairway (issue 7).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct WindSpec {
-    /// True wind speed, m/s.
-    pub speed_mps: f64,
-    /// Direction it comes from, degrees from the fairway axis towards `+y`.
-    pub from_deg: f64,
-    /// Windage type of every ship (Table 6).
-    pub ship_type: crate::model::wind::ShipType,
-    /// Coefficient method.
-    pub method: crate::model::wind::Method,
-}
-
-/// How ships move (`simulator.md` §3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Dynamics {
-    /// Kinematic: the largest advance the rule allows, lateral shifts at
-    /// `lateral_speed_mps`; intrusions are impossible (default).
-    Kinematic,
-    /// Nomoto: speed changes bounded by the stopping-distance deceleration,
-    /// lateral moves by steering through the K–T response; intrusions are a
-    /// measured outcome.
-    Nomoto,
-}
-
-/// How the fairway starts at `t = 0`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum InitialState {
-    /// Empty: ships arrive from the entrance (default).
-    Empty,
-    /// Filled with ships on the slots of the strip packing, a warm start
-    /// that shortens the warm-up of long fairways. They count as entered.
-    Lattice,
-}
 
 /// A validated, resolved scenario.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -143,89 +59,102 @@ pub struct Scenario {
     /// Ship dynamics.
     pub dynamics: Dynamics,
     /// A steady wind, if any.
-    pub wind: Option<WindSpec>,
+    pub wind: Option<SteadyWind>,
     /// Time stepping.
     pub time: TimeSpec,
     /// Measurement.
     pub measure: MeasureSpec,
+    /// The reference ship, derived from the fields above.
+    #[serde(skip)]
+    pub reference: ReferenceShip,
+    /// The theory of this case: eq. 10, strip packing, lanes.
+    #[serde(skip)]
+    pub theory: CapacityTheory,
+    /// The theory with the reference area widened by its swept width in the
+    /// wind (the *possible* capacity); `None` without wind, or when the
+    /// widened ship no longer fits between the banks.
+    #[serde(skip)]
+    pub possible_theory: Option<CapacityTheory>,
+}
+
+/// The reference ship for theory and for `lanes`/`lattice`: the fleet's
+/// geometric-mean length at its group speed, with Table 2 medians.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ReferenceShip {
+    /// Length, m.
+    pub lpp_m: f64,
+    /// Speed, kn: the fleet's group speed, or eq. 4 at `lpp_m`.
+    pub speed_kn: f64,
+    /// Its blocking area.
+    pub area: BlockingArea,
+    /// Its bank clearance, m.
+    pub bank_clearance_m: f64,
+    /// The wind's effect on it, if there is a wind.
+    pub wind: Option<WindEffect>,
+}
+
+impl ReferenceShip {
+    /// The reference ship of a fleet in a fairway.
+    pub fn new(
+        fleet: &FleetSpec,
+        fairway: &FairwaySpec,
+        blocking: &BlockingParams,
+        wind: Option<&SteadyWind>,
+    ) -> Self {
+        let lpp_m = fleet.length.reference_lpp_m();
+        let speed_kn = fleet
+            .speed
+            .group_speed_kn()
+            .unwrap_or_else(|| regression_speed_kn(lpp_m));
+        let area = BlockingArea::new(lpp_m, speed_kn, blocking);
+        Self {
+            lpp_m,
+            speed_kn,
+            area,
+            bank_clearance_m: fairway.bank_clearance_m.unwrap_or(area.s_m / 2.0),
+            wind: wind.map(|w| {
+                wind_effect(
+                    w,
+                    &ShipParticulars::median(lpp_m).hull(),
+                    kn_to_mps(speed_kn),
+                )
+            }),
+        }
+    }
+
+    /// The capacity case of this ship in `fairway`: its theory, and with
+    /// the wind's extra width, its possible theory.
+    pub fn theories(
+        &self,
+        fleet: &FleetSpec,
+        fairway: &FairwaySpec,
+        blocking: &BlockingParams,
+    ) -> Result<(CapacityTheory, Option<CapacityTheory>), TheoryError> {
+        let case = CapacityCase {
+            lpp_m: self.lpp_m,
+            width_m: fairway.width_m,
+            bank_clearance_m: fairway.bank_clearance_m,
+            speed_kn: fleet.speed.group_speed_kn(),
+            blocking: *blocking,
+        };
+        let theory = CapacityTheory::evaluate(&case)?;
+        let possible = self.wind.and_then(|effect| {
+            let mut widened = *blocking;
+            widened.s_over_r = (self.area.s_m + effect.extra_width_m) / self.area.r_m;
+            CapacityTheory::evaluate(&CapacityCase {
+                bank_clearance_m: fairway
+                    .bank_clearance_m
+                    .map(|b| b + effect.extra_width_m / 2.0),
+                blocking: widened,
+                ..case
+            })
+            .ok()
+        });
+        Ok((theory, possible))
+    }
 }
 
 impl Scenario {
-    /// The reference ship for theory and for `lanes`/`lattice`: the fleet's
-    /// geometric-mean length at its group speed.
-    pub fn reference_lpp_m(&self) -> f64 {
-        self.fleet.length.reference_lpp_m()
-    }
-
-    /// The reference ship's speed, kn.
-    pub fn reference_speed_kn(&self) -> f64 {
-        let lpp_m = self.reference_lpp_m();
-        self.fleet
-            .speed
-            .group_speed_kn()
-            .unwrap_or_else(|| regression_speed_kn(lpp_m))
-    }
-
-    /// The reference ship's blocking area.
-    pub fn reference_area(&self) -> BlockingArea {
-        BlockingArea::new(
-            self.reference_lpp_m(),
-            self.reference_speed_kn(),
-            &self.blocking,
-        )
-    }
-
-    /// The reference ship's bank clearance, m.
-    pub fn reference_bank_clearance_m(&self) -> f64 {
-        self.fairway
-            .bank_clearance_m
-            .unwrap_or(self.reference_area().s_m / 2.0)
-    }
-
-    /// The theory of this case: eq. 10, strip packing, lanes.
-    pub fn theory(&self) -> Result<CapacityTheory, TheoryError> {
-        CapacityTheory::evaluate(&CapacityCase {
-            lpp_m: self.reference_lpp_m(),
-            width_m: self.fairway.width_m,
-            bank_clearance_m: self.fairway.bank_clearance_m,
-            speed_kn: self.fleet.speed.group_speed_kn(),
-            blocking: self.blocking,
-        })
-    }
-
-    /// The wind's effect on the reference ship (Table 2 medians), if there
-    /// is a wind.
-    pub fn reference_wind_effect(&self) -> Option<crate::engine::spawn::WindEffect> {
-        let lpp_m = self.reference_lpp_m();
-        self.wind.map(|w| {
-            crate::engine::spawn::wind_effect(
-                &w,
-                &crate::fleet::particulars::ShipParticulars::median(lpp_m),
-                crate::model::units::kn_to_mps(self.reference_speed_kn()),
-            )
-        })
-    }
-
-    /// The theory with the reference ship's blocking area widened by its
-    /// swept width in the wind: the *possible* capacity next to the basic
-    /// one. `None` without wind.
-    pub fn possible_theory(&self) -> Option<Result<CapacityTheory, TheoryError>> {
-        let effect = self.reference_wind_effect()?;
-        let area = self.reference_area();
-        let mut blocking = self.blocking;
-        blocking.s_over_r = (area.s_m + effect.extra_width_m) / area.r_m;
-        Some(CapacityTheory::evaluate(&CapacityCase {
-            lpp_m: self.reference_lpp_m(),
-            width_m: self.fairway.width_m,
-            bank_clearance_m: self
-                .fairway
-                .bank_clearance_m
-                .map(|b| b + effect.extra_width_m / 2.0),
-            speed_kn: self.fleet.speed.group_speed_kn(),
-            blocking,
-        }))
-    }
-
     /// The ship factory of this scenario.
     pub fn factory(&self) -> ShipFactory {
         ShipFactory {
@@ -241,9 +170,7 @@ impl Scenario {
             wind: self.wind,
             // Fitted once, at the reference length, to Fujii's Table 2.
             nomoto: match self.dynamics {
-                Dynamics::Nomoto => {
-                    crate::model::manoeuvre::default_indices(self.reference_lpp_m())
-                }
+                Dynamics::Nomoto => default_indices(self.reference.lpp_m),
                 Dynamics::Kinematic => (0.0, 1.0),
             },
         }
@@ -253,4 +180,56 @@ impl Scenario {
     pub fn steps(&self) -> u64 {
         ((self.measure.window_end_s / self.time.dt_s) - 1e-9).ceil() as u64
     }
+}
+
+/// Why a scenario could not be loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    /// The file could not be read.
+    #[error("cannot read scenario {path}")]
+    Read {
+        /// The file.
+        path: String,
+        /// The cause.
+        #[source]
+        source: std::io::Error,
+    },
+    /// An override is malformed.
+    #[error(transparent)]
+    Override(#[from] overrides::OverrideError),
+    /// The scenario is invalid.
+    #[error(transparent)]
+    Invalid(#[from] ScenarioError),
+}
+
+/// Reads a scenario file's text, with its name for messages.
+pub fn read(path: &std::path::Path) -> Result<(String, String), LoadError> {
+    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Read {
+        path: path.display().to_string(),
+        source,
+    })?;
+    Ok((path.display().to_string(), text))
+}
+
+/// Reads and validates the scenario at `path` (the built-in default when
+/// `None`): the file alone first, so that its errors point at its own
+/// lines, then with the `--set` overrides. Returns it with its source name.
+pub fn load(
+    path: Option<&std::path::Path>,
+    sets: &[String],
+) -> Result<(Scenario, String), LoadError> {
+    let (source, text) = match path {
+        Some(path) => read(path)?,
+        None => (
+            DEFAULT_SCENARIO_SOURCE.to_string(),
+            DEFAULT_SCENARIO_TOML.to_string(),
+        ),
+    };
+    let scenario = resolve::parse(&source, &text)?;
+    if sets.is_empty() {
+        return Ok((scenario, source));
+    }
+    let edited = overrides::apply(&text, sets)?;
+    let with_sets = format!("{source} with --set {}", sets.join(" --set "));
+    Ok((resolve::parse(&with_sets, &edited)?, source))
 }

@@ -7,16 +7,15 @@ use toml::Spanned;
 
 use super::file::{DemandFile, LengthFile, ScenarioFile, SpeedFile};
 use super::{
-    EntrySpec, FairwaySpec, FleetSpec, ParticularsMode, Scenario, ScenarioError, TimeSpec,
+    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, MeasureSpec,
+    ParticularsMode, ReferenceShip, Scenario, ScenarioError, TimeSpec,
 };
-use crate::engine::demand::DemandModel;
-use crate::engine::entry::EntryPolicy;
 use crate::fleet::length::LengthDistribution;
 use crate::fleet::speed::SpeedModel;
-use crate::measure::MeasureSpec;
-use crate::model::blocking::{BlockingArea, BlockingParams, S_OVER_R};
-use crate::model::speed::SPEED_RESIDUAL_SD_LOG10;
+use crate::model::traffic::blocking::{BlockingArea, BlockingParams, S_OVER_R};
+use crate::model::traffic::speed::SPEED_RESIDUAL_SD_LOG10;
 use crate::model::units::SECONDS_PER_HOUR;
+use crate::model::wind::drift::SteadyWind;
 
 /// Largest number of steps a run may take; more is almost surely a typo.
 pub const MAX_STEPS: f64 = 1e9;
@@ -82,36 +81,55 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     let blocking = blocking(file, ctx)?;
     let fairway = fairway(file, ctx, &fleet, &blocking)?;
     let time = time(file, ctx)?;
+    let measure = measure(file, ctx, &fairway, &time)?;
+    let demand = demand(file, ctx)?;
+    let entry = EntrySpec {
+        policy: file.entry.policy.unwrap_or(EntryPolicy::Earliest),
+        lane_spacing_m: file
+            .entry
+            .lane_spacing_m
+            .as_ref()
+            .map(|v| ctx.positive(v, "entry.lane_spacing_m"))
+            .transpose()?,
+    };
+    let lateral_speed_mps = file
+        .behaviour
+        .lateral_speed_mps
+        .as_ref()
+        .map(|v| ctx.non_negative(v, "behaviour.lateral_speed_mps"))
+        .transpose()?
+        .unwrap_or(0.0);
+    let dynamics = file.behaviour.dynamics.unwrap_or(Dynamics::Kinematic);
+    let wind = wind(file, ctx)?;
+    // The reference ship must fit between the banks.
+    let reference = ReferenceShip::new(&fleet, &fairway, &blocking, wind.as_ref());
+    let (theory, possible_theory) =
+        reference
+            .theories(&fleet, &fairway, &blocking)
+            .map_err(|e| {
+                let key = if file.fairway.width_m.is_some() {
+                    "fairway.width_m"
+                } else {
+                    "fairway.width_over_s"
+                };
+                ctx.err(width_span(file), key, e.to_string())
+            })?;
     let scenario = Scenario {
         name,
         seed: *file.seed.get_ref(),
         fairway,
-        measure: measure(file, ctx, &fairway, &time)?,
+        measure,
         fleet,
         blocking,
-        demand: demand(file, ctx)?,
-        entry: EntrySpec {
-            policy: file.entry.policy.unwrap_or(EntryPolicy::Earliest),
-            lane_spacing_m: file
-                .entry
-                .lane_spacing_m
-                .as_ref()
-                .map(|v| ctx.positive(v, "entry.lane_spacing_m"))
-                .transpose()?,
-        },
-        lateral_speed_mps: file
-            .behaviour
-            .lateral_speed_mps
-            .as_ref()
-            .map(|v| ctx.non_negative(v, "behaviour.lateral_speed_mps"))
-            .transpose()?
-            .unwrap_or(0.0),
-        dynamics: file
-            .behaviour
-            .dynamics
-            .unwrap_or(super::Dynamics::Kinematic),
-        wind: wind(file, ctx)?,
+        demand,
+        entry,
+        lateral_speed_mps,
+        dynamics,
+        wind,
         time,
+        reference,
+        theory,
+        possible_theory,
     };
     check_fit(&scenario, file, ctx)?;
     Ok(scenario)
@@ -141,7 +159,7 @@ fn fairway(
     let speed_kn = fleet
         .speed
         .group_speed_kn()
-        .unwrap_or_else(|| crate::model::speed::regression_speed_kn(lpp_m));
+        .unwrap_or_else(|| crate::model::traffic::speed::regression_speed_kn(lpp_m));
     let reference = BlockingArea::new(lpp_m, speed_kn, blocking);
     let width_m = match (&f.width_m, &f.width_over_s) {
         (Some(w), None) => ctx.positive(w, "fairway.width_m")?,
@@ -270,7 +288,7 @@ fn blocking(file: &ScenarioFile, ctx: &Ctx) -> Result<BlockingParams, ScenarioEr
     })
 }
 
-fn wind(file: &ScenarioFile, ctx: &Ctx) -> Result<Option<super::WindSpec>, ScenarioError> {
+fn wind(file: &ScenarioFile, ctx: &Ctx) -> Result<Option<SteadyWind>, ScenarioError> {
     let Some(w) = &file.wind else {
         return Ok(None);
     };
@@ -300,7 +318,7 @@ fn wind(file: &ScenarioFile, ctx: &Ctx) -> Result<Option<super::WindSpec>, Scena
             )
         })?,
     };
-    Ok(Some(super::WindSpec {
+    Ok(Some(SteadyWind {
         speed_mps: ctx.non_negative(&w.speed_mps, "wind.speed_mps")?,
         from_deg: from,
         ship_type,
@@ -400,17 +418,9 @@ fn measure(
     })
 }
 
-/// Cross-field checks: the reference ship fits between the banks, and one
-/// step is shorter than the smallest blocking area.
+/// The cross-field check of the step: one step is shorter than half the
+/// smallest blocking area.
 fn check_fit(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
-    if let Err(e) = scenario.theory() {
-        let key = if file.fairway.width_m.is_some() {
-            "fairway.width_m"
-        } else {
-            "fairway.width_over_s"
-        };
-        return Err(ctx.err(width_span(file), key, e.to_string()));
-    }
     let factory = scenario.factory();
     let (_, _, max_speed_mps) = factory.extremes();
     let shortest = scenario.fleet.length.min_lpp_m();

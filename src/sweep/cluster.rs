@@ -1,4 +1,4 @@
-//! Job scripts for clusters (issue 8). `fairway sweep slurm-script` prints a
+//! Job scripts for clusters. `fairway sweep slurm-script` prints a
 //! self-submitting Slurm driver: run with `bash`, it submits itself as an
 //! array of `N` shard tasks, then a merge job that depends on the whole
 //! array with `afterok`; run by Slurm, it does the task it was submitted for.
@@ -28,6 +28,53 @@ pub struct SlurmJob {
 
 fn quote(text: &str) -> String {
     format!("'{}'", text.replace('\'', "'\\''"))
+}
+
+/// Why a Slurm job cannot be described.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum SlurmError {
+    /// `--shards` is 0.
+    #[error("--shards must be at least 1")]
+    NoShards,
+    /// `--cpus-per-task` is 0.
+    #[error("--cpus-per-task must be at least 1")]
+    NoCpus,
+    /// `--time` is not `HH:MM:SS`.
+    #[error("--time must be HH:MM:SS, got `{0}`")]
+    BadTime(String),
+}
+
+impl SlurmJob {
+    /// Checks the counts and the wall-time format.
+    ///
+    /// ```
+    /// use fairway::sweep::cluster::{SlurmError, SlurmJob};
+    /// let job = SlurmJob {
+    ///     name: "w".into(), fairway: "/bin/fairway".into(), scenario: "/s.toml".into(),
+    ///     out: "/o".into(), shards: 4, cpus_per_task: 1, time: Some("01:30:00".into()),
+    ///     partition: None,
+    /// };
+    /// assert_eq!(job.validate(), Ok(()));
+    /// let bad = SlurmJob { time: Some("90min".into()), ..job.clone() };
+    /// assert_eq!(bad.validate(), Err(SlurmError::BadTime("90min".into())));
+    /// ```
+    pub fn validate(&self) -> Result<(), SlurmError> {
+        if self.shards == 0 {
+            return Err(SlurmError::NoShards);
+        }
+        if self.cpus_per_task == 0 {
+            return Err(SlurmError::NoCpus);
+        }
+        if let Some(t) = &self.time {
+            let ok = t.split(':').count() == 3
+                && t.split(':')
+                    .all(|p| !p.is_empty() && p.chars().all(|c| c.is_ascii_digit()));
+            if !ok {
+                return Err(SlurmError::BadTime(t.clone()));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The driver script.

@@ -1,5 +1,6 @@
 //! Running a sweep's tasks in parallel. One simulation per task on a rayon
-//! pool (rayon inside one step would be slower, see `NOTES-crates.md`).
+//! pool (rayon inside one step of a few hundred ships is slower than a
+//! sequential step, as measured when the engine was built).
 //!
 //! Tasks are handed out longest first (estimated from ships × steps), each
 //! worker taking the next from a shared counter, so that two threads finish
@@ -7,15 +8,13 @@
 //! stored at its task's index, so the output does not depend on the number
 //! of threads or on the order in which runs finish.
 
-use std::sync::Mutex;
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use super::grid::{Sweep, Task};
-use super::rows::record;
-use crate::run::run;
+use super::record::RunRecord;
 use crate::scenario::Scenario;
-use crate::theory::TheoryError;
+use crate::sim::run::run;
 
 /// Why a sweep could not run.
 #[derive(Debug, thiserror::Error)]
@@ -29,21 +28,12 @@ pub enum ExecuteError {
         #[source]
         source: rayon::ThreadPoolBuildError,
     },
-    /// A task's theory failed (validation makes this unreachable in practice).
-    #[error("task {task_id}: {source}")]
-    Theory {
-        /// The task.
-        task_id: u64,
-        /// The cause.
-        #[source]
-        source: TheoryError,
-    },
 }
 
 /// Relative cost of a run: ships present at saturation (about
 /// `ρ_max W L`) times steps.
 pub fn estimated_cost(scenario: &Scenario) -> f64 {
-    let area = scenario.reference_area();
+    let area = scenario.reference.area;
     let ships = scenario.fairway.width_m * scenario.fairway.length_m / area.r_s_m2();
     ships.max(1.0) * scenario.steps() as f64
 }
@@ -55,7 +45,7 @@ pub fn run_tasks(
     tasks: &[Task],
     threads: usize,
     on_done: &(dyn Fn() + Sync),
-) -> Result<Vec<Vec<String>>, ExecuteError> {
+) -> Result<Vec<RunRecord>, ExecuteError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -64,35 +54,22 @@ pub fn run_tasks(
     let mut order: Vec<usize> = (0..tasks.len()).collect();
     let cost: Vec<f64> = scenarios.iter().map(estimated_cost).collect();
     order.sort_by(|&a, &b| cost[b].total_cmp(&cost[a]).then(a.cmp(&b)));
-    let slots: Vec<OnceLock<Vec<String>>> = (0..tasks.len()).map(|_| OnceLock::new()).collect();
+    let slots: Vec<OnceLock<RunRecord>> = (0..tasks.len()).map(|_| OnceLock::new()).collect();
     let next = AtomicUsize::new(0);
-    let failure: Mutex<Option<ExecuteError>> = Mutex::new(None);
     pool.broadcast(|_| {
         loop {
             let k = next.fetch_add(1, Ordering::SeqCst);
             let Some(&i) = order.get(k) else { break };
-            if failure.lock().map(|f| f.is_some()).unwrap_or(true) {
-                break;
-            }
-            match run(&scenarios[i], &mut |_, _| {}) {
-                Ok(out) => {
-                    let _ = slots[i].set(record(sweep, &tasks[i], &scenarios[i], &out.summary));
-                    on_done();
-                }
-                Err(source) => {
-                    if let Ok(mut f) = failure.lock() {
-                        f.get_or_insert(ExecuteError::Theory {
-                            task_id: tasks[i].task_id,
-                            source,
-                        });
-                    }
-                }
-            }
+            let out = run(&scenarios[i], &mut |_, _| {});
+            let _ = slots[i].set(RunRecord::new(
+                sweep,
+                &tasks[i],
+                &scenarios[i],
+                &out.summary,
+            ));
+            on_done();
         }
     });
-    if let Some(error) = failure.into_inner().ok().flatten() {
-        return Err(error);
-    }
     Ok(slots
         .into_iter()
         .map(|s| s.into_inner().expect("every task ran"))

@@ -84,7 +84,7 @@ pub struct Sweep {
 
 /// The seed of replicate `k`: SplitMix64 of the master seed and `k`.
 /// It does not depend on the grid point, so widths compared at one
-/// replicate see the same random draws (`simulator.md` §6).
+/// replicate see the same random draws (`docs/simulator.md` §6).
 ///
 /// ```
 /// use fairway::sweep::grid::replicate_seed;

@@ -1,4 +1,4 @@
-//! Shards of a sweep for clusters (`NOTES-crates.md` "The contract"): shard
+//! Shards of a sweep for clusters (`docs/simulator.md` §6): shard
 //! `I/N` runs the tasks with `task_id % N == I` and writes its records and
 //! then a done-marker, each atomically, so an interrupted shard never looks
 //! complete and a rerun skips the shards that are. `merge` refuses missing
@@ -11,7 +11,7 @@ use std::str::FromStr;
 use serde::{Deserialize, Serialize};
 
 use super::grid::{Sweep, SweepError, Task};
-use super::rows::{header, parse_csv};
+use super::record::{RunRecord, header, parse_csv};
 
 /// `--shard I/N`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -242,13 +242,7 @@ fn check_records(
 ) -> Result<(), String> {
     let path = spec.records_path(dir);
     let bytes = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let (head, rows) = parse_csv(&bytes).map_err(|e| format!("{}: {e}", path.display()))?;
-    if head != header(sweep) {
-        return Err(format!(
-            "{}: columns differ from this sweep's",
-            path.display()
-        ));
-    }
+    let rows = parse_csv(&bytes, &header(sweep)).map_err(|e| format!("{}: {e}", path.display()))?;
     if rows.len() as u64 != marker.records {
         return Err(format!(
             "{}: {} records, marker says {}",
@@ -257,10 +251,7 @@ fn check_records(
             marker.records
         ));
     }
-    if rows.iter().any(|r| {
-        r[0].parse::<u64>()
-            .map_or(true, |t| t % spec.count != spec.index)
-    }) {
+    if rows.iter().any(|r| r.task_id % spec.count != spec.index) {
         return Err(format!("{}: holds tasks of another shard", path.display()));
     }
     Ok(())
@@ -332,10 +323,8 @@ pub fn status(dir: &Path) -> Result<Status, MergeError> {
 pub struct Merged {
     /// The sweep the shards belong to.
     pub sweep: Sweep,
-    /// The `runs.csv` header.
-    pub header: Vec<String>,
     /// All records, in task order.
-    pub records: Vec<Vec<String>>,
+    pub records: Vec<RunRecord>,
     /// Number of shards merged.
     pub shards: u64,
 }
@@ -392,23 +381,22 @@ pub fn merge(dir: &Path) -> Result<Merged, MergeError> {
         let spec = ShardSpec { index, count };
         let path = spec.records_path(dir);
         let bytes = fs::read(&path).map_err(|e| unreadable(&path, e))?;
-        let (head, rows) = parse_csv(&bytes).map_err(|e| unreadable(&path, e))?;
+        let rows = parse_csv(&bytes, &expected_header).map_err(|e| unreadable(&path, e))?;
         let marker = markers.iter().find(|m| m.shard == index).expect("present");
-        if head != expected_header || rows.len() as u64 != marker.records {
+        if rows.len() as u64 != marker.records {
             return Err(MergeError::Mismatched(format!(
-                "{} does not match its marker or the sweep's columns",
+                "{} does not match its marker",
                 path.display()
             )));
         }
         records.extend(rows);
     }
-    let task_id = |r: &Vec<String>| r[0].parse::<u64>().unwrap_or(u64::MAX);
-    records.sort_by_key(task_id);
+    records.sort_by_key(|r| r.task_id);
     let complete = records.len() as u64 == def.tasks
         && records
             .iter()
             .enumerate()
-            .all(|(i, r)| task_id(r) == i as u64);
+            .all(|(i, r)| r.task_id == i as u64);
     if !complete {
         return Err(MergeError::Mismatched(format!(
             "the shards hold {} records, not tasks 0..{} once each",
@@ -418,7 +406,6 @@ pub fn merge(dir: &Path) -> Result<Merged, MergeError> {
     }
     Ok(Merged {
         sweep,
-        header: expected_header,
         records,
         shards: count,
     })

@@ -1,125 +1,132 @@
 //! `summary.csv`: per grid point, the sample size, mean, SD and 95 % CI of
 //! flow, packing and the ratios to theory, next to the theory itself. It is
-//! computed from the text records of `runs.csv`, in replicate order, so a
+//! computed from the typed records of `runs.csv`, in replicate order, so a
 //! merged sweep gives the same bytes.
 
-use super::stats::estimate;
+use super::record::{RunMetrics, RunRecord};
+use super::stats::{Estimate, estimate};
 
-/// Metrics summarised with mean, SD and CI.
-pub const METRICS: [&str; 7] = [
-    "flow_ships_per_h",
-    "packing_rs",
-    "density_per_km2",
-    "space_mean_speed_kn",
-    "ratio_to_eq10",
-    "ratio_to_strip",
-    "ratio_to_lanes",
+/// A value of every replicate of a grid point, by name.
+type Field = (&'static str, fn(&RunMetrics) -> f64);
+
+/// Metrics summarised with mean, SD and CI, in column order.
+pub const METRICS: [Field; 7] = [
+    ("flow_ships_per_h", |m| m.flow_ships_per_h),
+    ("packing_rs", |m| m.packing_rs),
+    ("density_per_km2", |m| m.density_per_km2),
+    ("space_mean_speed_kn", |m| m.space_mean_speed_kn),
+    ("ratio_to_eq10", |m| m.ratio_to_eq10),
+    ("ratio_to_strip", |m| m.ratio_to_strip),
+    ("ratio_to_lanes", |m| m.ratio_to_lanes),
 ];
 
-/// Columns that are the same for every replicate of a grid point.
-pub const CONSTANTS: [&str; 10] = [
-    "reference_lpp_m",
-    "width_m",
-    "width_over_s",
-    "eq10_ships_per_h",
-    "eq10_low_ships_per_h",
-    "eq10_high_ships_per_h",
-    "strip_ships_per_h",
-    "strip_upper_bound_ships_per_h",
-    "strip_packing_rs",
-    "lanes_ships_per_h",
+/// Values that are the same for every replicate of a grid point, in column
+/// order.
+pub const CONSTANTS: [Field; 10] = [
+    ("reference_lpp_m", |m| m.reference_lpp_m),
+    ("width_m", |m| m.width_m),
+    ("width_over_s", |m| m.width_over_s),
+    ("eq10_ships_per_h", |m| m.eq10_ships_per_h),
+    ("eq10_low_ships_per_h", |m| m.eq10_low_ships_per_h),
+    ("eq10_high_ships_per_h", |m| m.eq10_high_ships_per_h),
+    ("strip_ships_per_h", |m| m.strip_ships_per_h),
+    ("strip_upper_bound_ships_per_h", |m| {
+        m.strip_upper_bound_ships_per_h
+    }),
+    ("strip_packing_rs", |m| m.strip_packing_rs),
+    ("lanes_ships_per_h", |m| m.lanes_ships_per_h),
 ];
 
-/// Why a summary cannot be computed.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("runs.csv: {0}")]
-pub struct SummaryError(pub String);
-
-fn column(header: &[String], name: &str) -> Result<usize, SummaryError> {
-    header
-        .iter()
-        .position(|h| h == name)
-        .ok_or_else(|| SummaryError(format!("missing column `{name}`")))
+/// The summary of one grid point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GridSummary {
+    /// The grid point.
+    pub grid_point: u64,
+    /// Its axis values, as in `runs.csv`.
+    pub axis_values: Vec<String>,
+    /// The first replicate's metrics: the source of the [`CONSTANTS`].
+    pub first: RunMetrics,
+    /// One estimate per entry of [`METRICS`], in order.
+    pub estimates: [Estimate; 7],
+    /// Replicates whose queue stayed non-empty through the window.
+    pub saturated_runs: u64,
+    /// Intrusions summed over the replicates.
+    pub intrusions: u64,
 }
 
-fn number(record: &[String], index: usize) -> Result<f64, SummaryError> {
-    record[index]
-        .parse()
-        .map_err(|_| SummaryError(format!("`{}` is not a number", record[index])))
-}
-
-/// The summary header and records, from the `runs.csv` header and records
-/// (sorted by task id). `axis_keys` are the sweep's axis columns.
-pub fn summarize(
-    header: &[String],
-    records: &[Vec<String>],
-    axis_keys: &[String],
-) -> Result<(Vec<String>, Vec<Vec<String>>), SummaryError> {
-    let grid_col = column(header, "grid_point")?;
-    let axis_cols: Vec<usize> = axis_keys
-        .iter()
-        .map(|k| column(header, k))
-        .collect::<Result<_, _>>()?;
-    let constant_cols: Vec<usize> = CONSTANTS
-        .iter()
-        .map(|k| column(header, k))
-        .collect::<Result<_, _>>()?;
-    let metric_cols: Vec<usize> = METRICS
-        .iter()
-        .map(|k| column(header, k))
-        .collect::<Result<_, _>>()?;
-    let saturated_col = column(header, "saturated")?;
-    let intrusions_col = column(header, "intrusions")?;
-
-    let mut out_header: Vec<String> = vec!["grid_point".into()];
-    out_header.extend(axis_keys.iter().cloned());
-    out_header.push("n".into());
-    out_header.extend(CONSTANTS.iter().map(|c| c.to_string()));
-    for m in METRICS {
-        for stat in ["mean", "sd", "ci95_low", "ci95_high"] {
-            out_header.push(format!("{m}_{stat}"));
-        }
+impl GridSummary {
+    /// Number of replicates.
+    pub fn n(&self) -> u64 {
+        self.estimates[0].n
     }
-    out_header.push("saturated_runs".into());
-    out_header.push("intrusions".into());
 
-    let mut out = Vec::new();
-    let mut start = 0;
-    while start < records.len() {
-        let point = &records[start][grid_col];
-        let end = start
-            + records[start..]
-                .iter()
-                .take_while(|r| &r[grid_col] == point)
-                .count();
-        let group = &records[start..end];
-        let first = &group[0];
-        let mut row: Vec<String> = vec![point.clone()];
-        row.extend(axis_cols.iter().map(|&c| first[c].clone()));
-        row.push(group.len().to_string());
-        row.extend(constant_cols.iter().map(|&c| first[c].clone()));
-        for &c in &metric_cols {
-            let values: Vec<f64> = group
-                .iter()
-                .map(|r| number(r, c))
-                .collect::<Result<_, _>>()?;
-            let e = estimate(&values);
-            row.extend([e.mean, e.sd, e.ci95_low, e.ci95_high].map(|v| v.to_string()));
-        }
-        row.push(
-            group
-                .iter()
-                .filter(|r| r[saturated_col] == "true")
-                .count()
-                .to_string(),
-        );
-        let intrusions: u64 = group
+    /// The estimate of metric `name` (one of [`METRICS`]).
+    pub fn estimate(&self, name: &str) -> Option<&Estimate> {
+        METRICS
             .iter()
-            .map(|r| r[intrusions_col].parse::<u64>().unwrap_or(u64::MAX))
-            .sum();
-        row.push(intrusions.to_string());
-        out.push(row);
-        start = end;
+            .position(|(m, _)| *m == name)
+            .map(|i| &self.estimates[i])
     }
-    Ok((out_header, out))
+
+    /// The value of constant `name` (one of [`CONSTANTS`]).
+    pub fn constant(&self, name: &str) -> Option<f64> {
+        CONSTANTS
+            .iter()
+            .find(|(c, _)| *c == name)
+            .map(|(_, get)| get(&self.first))
+    }
+}
+
+/// One summary per grid point of `records` (sorted by task id, so each
+/// grid point's replicates are adjacent and in replicate order).
+pub fn summarize(records: &[RunRecord]) -> Vec<GridSummary> {
+    records
+        .chunk_by(|a, b| a.grid_point == b.grid_point)
+        .map(|group| {
+            let first = &group[0];
+            GridSummary {
+                grid_point: first.grid_point,
+                axis_values: first.axis_values.clone(),
+                first: first.metrics,
+                estimates: METRICS.map(|(_, get)| {
+                    let values: Vec<f64> = group.iter().map(|r| get(&r.metrics)).collect();
+                    estimate(&values)
+                }),
+                saturated_runs: group.iter().filter(|r| r.metrics.saturated).count() as u64,
+                intrusions: group.iter().map(|r| r.metrics.intrusions).sum(),
+            }
+        })
+        .collect()
+}
+
+/// `summary.csv` as bytes.
+pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, csv::Error> {
+    let mut header: Vec<String> = vec!["grid_point".into()];
+    header.extend(axis_keys.iter().cloned());
+    header.push("n".into());
+    header.extend(CONSTANTS.iter().map(|(c, _)| c.to_string()));
+    for (m, _) in METRICS {
+        for stat in ["mean", "sd", "ci95_low", "ci95_high"] {
+            header.push(format!("{m}_{stat}"));
+        }
+    }
+    header.push("saturated_runs".into());
+    header.push("intrusions".into());
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    writer.write_record(&header)?;
+    for row in rows {
+        let mut cells: Vec<String> = vec![row.grid_point.to_string()];
+        cells.extend(row.axis_values.iter().cloned());
+        cells.push(row.n().to_string());
+        cells.extend(CONSTANTS.iter().map(|(_, get)| get(&row.first).to_string()));
+        for e in &row.estimates {
+            cells.extend([e.mean, e.sd, e.ci95_low, e.ci95_high].map(|v| v.to_string()));
+        }
+        cells.push(row.saturated_runs.to_string());
+        cells.push(row.intrusions.to_string());
+        writer.write_record(&cells)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))
 }

@@ -1,0 +1,83 @@
+//! Argument plumbing, one file per subcommand (in cargo's style): each
+//! holds its arguments and one `exec` that calls the library and prints.
+
+pub mod capacity;
+pub mod headway;
+pub mod manoeuvre;
+pub mod observe;
+pub mod rudder;
+pub mod run;
+pub mod sweep;
+pub mod wind;
+
+use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+
+/// Ship traffic capacity of fairways, after Fujii's blocking-area model.
+#[derive(Debug, Parser)]
+#[command(name = "fairway", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Theoretical capacity: eq. 10, strip packing, lanes and headways.
+    Capacity(capacity::CapacityArgs),
+    /// Run a scenario to saturated flow and measure it against theory.
+    Run(run::RunArgs),
+    /// Run a scenario's [sweep]: grid × replicates in parallel, with CIs and plots.
+    Sweep(sweep::SweepCmd),
+    /// Rudder-area ratio A_R/(L d) by the DNV, Murahashi–Yamada and NK rules.
+    Rudder(rudder::RudderArgs),
+    /// Turning circle and 10°/10° zig-zag with Nomoto's K–T model.
+    Manoeuvre(manoeuvre::ManoeuvreArgs),
+    /// Smallest safe headway from emergency manoeuvres, against eq. 14/15 and r.
+    Headway(headway::HeadwayArgs),
+    /// Wind-force coefficients C_X, C_Y, C_N (Isherwood, Ueda, technical standard).
+    Wind(wind::WindArgs),
+    /// Relative positions of followers, their density map, and r and s estimated back.
+    Observe(observe::ObserveArgs),
+}
+
+/// A finite number.
+pub fn finite(text: &str) -> Result<f64, String> {
+    fairway::model::units::parse_finite(text)
+}
+
+/// A finite number above 0.
+pub fn positive(text: &str) -> Result<f64, String> {
+    let value = finite(text)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` must be greater than 0"))
+    }
+}
+
+/// A finite number of 0 or more.
+pub fn non_negative(text: &str) -> Result<f64, String> {
+    let value = finite(text)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(format!("`{text}` must be 0 or more"))
+    }
+}
+
+/// A progress bar over `total` `unit`s (hidden when stderr is no terminal).
+pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {
+    let bar = ProgressBar::new(total);
+    let template = format!("{{spinner}} simulating [{{bar:40}}] {{pos}}/{{len}} {unit} ({{eta}})");
+    if let Ok(style) = ProgressStyle::with_template(&template) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// Prints `value` as pretty JSON.
+pub fn print_json<T: serde::Serialize + ?Sized>(value: &T) -> anyhow::Result<()> {
+    println!("{}", serde_json::to_string_pretty(value)?);
+    Ok(())
+}

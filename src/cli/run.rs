@@ -1,0 +1,49 @@
+//! `fairway run`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+use clap::Args;
+use fairway::output::run_files::{Manifest, run_files};
+use fairway::output::store::write_folder;
+use fairway::report::run_summary::render_run;
+use fairway::scenario;
+
+use super::{print_json, progress_bar};
+
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Scenario file (TOML) [default: the built-in Keihin canal, scenarios/keihin-canal.toml].
+    scenario: Option<PathBuf>,
+    /// Override a scenario key, e.g. --set fairway.width_m=400 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    set: Vec<String>,
+    /// Output folder [default: output/<scenario name>].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print the summary as JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn exec(args: &RunArgs) -> Result<ExitCode> {
+    let (scenario, source) = scenario::load(args.scenario.as_deref(), &args.set)?;
+    let bar = progress_bar(scenario.steps(), "steps");
+    let out = fairway::sim::run::run(&scenario, &mut |done, _| bar.set_position(done));
+    bar.finish_and_clear();
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("output").join(&scenario.name));
+    let manifest = Manifest::new(&scenario, &source, &args.set);
+    let files = run_files(&scenario, &out, &manifest).map_err(|e| anyhow::anyhow!(e))?;
+    write_folder(&dir, &files)?;
+    if args.json {
+        print_json(&out.summary)?;
+    } else {
+        print!("{}", render_run(&scenario, &out));
+        println!("  written to {}/", dir.display());
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,229 @@
+//! `fairway sweep` and its `merge`, `status` and `slurm-script`.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use fairway::output::shard_files::write_shard;
+use fairway::output::store::write_files;
+use fairway::output::sweep_files::sweep_files;
+use fairway::report::sweep_table;
+use fairway::scenario;
+use fairway::sweep::cluster::{SlurmJob, slurm_script};
+use fairway::sweep::shard::{self, ShardSpec};
+use fairway::sweep::summary::GridSummary;
+use fairway::sweep::{Sweep, execute};
+
+use super::progress_bar;
+
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
+pub struct SweepCmd {
+    #[command(subcommand)]
+    action: Option<SweepAction>,
+    #[command(flatten)]
+    run: SweepArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum SweepAction {
+    /// Merge the complete shards in DIR into runs.csv, summary.csv and plots.
+    Merge {
+        /// The --out folder the shards wrote into.
+        dir: PathBuf,
+    },
+    /// Report complete, missing and mismatched shards; non-zero exit while any are not complete.
+    Status {
+        /// The --out folder the shards write into.
+        dir: PathBuf,
+    },
+    /// Print a Slurm driver script: an array of shard tasks, then a merge job (afterok).
+    SlurmScript {
+        /// Scenario file with a [sweep] table.
+        scenario: PathBuf,
+        /// Output folder the shards write into.
+        #[arg(long, value_name = "DIR")]
+        out: PathBuf,
+        /// Number of shards (array tasks).
+        #[arg(long)]
+        shards: u64,
+        /// CPUs per task (RAYON_NUM_THREADS follows the allocation).
+        #[arg(long = "cpus-per-task", default_value_t = 1)]
+        cpus_per_task: u32,
+        /// Wall-time limit per job, HH:MM:SS.
+        #[arg(long)]
+        time: Option<String>,
+        /// Slurm partition.
+        #[arg(long)]
+        partition: Option<String>,
+    },
+}
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    /// Scenario file with a [sweep] table.
+    #[arg(required = true)]
+    scenario: Option<PathBuf>,
+    /// Output folder [default: output/<scenario name>-sweep].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Worker threads [default: 0, one per core, or RAYON_NUM_THREADS].
+    #[arg(long, default_value_t = 0)]
+    threads: usize,
+    /// Run only the tasks with task_id % N == I and write a shard into DIR/shards.
+    #[arg(long, value_name = "I/N")]
+    shard: Option<ShardSpec>,
+    /// Test hook: abort the process after this many tasks, as a kill would.
+    #[arg(long, hide = true)]
+    abort_after_tasks: Option<u64>,
+}
+
+pub fn exec(cmd: &SweepCmd) -> Result<ExitCode> {
+    match &cmd.action {
+        Some(SweepAction::Merge { dir }) => merge(dir),
+        Some(SweepAction::Status { dir }) => status(dir),
+        Some(SweepAction::SlurmScript {
+            scenario,
+            out,
+            shards,
+            cpus_per_task,
+            time,
+            partition,
+        }) => {
+            let job = SlurmJob {
+                name: String::new(),
+                fairway: std::env::current_exe()?.display().to_string(),
+                scenario: std::path::absolute(scenario)?.display().to_string(),
+                out: std::path::absolute(out)?.display().to_string(),
+                shards: *shards,
+                cpus_per_task: *cpus_per_task,
+                time: time.clone(),
+                partition: partition.clone(),
+            };
+            job.validate()?;
+            // Validate the sweep now, so that a cluster job never starts on a bad one.
+            let (source, text) = scenario::read(scenario)?;
+            let sweep = Sweep::load(&source, &text)?;
+            print!(
+                "{}",
+                slurm_script(&SlurmJob {
+                    name: sweep.base.name.clone(),
+                    ..job
+                })
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        None => run(&cmd.run),
+    }
+}
+
+fn run(args: &SweepArgs) -> Result<ExitCode> {
+    let path = args
+        .scenario
+        .as_ref()
+        .context("a scenario file is required")?;
+    let (source, text) = scenario::read(path)?;
+    let sweep = Sweep::load(&source, &text)?;
+    let dir = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("output").join(format!("{}-sweep", sweep.base.name)));
+    let all = sweep.tasks();
+    let tasks = match &args.shard {
+        Some(spec) if shard::is_complete(&dir, spec, &sweep) => {
+            eprintln!(
+                "shard {}/{} is already complete in {}; skipping",
+                spec.index,
+                spec.count,
+                dir.display()
+            );
+            return Ok(ExitCode::SUCCESS);
+        }
+        Some(spec) => spec.select(&all),
+        None => all.clone(),
+    };
+    eprintln!(
+        "sweep {}: {} grid points × {} replicates = {} tasks; running {} here",
+        sweep.base.name,
+        sweep.grid_points(),
+        sweep.replicates,
+        all.len(),
+        tasks.len()
+    );
+    let bar = progress_bar(tasks.len() as u64, "runs");
+    let done = AtomicU64::new(0);
+    let abort_after = args.abort_after_tasks;
+    let started = std::time::Instant::now();
+    let records = execute::run_tasks(&sweep, &tasks, args.threads, &|| {
+        bar.inc(1);
+        let n = done.fetch_add(1, Ordering::SeqCst) + 1;
+        if abort_after.is_some_and(|limit| n >= limit) {
+            std::process::abort();
+        }
+    })?;
+    bar.finish_and_clear();
+    let wall_s = started.elapsed().as_secs_f64();
+    let updates: u64 = records.iter().map(|r| r.metrics.ship_updates).sum();
+    eprintln!(
+        "{} runs in {wall_s:.1} s ({:.2e} ship-updates/s over all threads)",
+        records.len(),
+        updates as f64 / wall_s.max(1e-9)
+    );
+    match &args.shard {
+        Some(spec) => {
+            write_shard(&dir, spec, &sweep, &records)?;
+            println!(
+                "shard {}/{} complete: {} runs in {}",
+                spec.index,
+                spec.count,
+                records.len(),
+                spec.records_path(&dir).display()
+            );
+        }
+        None => {
+            let (files, summary) =
+                sweep_files(&sweep, &records, 1).map_err(|e| anyhow::anyhow!(e))?;
+            std::fs::create_dir_all(&dir)
+                .with_context(|| format!("cannot create {}", dir.display()))?;
+            write_files(&dir, &files)?;
+            print_table(&sweep, &summary);
+            println!("written to {}/", dir.display());
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_table(sweep: &Sweep, summary: &[GridSummary]) {
+    let keys: Vec<String> = sweep.axes.iter().map(|a| a.key.clone()).collect();
+    print!("{}", sweep_table::render(&keys, summary));
+}
+
+fn merge(dir: &Path) -> Result<ExitCode> {
+    let merged = shard::merge(dir)?;
+    let (files, summary) = sweep_files(&merged.sweep, &merged.records, merged.shards)
+        .map_err(|e| anyhow::anyhow!(e))?;
+    write_files(dir, &files)?;
+    print_table(&merged.sweep, &summary);
+    println!(
+        "merged {} shards ({} runs) into {}/",
+        merged.shards,
+        merged.records.len(),
+        dir.display()
+    );
+    Ok(ExitCode::SUCCESS)
+}
+
+fn status(dir: &Path) -> Result<ExitCode> {
+    let status = shard::status(dir)?;
+    print!(
+        "{}",
+        sweep_table::render_status(&dir.display().to_string(), &status)
+    );
+    Ok(if status.is_complete() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
+}

@@ -1,0 +1,105 @@
+//! Drawing whole ships from the fleet description (`docs/simulator.md` §1).
+
+use rand::Rng;
+
+use crate::fleet::length::LengthDistribution;
+use crate::fleet::particulars::{Residuals, ShipParticulars};
+use crate::fleet::ship::{Ship, Steering};
+use crate::fleet::speed::SpeedModel;
+use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
+use crate::model::units::kn_to_mps;
+use crate::model::wind::drift::{SteadyWind, wind_effect};
+
+/// Everything needed to draw a ship: the fleet and the fairway's banks.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ShipFactory {
+    /// Length distribution.
+    pub length: LengthDistribution,
+    /// Desired-speed model.
+    pub speed: SpeedModel,
+    /// Scatter of the other particulars (breadth, LOA, …).
+    pub particulars: Residuals,
+    /// Blocking-area parameters.
+    pub blocking: BlockingParams,
+    /// Bow clearance from each bank, m; `None` for each ship's own `s/2`.
+    pub bank_clearance_m: Option<f64>,
+    /// Fairway width, m.
+    pub width_m: f64,
+    /// Non-dimensional `(K′, T′)` given to every ship (Nomoto dynamics).
+    pub nomoto: (f64, f64),
+    /// A steady wind, if any.
+    pub wind: Option<SteadyWind>,
+}
+
+impl ShipFactory {
+    /// Draws ship `id`: length, then desired speed, then the other
+    /// particulars, all from `rng`, in that order.
+    ///
+    /// The blocking area is scaled by the ship's *desired* speed (speed
+    /// exponent of `docs/simulator.md` §2), so that it does not change while the
+    /// ship is held up. Its bow band keeps the bank clearance and, at
+    /// least, half its breadth from each bank, so the hull stays inside.
+    pub fn spawn<R: Rng + ?Sized>(&self, id: u64, rng: &mut R) -> Ship {
+        let lpp_m = self.length.sample(rng);
+        let speed_kn = self.speed.sample_kn(lpp_m, rng);
+        let particulars = ShipParticulars::sample(lpp_m, &self.particulars, rng);
+        let mut area = BlockingArea::new(lpp_m, speed_kn, &self.blocking);
+        let extra_m = self
+            .wind
+            .map(|w| wind_effect(&w, &particulars.hull(), kn_to_mps(speed_kn)).extra_width_m)
+            .unwrap_or(0.0);
+        area.s_m += extra_m;
+        let clearance_m = self
+            .bank_clearance_m
+            .map(|b| b + extra_m / 2.0)
+            .unwrap_or(area.s_m / 2.0)
+            .max((particulars.breadth_m + extra_m) / 2.0);
+        let (y_min_m, y_max_m) = if 2.0 * clearance_m <= self.width_m {
+            (clearance_m, self.width_m - clearance_m)
+        } else {
+            // Validation makes the reference ship fit; a larger ship of a
+            // mixed fleet whose clearances overlap sails on the centre line.
+            (self.width_m / 2.0, self.width_m / 2.0)
+        };
+        let desired_speed_mps = kn_to_mps(speed_kn);
+        Ship {
+            id,
+            x_m: 0.0,
+            y_m: y_min_m,
+            speed_mps: desired_speed_mps,
+            desired_speed_mps,
+            lpp_m,
+            loa_m: particulars.loa_m,
+            breadth_m: particulars.breadth_m,
+            r_m: area.r_m,
+            s_m: area.s_m,
+            y_min_m,
+            y_max_m,
+            entered_s: f64::NAN,
+            steering: Steering {
+                k_per_s: self.nomoto.0 * desired_speed_mps / lpp_m,
+                t_s: self.nomoto.1 * lpp_m / desired_speed_mps,
+                decel_mps2: desired_speed_mps * desired_speed_mps
+                    / (2.0 * particulars.stopping_distance_m),
+                ..Steering::default()
+            },
+        }
+    }
+
+    /// The largest `r` (m), `s` (m) and desired speed (m/s) any ship can
+    /// have, for the reach of neighbour queries.
+    pub fn extremes(&self) -> (f64, f64, f64) {
+        // r is monotone in length and in speed, so its largest value sits at
+        // a corner of the (length, speed) box.
+        let mut r_m: f64 = 0.0;
+        let mut speed_kn: f64 = 0.0;
+        for lpp_m in [self.length.min_lpp_m(), self.length.max_lpp_m()] {
+            let (slow_kn, fast_kn) = (self.speed.min_kn(lpp_m), self.speed.max_kn(lpp_m));
+            speed_kn = speed_kn.max(fast_kn);
+            for v_kn in [slow_kn, fast_kn] {
+                r_m = r_m.max(BlockingArea::new(lpp_m, v_kn, &self.blocking).r_m);
+            }
+        }
+        (r_m, r_m * self.blocking.s_over_r, kn_to_mps(speed_kn))
+    }
+}

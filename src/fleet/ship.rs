@@ -1,0 +1,77 @@
+//! A ship as the engine holds it: SI units, static particulars and its
+//! current state (`docs/simulator.md` §1).
+
+use crate::blocking::rule::PlacedArea;
+
+/// One ship in the fairway (or waiting at the entrance).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Ship {
+    /// Unique id, in order of creation.
+    pub id: u64,
+    /// Bow position along the fairway, m (0 = entrance).
+    pub x_m: f64,
+    /// Bow position across the fairway, m (0 = one bank, `W` = the other).
+    pub y_m: f64,
+    /// Current speed, m/s.
+    pub speed_mps: f64,
+    /// Desired speed `V0`, m/s.
+    pub desired_speed_mps: f64,
+    /// Length between perpendiculars, m.
+    pub lpp_m: f64,
+    /// Length overall, m.
+    pub loa_m: f64,
+    /// Breadth, m.
+    pub breadth_m: f64,
+    /// Blocking-area semi-axis along the course, m.
+    pub r_m: f64,
+    /// Blocking-area semi-axis across the course, m.
+    pub s_m: f64,
+    /// Lowest bow position across the fairway that the bank clearance (and
+    /// the hull) allow, m.
+    pub y_min_m: f64,
+    /// Highest such position, m.
+    pub y_max_m: f64,
+    /// When the bow crossed the entrance line, s.
+    pub entered_s: f64,
+    /// Steering state (used by the Nomoto dynamics; zero otherwise).
+    pub steering: Steering,
+}
+
+/// A ship's heading, yaw and rudder, and its manoeuvring constants.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct Steering {
+    /// Heading off the fairway axis, rad (positive towards +y).
+    pub heading_rad: f64,
+    /// Yaw rate, rad/s.
+    pub yaw_rate_per_s: f64,
+    /// Rudder angle, rad.
+    pub rudder_rad: f64,
+    /// K–T gain `K`, 1/s.
+    pub k_per_s: f64,
+    /// K–T lag `T`, s.
+    pub t_s: f64,
+    /// Largest deceleration (and acceleration), `V0² / (2 D_stop)`, m/s².
+    pub decel_mps2: f64,
+}
+
+impl Ship {
+    /// The ship's blocking area at its bow.
+    pub fn area(&self) -> PlacedArea {
+        PlacedArea {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            r_m: self.r_m,
+            s_m: self.s_m,
+        }
+    }
+
+    /// The blocking area turned with the ship's heading.
+    pub fn heading(&self) -> f64 {
+        self.steering.heading_rad
+    }
+
+    /// `y` clamped into the ship's allowed band.
+    pub fn clamp_y_m(&self, y_m: f64) -> f64 {
+        y_m.clamp(self.y_min_m, self.y_max_m)
+    }
+}

@@ -1,0 +1,183 @@
+//! The smallest safe headway from manoeuvring (`docs/models.md` §1.11, the open
+//! question of Appendix IV): a leader signals an emergency turn or stop, the
+//! follower in the same lane stops at once (reaction time neglected, as in
+//! eq. 12–13), and the headway must keep the follower's bow out of the
+//! leader's hull.
+//!
+//! - **Leader stops** (eq. 13): both brake from the same speed with constant
+//!   decelerations `V²/(2 D_stop)`. The gap shrinks while the follower is the
+//!   weaker brake and is smallest when both have stopped, so the headway is
+//!   `max(LOA, D_stop,f − D_stop,l + LOA)`: eq. 13 exactly.
+//! - **Leader turns** (eq. 12): the leader turns at full rudder with the K–T
+//!   model (rudder at the gear rate) while the follower brakes; the leader's
+//!   hull is a rectangle `LOA × B` behind its bow. The smallest headway with
+//!   no contact is found by bisection on a simulated track.
+
+use crate::model::frame::Heading;
+use crate::model::manoeuvring::nomoto::FirstOrder;
+use crate::model::manoeuvring::steering::rule_rate_deg_per_s;
+
+/// Time step of the turning-leader simulation, s.
+pub const DT_S: f64 = 0.05;
+
+/// Particulars of one ship in an avoidance encounter.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct EncounterShip {
+    /// Length overall, m.
+    pub loa_m: f64,
+    /// Breadth, m.
+    pub breadth_m: f64,
+    /// Crash-stop distance, m.
+    pub stopping_distance_m: f64,
+}
+
+/// Smallest headway (bow to bow, m) when the leader stops: eq. 13.
+///
+/// ```
+/// use fairway::model::manoeuvring::avoidance::{EncounterShip, stop_headway_m};
+/// let leader = EncounterShip { loa_m: 27.5, breadth_m: 6.0, stopping_distance_m: 60.0 };
+/// let follower = EncounterShip { loa_m: 27.5, breadth_m: 6.0, stopping_distance_m: 100.0 };
+/// // 100 − 60 + 27.5 = 67.5 m.
+/// assert_eq!(stop_headway_m(&leader, &follower), 67.5);
+/// ```
+pub fn stop_headway_m(leader: &EncounterShip, follower: &EncounterShip) -> f64 {
+    leader
+        .loa_m
+        .max(follower.stopping_distance_m - leader.stopping_distance_m + leader.loa_m)
+}
+
+/// The leader's bow track in a full-rudder turn: `(x, y, heading)` every
+/// [`DT_S`] from the start, for `duration_s`.
+pub fn turning_track(
+    model: &FirstOrder,
+    speed_mps: f64,
+    rudder_deg: f64,
+    duration_s: f64,
+) -> Vec<(f64, f64, f64)> {
+    let rate = rule_rate_deg_per_s().to_radians();
+    let order = rudder_deg.to_radians();
+    let (mut x, mut y, mut psi, mut r, mut delta) = (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let steps = (duration_s / DT_S).ceil() as usize + 1;
+    let mut track = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        track.push((x, y, psi));
+        let old = delta;
+        delta = (delta + rate * DT_S).min(order);
+        let (rate, dpsi) = model.step(r, 0.5 * (old + delta), DT_S);
+        r = rate;
+        let mid = psi + 0.5 * dpsi;
+        psi += dpsi;
+        x += speed_mps * DT_S * mid.cos();
+        y += speed_mps * DT_S * mid.sin();
+    }
+    track
+}
+
+/// Whether the point `(px, py)` lies inside a hull `loa × breadth` whose bow
+/// is at `(bx, by)` heading `psi`.
+fn in_hull(px: f64, py: f64, (bx, by, psi): (f64, f64, f64), loa_m: f64, breadth_m: f64) -> bool {
+    let (xi, eta) = Heading::from_rad(psi).to_bow_frame(px - bx, py - by);
+    (-loa_m..=0.0).contains(&xi) && eta.abs() <= breadth_m / 2.0
+}
+
+/// Smallest headway (m) at which a follower braking from `speed_mps` with
+/// constant deceleration never touches a leader that turns along `track`
+/// (from [`turning_track`], long enough to cover the follower's stop).
+pub fn turn_headway_m(
+    track: &[(f64, f64, f64)],
+    leader: &EncounterShip,
+    follower: &EncounterShip,
+    speed_mps: f64,
+) -> f64 {
+    let decel = speed_mps * speed_mps / (2.0 * follower.stopping_distance_m);
+    let stop_s = speed_mps / decel;
+    let touches = |headway_m: f64| {
+        track.iter().enumerate().any(|(k, &(x, y, psi))| {
+            let t = (k as f64 * DT_S).min(stop_s);
+            let bow_x = speed_mps * t - 0.5 * decel * t * t;
+            in_hull(
+                bow_x,
+                0.0,
+                (x + headway_m, y, psi),
+                leader.loa_m,
+                leader.breadth_m,
+            )
+        })
+    };
+    let (mut lo, mut hi) = (0.0, follower.stopping_distance_m + leader.loa_m);
+    if !touches(lo) {
+        return lo;
+    }
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if touches(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn stop_headway_is_at_least_one_length() {
+        let strong = EncounterShip {
+            loa_m: 30.0,
+            breadth_m: 6.0,
+            stopping_distance_m: 50.0,
+        };
+        let weak = EncounterShip {
+            loa_m: 30.0,
+            breadth_m: 6.0,
+            stopping_distance_m: 120.0,
+        };
+        assert_eq!(stop_headway_m(&weak, &strong), 30.0);
+        assert_eq!(stop_headway_m(&strong, &weak), 100.0);
+    }
+
+    #[test]
+    fn a_leader_that_never_turns_needs_the_follower_to_stop_behind_it() {
+        // K = 0: the leader sails straight on at V while the follower brakes,
+        // so any headway above LOA is safe; the search finds LOA.
+        let model = FirstOrder {
+            k_per_s: 0.0,
+            t_s: 10.0,
+        };
+        let track = turning_track(&model, 5.0, 35.0, 60.0);
+        let ship = EncounterShip {
+            loa_m: 27.5,
+            breadth_m: 6.0,
+            stopping_distance_m: 80.0,
+        };
+        let h = turn_headway_m(&track, &ship, &ship, 5.0);
+        assert!((h - 27.5).abs() < 0.01, "{h}");
+    }
+
+    #[test]
+    fn a_quicker_turn_needs_more_headway() {
+        // Eq. 12: D_s > D_stop − D_A + B/2. A leader that turns sharply
+        // (short advance) stops making way along the lane and lies across it,
+        // so the follower needs more room; a leader that hardly turns keeps
+        // sailing away and one LOA is enough.
+        let ship = EncounterShip {
+            loa_m: 27.5,
+            breadth_m: 6.0,
+            stopping_distance_m: 80.0,
+        };
+        let headway = |k_per_s: f64| {
+            let track = turning_track(&FirstOrder { k_per_s, t_s: 5.0 }, 4.3, 35.0, 60.0);
+            turn_headway_m(&track, &ship, &ship, 4.3)
+        };
+        assert!(
+            headway(0.3) > headway(0.1),
+            "{} vs {}",
+            headway(0.3),
+            headway(0.1)
+        );
+        assert!((headway(0.01) - 27.5).abs() < 0.01);
+    }
+}

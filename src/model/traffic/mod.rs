@@ -1,0 +1,18 @@
+//! Fujii's navigational traffic capacity of a fairway (`docs/models.md` §1):
+//! speed and size from length, the rear blocking area, close packing, the
+//! basic capacity and its corrections, the strip packing of narrow fairways,
+//! lanes, minimum headways, and [`theory`], every yardstick of one case.
+//!
+//! # References
+//! Y. Fujii, "Ship traffic capacity of a fairway" (see `docs/models.md`,
+//! References).
+
+pub mod blocking;
+pub mod capacity;
+pub mod headway;
+pub mod lanes;
+pub mod loa;
+pub mod packing;
+pub mod speed;
+pub mod strip;
+pub mod theory;

@@ -1,0 +1,509 @@
+//! Wind-force coefficients (`docs/models.md` §3, Ueda et al. after Isherwood).
+//!
+//! # Sign convention
+//! Ship frame: `x` forward, `y` to starboard, yaw positive bow to starboard.
+//! `θ` is the relative wind direction off the bow, 0° head wind, 90° wind
+//! from starboard, 180° from astern; `−θ` is the same wind from port. The
+//! tabulated coefficients are for `0 ≤ θ ≤ 180°` and follow the paper:
+//! `C_X > 0` for head winds (a force aft, `R_X = −½ρU²A_T C_X` along `x`),
+//! `C_Y > 0` pushes the ship to leeward (away from the wind side), `C_N` is
+//! the yaw moment about midship. For a wind from port, `C_X(−θ) = C_X(θ)`,
+//! `C_Y(−θ) = −C_Y(θ)`, `C_N(−θ) = −C_N(θ)` by symmetry.
+//!
+//! # References
+//! S. Ueda et al., Technical Note PHRI No. 760 (1993), eq. 1–3, 20–26 and
+//! 4–18, Tables 3–6 and 11–16; R. M. Isherwood, RINA 1972 (`docs/models.md`
+//! §3, References).
+//!
+//! This module holds the three coefficient methods (Isherwood's regression,
+//! Ueda's Fourier sets, the technical standard) and the loads; [`tables`]
+//! holds their coefficient tables and [`drift`] the steady drift a crosswind
+//! causes and the wider path the hull then sweeps.
+
+pub mod drift;
+pub mod tables;
+
+use crate::model::wind::tables::{
+    ISHERWOOD_CN, ISHERWOOD_CX, ISHERWOOD_CY, TABLE_6, UEDA_ABSMAX_CN, UEDA_ABSMAX_CX,
+    UEDA_ABSMAX_CY, UEDA_SE0_CN, UEDA_SE0_CX, UEDA_SE0_CY,
+};
+
+/// Air density `ρ_a`, kg/m³ (0.123 kgf·s²/m⁴).
+pub const AIR_DENSITY_KG_M3: f64 = 1.206;
+
+/// The ship types of Table 6, in its row order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShipType {
+    /// 1: passenger ship / car ferry.
+    Ferry,
+    /// 2: general cargo, engine amidships, loaded.
+    CargoMidshipLoaded,
+    /// 3: general cargo, engine amidships, ballast.
+    CargoMidshipBallast,
+    /// 4: general cargo, engine aft, loaded.
+    CargoAftLoaded,
+    /// 5: general cargo, engine aft, ballast.
+    CargoAftBallast,
+    /// 6: tanker / ore carrier, bridge amidships, loaded.
+    TankerMidshipLoaded,
+    /// 7: tanker / ore carrier, bridge amidships, ballast.
+    TankerMidshipBallast,
+    /// 8: tanker / ore carrier, bridge aft, loaded.
+    TankerAftLoaded,
+    /// 9: tanker / ore carrier, bridge aft, ballast.
+    TankerAftBallast,
+    /// 10: trawler.
+    Trawler,
+    /// 11: tug.
+    Tug,
+}
+
+impl ShipType {
+    /// Every type, in Table 6 order.
+    pub const ALL: [ShipType; 11] = [
+        Self::Ferry,
+        Self::CargoMidshipLoaded,
+        Self::CargoMidshipBallast,
+        Self::CargoAftLoaded,
+        Self::CargoAftBallast,
+        Self::TankerMidshipLoaded,
+        Self::TankerMidshipBallast,
+        Self::TankerAftLoaded,
+        Self::TankerAftBallast,
+        Self::Trawler,
+        Self::Tug,
+    ];
+
+    /// Row of Table 6 (0-based).
+    pub fn row(self) -> usize {
+        Self::ALL.iter().position(|t| *t == self).expect("listed")
+    }
+
+    /// The CLI key, e.g. `cargo-midship-loaded`.
+    pub fn key(self) -> &'static str {
+        [
+            "ferry",
+            "cargo-midship-loaded",
+            "cargo-midship-ballast",
+            "cargo-aft-loaded",
+            "cargo-aft-ballast",
+            "tanker-midship-loaded",
+            "tanker-midship-ballast",
+            "tanker-aft-loaded",
+            "tanker-aft-ballast",
+            "trawler",
+            "tug",
+        ][self.row()]
+    }
+
+    /// The type with CLI key `key`.
+    pub fn from_key(key: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|t| t.key() == key)
+    }
+
+    /// Isherwood's mean parameters for this type (Table 6).
+    pub fn parameters(self) -> ShipParameters {
+        let [p1, p2, p3, p4, p5, p6, p7] = TABLE_6[self.row()];
+        ShipParameters {
+            lateral_area_ratio: p1,
+            transverse_area_ratio: p2,
+            loa_over_b: p3,
+            perimeter_over_loa: p4,
+            centroid_over_loa: p5,
+            superstructure_ratio: p6,
+            masts: p7,
+        }
+    }
+
+    /// The class of the technical-standard formula (eq. 5–7): ferries are
+    /// passenger ships, tankers tankers, and the rest (cargo, trawler, tug)
+    /// cargo ships — the last two are our assignment.
+    pub fn standard_class(self) -> StandardClass {
+        match self {
+            Self::Ferry => StandardClass::Passenger,
+            Self::TankerMidshipLoaded
+            | Self::TankerMidshipBallast
+            | Self::TankerAftLoaded
+            | Self::TankerAftBallast => StandardClass::Tanker,
+            _ => StandardClass::Cargo,
+        }
+    }
+}
+
+/// Isherwood's ship parameters (`docs/models.md` §3.2).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ShipParameters {
+    /// `2 A_L / LOA²`.
+    pub lateral_area_ratio: f64,
+    /// `2 A_T / B²`.
+    pub transverse_area_ratio: f64,
+    /// `LOA / B`.
+    pub loa_over_b: f64,
+    /// `S / LOA`.
+    pub perimeter_over_loa: f64,
+    /// `C / LOA`.
+    pub centroid_over_loa: f64,
+    /// `A_SS / A_L`.
+    pub superstructure_ratio: f64,
+    /// `M`, masts or king-posts.
+    pub masts: f64,
+}
+
+impl ShipParameters {
+    /// `A_L / A_T` from the ratios: `(2A_L/LOA²)/(2A_T/B²) · (LOA/B)²`.
+    pub fn lateral_over_transverse(&self) -> f64 {
+        self.lateral_area_ratio / self.transverse_area_ratio * self.loa_over_b.powi(2)
+    }
+}
+
+/// Which of `± 1.96 SE` to add to Isherwood's regression.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum SeTerm {
+    /// `+ 1.96 SE`.
+    Plus,
+    /// `− 1.96 SE`.
+    Minus,
+    /// No SE term.
+    Zero,
+    /// Whichever of `± 1.96 SE` gives the larger `|C|` (recommended).
+    #[value(name = "absmax")]
+    AbsMax,
+}
+
+/// Wind-force coefficients at one angle.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Coefficients {
+    /// Relative wind angle, degrees.
+    pub angle_deg: f64,
+    /// Longitudinal coefficient.
+    pub cx: f64,
+    /// Lateral coefficient.
+    pub cy: f64,
+    /// Yaw-moment coefficient.
+    pub cn: f64,
+}
+
+fn with_se(value: f64, se: f64, term: SeTerm) -> f64 {
+    let band = 1.96 * se;
+    match term {
+        SeTerm::Plus => value + band,
+        SeTerm::Minus => value - band,
+        SeTerm::Zero => value,
+        SeTerm::AbsMax => {
+            if (value + band).abs() >= (value - band).abs() {
+                value + band
+            } else {
+                value - band
+            }
+        }
+    }
+}
+
+/// Isherwood's regression at a tabulated angle row `k` (`θ = 10k°`).
+fn isherwood_row(p: &ShipParameters, k: usize, term: SeTerm) -> (f64, f64, f64) {
+    let x = [
+        1.0,
+        p.lateral_area_ratio,
+        p.transverse_area_ratio,
+        p.loa_over_b,
+        p.perimeter_over_loa,
+        p.centroid_over_loa,
+    ];
+    let dot = |c: &[f64]| x.iter().zip(c).map(|(a, b)| a * b).sum::<f64>();
+    let a = &ISHERWOOD_CX[k];
+    let cx = dot(&a[1..7]) + a[7] * p.masts;
+    let cx = with_se(cx, a[8], term);
+    // C_Y and C_N have no 0° or 180° rows: they are 0 there.
+    let (cy, cn) = if k == 0 || k == 18 {
+        (0.0, 0.0)
+    } else {
+        let b = &ISHERWOOD_CY[k - 1];
+        let cy = with_se(dot(&b[1..7]) + b[7] * p.superstructure_ratio, b[8], term);
+        let c = &ISHERWOOD_CN[k - 1];
+        let cn = with_se(dot(&c[1..7]), c[7], term);
+        (cy, cn)
+    };
+    (cx, cy, cn)
+}
+
+/// Folds any angle to `[0, 180]` and returns the sign for `C_Y`, `C_N`.
+fn fold(angle_deg: f64) -> (f64, f64) {
+    let a = angle_deg.rem_euclid(360.0);
+    if a <= 180.0 {
+        (a, 1.0)
+    } else {
+        (360.0 - a, -1.0)
+    }
+}
+
+/// Isherwood's coefficients (eq. 20–22) for parameters `p` at any angle:
+/// evaluated at the tabulated 10° steps and interpolated linearly.
+///
+/// ```
+/// use fairway::model::wind::{ShipType, SeTerm, isherwood};
+/// // Ferry, head wind, SE = 0: 2.152 − 5.000·0.192 + 0.243·1.950 − 0.164·7.660 = 0.40961.
+/// let c = isherwood(&ShipType::Ferry.parameters(), 0.0, SeTerm::Zero);
+/// assert!((c.cx - 0.409_61).abs() < 1e-5);
+/// ```
+pub fn isherwood(p: &ShipParameters, angle_deg: f64, term: SeTerm) -> Coefficients {
+    let (a, sign) = fold(angle_deg);
+    let k = ((a / 10.0).floor() as usize).min(17);
+    let f = (a - 10.0 * k as f64) / 10.0;
+    let (x0, y0, n0) = isherwood_row(p, k, term);
+    let (x1, y1, n1) = isherwood_row(p, k + 1, term);
+    Coefficients {
+        angle_deg,
+        cx: x0 + f * (x1 - x0),
+        cy: sign * (y0 + f * (y1 - y0)),
+        cn: sign * (n0 + f * (n1 - n0)),
+    }
+}
+
+/// Which of Ueda's two Fourier sets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum UedaSet {
+    /// "Absolute-max" (Tables 11–13), recommended.
+    AbsMax,
+    /// "SE = 0" (Tables 14–16), the mean.
+    Se0,
+}
+
+/// Ueda's Fourier formulas (eq. 24–26) for Table 6 type `ship`:
+/// `C_X = β0 + Σ βn cos nθ`, `C_Y = Σ βn sin nθ`, `C_N = Σ βn sin nθ`.
+///
+/// ```
+/// use fairway::model::wind::{ShipType, UedaSet, ueda};
+/// // Tug, absolute-max, beam wind: C_Y = 1.019 − 0.076 − 0.021 = 0.922 (sin nθ at 90°: 1, 0, −1, 0, 1, 0).
+/// let c = ueda(ShipType::Tug, UedaSet::AbsMax, 90.0);
+/// assert!((c.cy - 0.922).abs() < 1e-9);
+/// ```
+pub fn ueda(ship: ShipType, set: UedaSet, angle_deg: f64) -> Coefficients {
+    let (x, y, n) = match set {
+        UedaSet::AbsMax => (&UEDA_ABSMAX_CX, &UEDA_ABSMAX_CY, &UEDA_ABSMAX_CN),
+        UedaSet::Se0 => (&UEDA_SE0_CX, &UEDA_SE0_CY, &UEDA_SE0_CN),
+    };
+    let row = ship.row();
+    let t = angle_deg.to_radians();
+    let series =
+        |b: &[f64; 7], f: fn(f64) -> f64| (1..7).map(|k| b[k] * f(k as f64 * t)).sum::<f64>();
+    Coefficients {
+        angle_deg,
+        cx: x[row][0] + series(&x[row], f64::cos),
+        cy: series(&y[row], f64::sin),
+        cn: series(&n[row], f64::sin),
+    }
+}
+
+/// Ship classes of the technical-standard formula.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StandardClass {
+    /// Eq. 5.
+    Cargo,
+    /// Eq. 6.
+    Passenger,
+    /// Eq. 7.
+    Tanker,
+}
+
+/// `C_w(θ)`, eq. 5–7.
+pub fn standard_cw(class: StandardClass, angle_deg: f64) -> f64 {
+    let t = angle_deg.to_radians();
+    let [c0, c2, c4, c6] = match class {
+        StandardClass::Cargo => [1.325, 0.050, 0.350, 0.175],
+        StandardClass::Passenger => [1.142, 0.142, 0.367, 0.133],
+        StandardClass::Tanker => [1.200, 0.083, 0.250, 0.177],
+    };
+    c0 - c2 * (2.0 * t).cos() - c4 * (4.0 * t).cos() - c6 * (6.0 * t).cos()
+}
+
+/// Direction `φ` (degrees) of the resultant, Iwai's eq. 11 for
+/// `0 ≤ θ ≤ 90°` and mirrored about 90° (`φ(θ) = 180° − φ(180° − θ)`).
+pub fn standard_phi_deg(angle_deg: f64) -> f64 {
+    let iwai = |a: f64| {
+        let u = 1.0 - a / 90.0;
+        (1.0 - 0.15 * u - 0.80 * u * u) * 90.0
+    };
+    if angle_deg <= 90.0 {
+        iwai(angle_deg)
+    } else {
+        180.0 - iwai(180.0 - angle_deg)
+    }
+}
+
+/// The technical-standard coefficients (eq. 4–7, 11, 14–18) for a ship of
+/// class `class` with `A_L / A_T = lateral_over_transverse`.
+///
+/// ```
+/// use fairway::model::wind::{StandardClass, standard};
+/// // Cargo, beam wind: C_w = 1.325 + 0.050 − 0.350 + 0.175 = 1.2, φ = 90°:
+/// // C_Y = 1.2, C_X = 0, C_N = 1.2 (0.5 − 0.291 − 0.207) = 0.0024.
+/// let c = standard(StandardClass::Cargo, 4.0, 90.0);
+/// assert!((c.cy - 1.2).abs() < 1e-12 && c.cx.abs() < 1e-12);
+/// assert!((c.cn - 0.0024).abs() < 1e-12);
+/// ```
+pub fn standard(
+    class: StandardClass,
+    lateral_over_transverse: f64,
+    angle_deg: f64,
+) -> Coefficients {
+    let (a, sign) = fold(angle_deg);
+    let t = a.to_radians();
+    let phi = standard_phi_deg(a).to_radians();
+    let (at, al) = (1.0, lateral_over_transverse);
+    let projected = standard_cw(class, a) * (at * t.cos().powi(2) + al * t.sin().powi(2));
+    let point = 0.291 + 0.0023 * a;
+    Coefficients {
+        angle_deg,
+        cx: projected * phi.cos() / at,
+        cy: sign * projected * phi.sin() / al,
+        cn: sign * projected * phi.sin() * (0.5 - point) / al,
+    }
+}
+
+/// The four ways to get coefficients, as scenarios and the CLI name them.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, clap::ValueEnum,
+)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Isherwood's regression with the absolute-max SE term.
+    Isherwood,
+    /// Ueda's absolute-max Fourier set (recommended).
+    UedaAbsmax,
+    /// Ueda's SE = 0 Fourier set.
+    UedaSe0,
+    /// The technical-standard formula.
+    Standard,
+}
+
+/// Coefficients of `ship` by `method` at `angle_deg` (Isherwood with the
+/// absolute-max SE term).
+pub fn coefficients(ship: ShipType, method: Method, angle_deg: f64) -> Coefficients {
+    match method {
+        Method::Isherwood => isherwood(&ship.parameters(), angle_deg, SeTerm::AbsMax),
+        Method::UedaAbsmax => ueda(ship, UedaSet::AbsMax, angle_deg),
+        Method::UedaSe0 => ueda(ship, UedaSet::Se0, angle_deg),
+        Method::Standard => standard(
+            ship.standard_class(),
+            ship.parameters().lateral_over_transverse(),
+            angle_deg,
+        ),
+    }
+}
+
+/// Wind loads (N, N, N·m) from coefficients `c` at wind speed `speed_mps`,
+/// eq. 1–3: `½ρU² A_T C_X`, `½ρU² A_L C_Y`, `½ρU² A_L L C_N`.
+pub fn loads(
+    c: &Coefficients,
+    speed_mps: f64,
+    at_m2: f64,
+    al_m2: f64,
+    length_m: f64,
+) -> (f64, f64, f64) {
+    let q = 0.5 * AIR_DENSITY_KG_M3 * speed_mps * speed_mps;
+    (
+        q * at_m2 * c.cx,
+        q * al_m2 * c.cy,
+        q * al_m2 * length_m * c.cn,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn isherwood_by_hand_at_several_angles() {
+        let p = ShipType::CargoMidshipLoaded.parameters();
+        // θ = 90°, C_X: A0 + A4 S/L + A6 M = 0.355 − 0.247·1.51 + 0.018·4 = 0.05403.
+        let c = isherwood(&p, 90.0, SeTerm::Zero);
+        assert!((c.cx - 0.054_03).abs() < 1e-9, "{}", c.cx);
+        // C_Y at 90°: B0 + B2 (2A_T/B²) + B5 (C/L) = 0.889 + 0.23046 − 0.3234 = 0.79606.
+        assert!((c.cy - 0.796_06).abs() < 1e-9, "{}", c.cy);
+        // C_N at 90°: 0.2627 − 0.5080·0.490 = 0.01378.
+        assert!((c.cn - 0.013_78).abs() < 1e-9, "{}", c.cn);
+        // SE +: C_N + 1.96·0.0141 = 0.041416.
+        assert!((isherwood(&p, 90.0, SeTerm::Plus).cn - 0.041_416).abs() < 1e-9);
+        // Halfway between 40° and 50° is the mean of the two rows.
+        let mid = isherwood(&p, 45.0, SeTerm::Zero).cx;
+        let ends =
+            (isherwood(&p, 40.0, SeTerm::Zero).cx + isherwood(&p, 50.0, SeTerm::Zero).cx) / 2.0;
+        assert!((mid - ends).abs() < 1e-12);
+    }
+
+    #[test]
+    fn both_sides_by_symmetry() {
+        for ship in ShipType::ALL {
+            let p = ship.parameters();
+            for a in [20.0, 75.0, 130.0] {
+                let (s, o) = (
+                    isherwood(&p, a, SeTerm::AbsMax),
+                    isherwood(&p, -a, SeTerm::AbsMax),
+                );
+                assert_eq!(s.cx, o.cx);
+                assert_eq!(s.cy, -o.cy);
+                assert_eq!(s.cn, -o.cn);
+                let (u, v) = (
+                    ueda(ship, UedaSet::AbsMax, a),
+                    ueda(ship, UedaSet::AbsMax, -a),
+                );
+                assert!((u.cx - v.cx).abs() < 1e-12 && (u.cy + v.cy).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn isherwood_se0_reproduces_ueda_se0() {
+        // docs/models.md §3.2: with the reconstructed row order, Isherwood at SE = 0
+        // reproduces Ueda's SE = 0 fits to an RMS of about 0.02–0.03 in C_X.
+        // Stated tolerances, RMS over 10°–170° for every type: C_X < 0.035,
+        // C_Y < 0.025, C_N < 0.01 (measured maxima 0.0335, 0.0207, 0.0058).
+        for ship in ShipType::ALL {
+            let p = ship.parameters();
+            let rms = |get: fn(&Coefficients) -> f64| {
+                let sq: f64 = (1..18)
+                    .map(|k| {
+                        let a = 10.0 * k as f64;
+                        (get(&isherwood(&p, a, SeTerm::Zero)) - get(&ueda(ship, UedaSet::Se0, a)))
+                            .powi(2)
+                    })
+                    .sum();
+                (sq / 17.0).sqrt()
+            };
+            let (x, y, n) = (rms(|c| c.cx), rms(|c| c.cy), rms(|c| c.cn));
+            assert!(
+                x < 0.035 && y < 0.025 && n < 0.01,
+                "{ship:?}: RMS {x} {y} {n}"
+            );
+        }
+    }
+
+    #[test]
+    fn standard_formula_at_head_and_beam_wind() {
+        // Head wind: φ = (1 − 0.15 − 0.80)·90° = 4.5°; cargo C_w = 1.325 − 0.05 − 0.35 − 0.175 = 0.75.
+        assert!((standard_phi_deg(0.0) - 4.5).abs() < 1e-12);
+        let c = standard(StandardClass::Cargo, 4.0, 0.0);
+        assert!((c.cx - 0.75 * 4.5f64.to_radians().cos()).abs() < 1e-12);
+        assert!((c.cy - 0.75 * 4.5f64.to_radians().sin() / 4.0).abs() < 1e-12);
+        // Following wind: C_X negative.
+        assert!(standard(StandardClass::Tanker, 4.0, 180.0).cx < 0.0);
+    }
+
+    #[test]
+    fn loads_by_hand() {
+        // U = 20 m/s: q = 0.5·1.206·400 = 241.2 Pa; C_Y = 1 on A_L = 100 m² → 24 120 N.
+        let c = Coefficients {
+            angle_deg: 90.0,
+            cx: 0.0,
+            cy: 1.0,
+            cn: 0.1,
+        };
+        let (_, y, n) = loads(&c, 20.0, 50.0, 100.0, 30.0);
+        assert!((y - 24_120.0).abs() < 1e-9);
+        assert!((n - 72_360.0).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,147 @@
+//! The files of a sweep's output folder: `runs.csv`, `summary.csv`,
+//! `manifest.json` and the plots, from the records of every task.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::output::store::NamedFile;
+use crate::report::plots::{Point, Series, capacity_vs_width, packing_vs_width};
+use crate::sweep::Sweep;
+use crate::sweep::grid::{Axis, replicate_seed};
+use crate::sweep::record::{self, RunRecord, header};
+use crate::sweep::summary::{self, GridSummary, summarize};
+
+/// Axis keys that are the x of the plots rather than a series.
+pub const WIDTH_KEYS: [&str; 2] = ["fairway.width_m", "fairway.width_over_s"];
+
+/// `manifest.json` of a sweep.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepManifest<'a> {
+    /// Crate version.
+    pub crate_version: &'static str,
+    /// Git revision of the build, if known.
+    pub git_revision: Option<&'static str>,
+    /// Where the scenario came from.
+    pub source: &'a str,
+    /// Fingerprint of the sweep definition.
+    pub fingerprint: String,
+    /// Master seed.
+    pub master_seed: u64,
+    /// Seed of each replicate, in order.
+    pub replicate_seeds: Vec<u64>,
+    /// Replicates per grid point.
+    pub replicates: u32,
+    /// Axes, in order.
+    pub axes: &'a [Axis],
+    /// Number of tasks.
+    pub tasks: u64,
+    /// Shards merged (1 for an unsharded run).
+    pub shards: u64,
+    /// The base scenario as resolved.
+    pub scenario: &'a crate::scenario::Scenario,
+}
+
+/// The files, and the summary they hold.
+type FilesResult =
+    Result<(Vec<NamedFile>, Vec<GridSummary>), Box<dyn std::error::Error + Send + Sync>>;
+
+fn series(rows: &[GridSummary], axes: &[Axis], x_constant: &str, y_metric: &str) -> Vec<Series> {
+    // Colour by the first axis that is not a width, line style by the rest.
+    let colour_key = axes
+        .iter()
+        .map(|a| a.key.as_str())
+        .find(|k| !WIDTH_KEYS.contains(k))
+        .unwrap_or("");
+    let is_colour = |key: &str| key == colour_key;
+    let label_of = |row: &GridSummary, keep: &dyn Fn(&str) -> bool| -> String {
+        axes.iter()
+            .zip(&row.axis_values)
+            .filter(|(a, _)| !WIDTH_KEYS.contains(&a.key.as_str()) && keep(&a.key))
+            .map(|(a, value)| format!("{} = {value}", a.key.rsplit('.').next().unwrap_or(&a.key)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let mut groups: BTreeMap<String, Series> = BTreeMap::new();
+    let mut order: Vec<String> = Vec::new();
+    let mut lengths: Vec<String> = Vec::new();
+    let mut others: Vec<String> = Vec::new();
+    for row in rows {
+        let label = label_of(row, &|_| true);
+        let label = if label.is_empty() {
+            "simulated".to_string()
+        } else {
+            label
+        };
+        let colour_value = label_of(row, &|k| is_colour(k));
+        let other_key = label_of(row, &|k| !is_colour(k));
+        let colour = index_of(&mut lengths, colour_value);
+        let style = index_of(&mut others, other_key);
+        if !groups.contains_key(&label) {
+            order.push(label.clone());
+        }
+        let entry = groups.entry(label.clone()).or_insert_with(|| Series {
+            label,
+            lpp_m: row.first.reference_lpp_m,
+            colour,
+            style,
+            points: Vec::new(),
+        });
+        let y = row.estimate(y_metric).expect("a summarised metric");
+        let x = row.constant(x_constant).expect("a summary constant");
+        let point: Point = (x, y.mean, y.ci95_low, y.ci95_high);
+        entry.points.push(point);
+    }
+    order
+        .into_iter()
+        .map(|k| {
+            let mut s = groups.remove(&k).expect("grouped");
+            s.points.sort_by(|a, b| a.0.total_cmp(&b.0));
+            s
+        })
+        .collect()
+}
+
+/// The position of `key` in `seen`, adding it if new.
+fn index_of(seen: &mut Vec<String>, key: String) -> usize {
+    seen.iter().position(|k| *k == key).unwrap_or_else(|| {
+        seen.push(key);
+        seen.len() - 1
+    })
+}
+
+/// Every output file of a sweep, from its records in task order, and the
+/// summary they reduce to.
+pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesResult {
+    let axis_keys: Vec<String> = sweep.axes.iter().map(|a| a.key.clone()).collect();
+    let summary = summarize(records);
+    let manifest = SweepManifest {
+        crate_version: env!("CARGO_PKG_VERSION"),
+        git_revision: Some(env!("FAIRWAY_GIT_REVISION")).filter(|r| !r.is_empty()),
+        source: &sweep.source_name,
+        fingerprint: sweep.fingerprint(),
+        master_seed: sweep.master_seed,
+        replicate_seeds: (0..sweep.replicates)
+            .map(|k| replicate_seed(sweep.master_seed, k))
+            .collect(),
+        replicates: sweep.replicates,
+        axes: &sweep.axes,
+        tasks: records.len() as u64,
+        shards,
+        scenario: &sweep.base,
+    };
+    let capacity = series(&summary, &sweep.axes, "width_m", "flow_ships_per_h");
+    let packing = series(&summary, &sweep.axes, "width_over_s", "packing_rs");
+    let (capacity_svg, capacity_png) = capacity_vs_width(&sweep.base, &capacity)?;
+    let (packing_svg, packing_png) = packing_vs_width(&packing)?;
+    let files = vec![
+        ("runs.csv", record::csv_bytes(&header(sweep), records)?),
+        ("summary.csv", summary::csv_bytes(&axis_keys, &summary)?),
+        ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
+        ("capacity_vs_width.svg", capacity_svg),
+        ("capacity_vs_width.png", capacity_png),
+        ("packing_vs_width.svg", packing_svg),
+        ("packing_vs_width.png", packing_png),
+    ];
+    Ok((files, summary))
+}

@@ -1,0 +1,145 @@
+//! The resolved parts of a scenario (`docs/simulator.md` §1–5): what the
+//! fairway, the fleet, demand, entry, dynamics, time and measurement are.
+//! Every layer above the scenario reads these types; none of them computes.
+
+use serde::Serialize;
+
+use crate::fleet::length::LengthDistribution;
+use crate::fleet::speed::SpeedModel;
+
+/// How ships arrive at the entrance queue.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum DemandModel {
+    /// The queue never empties: the basic-capacity case.
+    Saturated,
+    /// Arrivals form a Poisson process.
+    Poisson {
+        /// Mean arrival rate, ships/h.
+        ships_per_h: f64,
+    },
+}
+
+/// The entry policies of `docs/simulator.md` §4.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EntryPolicy {
+    /// The first feasible position in time; ties to the position nearest a
+    /// bank, then the lower `y` (bottom-left rule).
+    Earliest,
+    /// A uniform `y` in the ship's band, drawn once; the ship waits until it
+    /// is feasible.
+    Random,
+    /// Fixed lanes `s` apart (Appendix IV); the lane that frees first.
+    Lanes,
+    /// The slots of the densest strip packing (Appendix III), moving at the
+    /// reference speed; the upper reference.
+    Lattice,
+}
+
+/// Where and when to measure, resolved from the scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeasureSpec {
+    /// Gate line `x = gate_x_m`.
+    pub gate_x_m: f64,
+    /// Density region `[region_x0_m, region_x1_m] × [0, W]`, lower end.
+    pub region_x0_m: f64,
+    /// Upper end of the density region, m.
+    pub region_x1_m: f64,
+    /// Start of the measurement window (end of warm-up), s.
+    pub window_start_s: f64,
+    /// End of the measurement window, s.
+    pub window_end_s: f64,
+    /// Interval between relative-position samples, s.
+    pub relative_sample_s: f64,
+}
+
+impl MeasureSpec {
+    /// Length of the window, s.
+    pub fn window_s(&self) -> f64 {
+        self.window_end_s - self.window_start_s
+    }
+
+    /// Whether `t_s` lies in the window `[start, end]`.
+    pub fn in_window(&self, t_s: f64) -> bool {
+        (self.window_start_s..=self.window_end_s).contains(&t_s)
+    }
+}
+
+/// The fairway: a straight channel (`docs/simulator.md` §1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FairwaySpec {
+    /// Navigable width `W`, m.
+    pub width_m: f64,
+    /// Length `Lf`, m; ships leave when the bow passes it.
+    pub length_m: f64,
+    /// Bow clearance from each bank, m; `None`: each ship's `s/2`.
+    pub bank_clearance_m: Option<f64>,
+}
+
+/// Whether particulars other than length and speed scatter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ParticularsMode {
+    /// Table 2 medians.
+    Median,
+    /// Log-normal residuals with each row's SD.
+    Sampled,
+}
+
+/// The fleet.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FleetSpec {
+    /// Length distribution.
+    pub length: LengthDistribution,
+    /// Desired-speed model.
+    pub speed: SpeedModel,
+    /// Scatter of breadth, LOA and the rest.
+    pub particulars: ParticularsMode,
+}
+
+/// Entry policy and its parameters.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EntrySpec {
+    /// The policy.
+    pub policy: EntryPolicy,
+    /// Lane spacing for `lanes`, m; `None`: `s` of the reference ship.
+    pub lane_spacing_m: Option<f64>,
+}
+
+/// Time stepping.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TimeSpec {
+    /// Time step, s.
+    pub dt_s: f64,
+    /// Warm-up before measuring, h.
+    pub warmup_h: f64,
+    /// Measurement window, h.
+    pub measure_h: f64,
+    /// How the fairway starts.
+    pub initial: InitialState,
+}
+
+/// How ships move (`docs/simulator.md` §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Dynamics {
+    /// Kinematic: the largest advance the rule allows, lateral shifts at
+    /// `lateral_speed_mps`; intrusions are impossible (default).
+    Kinematic,
+    /// Nomoto: speed changes bounded by the stopping-distance deceleration,
+    /// lateral moves by steering through the K–T response; intrusions are a
+    /// measured outcome.
+    Nomoto,
+}
+
+/// How the fairway starts at `t = 0`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum InitialState {
+    /// Empty: ships arrive from the entrance (default).
+    Empty,
+    /// Filled with ships on the slots of the strip packing, a warm start
+    /// that shortens the warm-up of long fairways. They count as entered.
+    Lattice,
+}

@@ -1,0 +1,51 @@
+//! Checks of the rules after each step: intrusions and bank clearance
+//! (`docs/simulator.md` §2). In the kinematic model both counts must stay 0; they
+//! are measured, never assumed.
+
+use super::grid::{Grid, GridItem};
+use crate::fleet::ship::Ship;
+use crate::model::frame::Heading;
+
+/// How many of the two bows lie inside the other's area, for aligned areas
+/// (the kinematic model): only the ship behind can be inside the other's.
+fn pair_intrudes(a: &GridItem, b: &GridItem) -> u64 {
+    u64::from(a.x_m <= b.x_m && b.area().contains(a.x_m, a.y_m))
+        + u64::from(b.x_m <= a.x_m && a.area().contains(b.x_m, b.y_m))
+}
+
+/// The same with each area turned by its ship's heading (`headings[i]` is
+/// `(cos, sin)` of ship `i`).
+fn pair_intrudes_turned(a: &GridItem, b: &GridItem, headings: &[Heading]) -> u64 {
+    let turned = |item: &GridItem, x: f64, y: f64| {
+        item.area()
+            .contains_turned(x, y, headings[item.index as usize])
+    };
+    u64::from(turned(b, a.x_m, a.y_m)) + u64::from(turned(a, b.x_m, b.y_m))
+}
+
+/// Number of ordered pairs `(i, j)` with ship `i`'s bow inside ship `j`'s
+/// area. `grid` must have been rebuilt from the current positions, with
+/// cells at least as large as every area. Each unordered pair of ships in
+/// neighbouring cells is tested once. Areas turn with the ships' headings
+/// when any ship has one (the Nomoto dynamics).
+pub fn count_intrusions(grid: &Grid, ships: &[Ship]) -> u64 {
+    let mut count = 0;
+    if ships.iter().all(|s| s.steering.heading_rad == 0.0) {
+        grid.for_each_neighbour_pair(|a, b| count += pair_intrudes(a, b));
+    } else {
+        let headings: Vec<Heading> = ships
+            .iter()
+            .map(|s| Heading::from_rad(s.steering.heading_rad))
+            .collect();
+        grid.for_each_neighbour_pair(|a, b| count += pair_intrudes_turned(a, b, &headings));
+    }
+    count
+}
+
+/// Ships whose bow is outside their allowed band (bank clearance).
+pub fn count_clearance_violations(ships: &[Ship]) -> u64 {
+    ships
+        .iter()
+        .filter(|s| s.y_m < s.y_min_m || s.y_m > s.y_max_m)
+        .count() as u64
+}

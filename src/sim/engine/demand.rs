@@ -1,0 +1,101 @@
+//! Demand: the entrance queue (`docs/simulator.md` §4), FIFO.
+
+use std::collections::VecDeque;
+
+use rand::{Rng, RngExt};
+
+use crate::fleet::factory::ShipFactory;
+use crate::fleet::ship::Ship;
+use crate::model::units::SECONDS_PER_HOUR;
+use crate::scenario::DemandModel;
+
+/// The entrance queue and its arrival process.
+#[derive(Debug, Clone)]
+pub struct Queue {
+    model: DemandModel,
+    waiting: VecDeque<(f64, Ship)>,
+    next_arrival_s: f64,
+    next_id: u64,
+}
+
+impl Queue {
+    /// An empty queue; the first Poisson arrival is drawn from `arrivals`.
+    pub fn new<R: Rng + ?Sized>(model: DemandModel, arrivals: &mut R) -> Self {
+        let mut queue = Self {
+            model,
+            waiting: VecDeque::new(),
+            next_arrival_s: 0.0,
+            next_id: 0,
+        };
+        queue.next_arrival_s = queue.gap_s(arrivals);
+        queue
+    }
+
+    fn gap_s<R: Rng + ?Sized>(&self, arrivals: &mut R) -> f64 {
+        match self.model {
+            DemandModel::Saturated => 0.0,
+            DemandModel::Poisson { ships_per_h } => {
+                let u: f64 = arrivals.random();
+                -(1.0 - u).ln() * SECONDS_PER_HOUR / ships_per_h
+            }
+        }
+    }
+
+    /// Brings in every arrival up to `t1_s`; a saturated queue always has a
+    /// head. Ships are drawn from `particulars` in order of arrival.
+    pub fn fill<R1: Rng + ?Sized, R2: Rng + ?Sized>(
+        &mut self,
+        t1_s: f64,
+        factory: &ShipFactory,
+        arrivals: &mut R1,
+        particulars: &mut R2,
+    ) {
+        match self.model {
+            DemandModel::Saturated => {
+                if self.waiting.is_empty() {
+                    self.push(0.0, factory, particulars);
+                }
+            }
+            DemandModel::Poisson { .. } => {
+                while self.next_arrival_s <= t1_s {
+                    let at_s = self.next_arrival_s;
+                    self.push(at_s, factory, particulars);
+                    self.next_arrival_s = at_s + self.gap_s(arrivals);
+                }
+            }
+        }
+    }
+
+    fn push<R: Rng + ?Sized>(&mut self, at_s: f64, factory: &ShipFactory, rng: &mut R) {
+        let ship = self.spawn(factory, rng);
+        self.waiting.push_back((at_s, ship));
+    }
+
+    /// Draws the next ship without queueing it (for a warm start), so that
+    /// ids stay unique and in order of creation.
+    pub fn spawn<R: Rng + ?Sized>(&mut self, factory: &ShipFactory, rng: &mut R) -> Ship {
+        let ship = factory.spawn(self.next_id, rng);
+        self.next_id += 1;
+        ship
+    }
+
+    /// The head of the queue and when it arrived.
+    pub fn head(&self) -> Option<&(f64, Ship)> {
+        self.waiting.front()
+    }
+
+    /// Removes the head.
+    pub fn pop(&mut self) -> Option<(f64, Ship)> {
+        self.waiting.pop_front()
+    }
+
+    /// Ships waiting.
+    pub fn len(&self) -> usize {
+        self.waiting.len()
+    }
+
+    /// Whether no ship is waiting.
+    pub fn is_empty(&self) -> bool {
+        self.waiting.is_empty()
+    }
+}

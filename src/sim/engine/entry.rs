@@ -1,0 +1,368 @@
+//! Entry policies (`docs/simulator.md` §4): where and when the head of the queue
+//! enters at `x = 0`.
+//!
+//! A position `y` is feasible when a bow at `(0, y)` keeps the blocking rule
+//! both ways with every ship near the entrance. Ships cross the entrance
+//! line within a step, not only at its end: a ship that became free to enter
+//! at `t_f` is placed where it would be at the end of the step, no further
+//! than `V0 (t1 − t_f)` and no further than the ships ahead allow. This
+//! keeps flows independent of `dt`.
+
+use rand::{Rng, RngExt};
+
+use crate::blocking::rule::PlacedArea;
+use crate::fleet::ship::Ship;
+use crate::scenario::EntryPolicy;
+
+/// A ship near the entrance, as entry sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NearShip {
+    /// Its blocking area.
+    pub area: PlacedArea,
+    /// Its current speed, m/s.
+    pub speed_mps: f64,
+}
+
+/// Where the entering ship may be at the end of the step, and since when.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Opening {
+    /// Largest bow position allowed at the end of the step, m.
+    bound_m: f64,
+    /// When `(0, y)` became feasible, s (−∞ if it already was).
+    free_since_s: f64,
+}
+
+/// The bound at `(·, y_m)` set by the ships in `near`, and the speed of the
+/// ship that sets it (0 when none does).
+pub fn binding(near: &[NearShip], y_m: f64, own_s_m: f64) -> (f64, f64) {
+    let mut bound_m = f64::INFINITY;
+    let mut speed_mps = 0.0;
+    for ship in near {
+        let b = ship.area.max_follower_bow_x_m(y_m, own_s_m);
+        if b < bound_m {
+            bound_m = b;
+            speed_mps = ship.speed_mps;
+        }
+    }
+    (bound_m, speed_mps)
+}
+
+fn opening(near: &[NearShip], y_m: f64, own_s_m: f64, t1_s: f64) -> Opening {
+    let (bound_m, binding_speed_mps) = binding(near, y_m, own_s_m);
+    let free_since_s = if bound_m.is_finite() && binding_speed_mps > 0.0 {
+        t1_s - bound_m / binding_speed_mps
+    } else {
+        f64::NEG_INFINITY
+    };
+    Opening {
+        bound_m,
+        free_since_s,
+    }
+}
+
+/// A ship placed at entry.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Placement {
+    /// Lateral position, m.
+    pub y_m: f64,
+    /// Bow position at the end of the step, m.
+    pub x_m: f64,
+    /// When the bow crossed `x = 0`, s.
+    pub crossed_s: f64,
+}
+
+/// A lane or slot position for `ship`: the position itself when it lies in
+/// the ship's band, else the nearest position of the band (positions
+/// computed as `b + k·v` may also miss the band edge by rounding). A ship
+/// larger than the design ship of the lanes or slots (in a mixed fleet) so
+/// takes the nearest position it can use instead of blocking the queue.
+fn in_band(ship: &Ship, y_m: f64) -> Option<f64> {
+    Some(ship.clamp_y_m(y_m))
+}
+
+fn place(ship: &Ship, y_m: f64, open: Opening, start_s: f64, t1_s: f64) -> Option<Placement> {
+    if open.bound_m < 0.0 {
+        return None;
+    }
+    let start_s = start_s.max(open.free_since_s).min(t1_s);
+    let x_m = open
+        .bound_m
+        .min(ship.desired_speed_mps * (t1_s - start_s))
+        .max(0.0);
+    Some(Placement {
+        y_m,
+        x_m,
+        crossed_s: t1_s - x_m / ship.desired_speed_mps,
+    })
+}
+
+/// Lattice slots: rows at fixed `y`, one slot per row every `period_s`,
+/// neighbouring rows offset by half a period.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LatticeSlots {
+    rows_y_m: Vec<f64>,
+    period_s: f64,
+    next_index: Vec<u64>,
+}
+
+impl LatticeSlots {
+    /// Slots for rows at `rows_y_m`, one per row every `period_s`.
+    pub fn new(rows_y_m: Vec<f64>, period_s: f64) -> Self {
+        let next_index = vec![0; rows_y_m.len()];
+        Self {
+            rows_y_m,
+            period_s,
+            next_index,
+        }
+    }
+
+    fn slot_time_s(&self, row: usize) -> f64 {
+        let phase = if row % 2 == 1 { 0.5 } else { 0.0 };
+        (self.next_index[row] as f64 + phase) * self.period_s
+    }
+
+    /// The earliest pending slot (row, time), ties to the lower row.
+    fn next(&self) -> (usize, f64) {
+        (0..self.rows_y_m.len())
+            .map(|row| (row, self.slot_time_s(row)))
+            .fold((0, f64::INFINITY), |best, cand| {
+                if cand.1 < best.1 { cand } else { best }
+            })
+    }
+}
+
+/// The entry policy with its state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EntryPlanner {
+    policy: EntryPolicy,
+    width_m: f64,
+    lanes_y_m: Vec<f64>,
+    lattice: Option<LatticeSlots>,
+    random_y: Option<(u64, f64)>,
+}
+
+impl EntryPlanner {
+    /// A planner for `policy`. `lanes_y_m` are the lane centres (for
+    /// `lanes`); `lattice` the slots (for `lattice`).
+    pub fn new(
+        policy: EntryPolicy,
+        width_m: f64,
+        lanes_y_m: Vec<f64>,
+        lattice: Option<LatticeSlots>,
+    ) -> Self {
+        Self {
+            policy,
+            width_m,
+            lanes_y_m,
+            lattice,
+            random_y: None,
+        }
+    }
+
+    /// Tries to enter `ship`, the head of the queue, available from
+    /// `available_s`, during the step `(t0_s, t1_s]`. `near` holds every ship
+    /// that could constrain a bow at the entrance. `rng` is the behaviour
+    /// stream (used by `random`).
+    pub fn try_enter<R: Rng + ?Sized>(
+        &mut self,
+        ship: &Ship,
+        near: &[NearShip],
+        available_s: f64,
+        (t0_s, t1_s): (f64, f64),
+        rng: &mut R,
+    ) -> Option<Placement> {
+        let start_s = available_s.max(t0_s);
+        match self.policy {
+            EntryPolicy::Earliest => {
+                let (y_m, open) = self.earliest(ship, near, t1_s);
+                place(ship, y_m, open, start_s, t1_s)
+            }
+            EntryPolicy::Random => {
+                let y_m = match self.random_y {
+                    Some((id, y_m)) if id == ship.id => y_m,
+                    _ => {
+                        let y_m = if ship.y_max_m > ship.y_min_m {
+                            rng.random_range(ship.y_min_m..=ship.y_max_m)
+                        } else {
+                            ship.y_min_m
+                        };
+                        self.random_y = Some((ship.id, y_m));
+                        y_m
+                    }
+                };
+                place(ship, y_m, opening(near, y_m, ship.s_m, t1_s), start_s, t1_s)
+            }
+            EntryPolicy::Lanes => self
+                .lanes_y_m
+                .iter()
+                .filter_map(|&y_m| in_band(ship, y_m))
+                .map(|y_m| (y_m, opening(near, y_m, ship.s_m, t1_s)))
+                .filter(|(_, open)| open.bound_m >= 0.0)
+                .fold(None::<(f64, Opening)>, |best, cand| match best {
+                    Some(b) if b.1.free_since_s <= cand.1.free_since_s => Some(b),
+                    _ => Some(cand),
+                })
+                .and_then(|(y_m, open)| place(ship, y_m, open, start_s, t1_s)),
+            EntryPolicy::Lattice => self.lattice_slot(ship, near, available_s, t1_s),
+        }
+    }
+
+    fn lattice_slot(
+        &mut self,
+        ship: &Ship,
+        near: &[NearShip],
+        available_s: f64,
+        t1_s: f64,
+    ) -> Option<Placement> {
+        let slots = self.lattice.as_mut().expect("lattice policy has slots");
+        loop {
+            let (row, slot_s) = slots.next();
+            if slot_s > t1_s {
+                return None;
+            }
+            slots.next_index[row] += 1;
+            let Some(y_m) = in_band(ship, slots.rows_y_m[row]) else {
+                continue;
+            };
+            if slot_s < available_s {
+                continue;
+            }
+            let open = opening(near, y_m, ship.s_m, t1_s);
+            if let Some(p) = place(ship, y_m, open, slot_s, t1_s) {
+                return Some(p);
+            }
+        }
+    }
+
+    /// The earliest-free position: candidates are the band ends, the edges of
+    /// each nearby area, and the crossings of neighbouring area boundaries,
+    /// where the maximum of the bound must lie (between them the bound is a
+    /// minimum of convex curves).
+    fn earliest(&self, ship: &Ship, near: &[NearShip], t1_s: f64) -> (f64, Opening) {
+        let mut best: Option<(f64, Opening)> = None;
+        let mut consider = |y_m: f64| {
+            let y_m = ship.clamp_y_m(y_m);
+            let open = opening(near, y_m, ship.s_m, t1_s);
+            if open.bound_m < 0.0 {
+                return;
+            }
+            let better = match best {
+                None => true,
+                Some((best_y, best_open)) => {
+                    let dt = open.free_since_s - best_open.free_since_s;
+                    let same_time = dt.abs() <= 1e-9
+                        || (open.free_since_s.is_infinite()
+                            && best_open.free_since_s.is_infinite());
+                    if same_time {
+                        let bank = |y: f64| y.min(self.width_m - y);
+                        let closer = bank(y_m) - bank(best_y);
+                        if closer.abs() <= 1e-9 {
+                            y_m < best_y
+                        } else {
+                            closer < 0.0
+                        }
+                    } else {
+                        dt < 0.0
+                    }
+                }
+            };
+            if better {
+                best = Some((y_m, open));
+            }
+        };
+        consider(ship.y_min_m);
+        consider(ship.y_max_m);
+        for a in near {
+            for offset in [a.area.s_m, ship.s_m] {
+                consider(a.area.y_m - offset);
+                consider(a.area.y_m + offset);
+            }
+        }
+        // Pairs of areas can only cross where they overlap across the
+        // fairway: sort by y and stop once they are too far apart.
+        let mut by_y: Vec<&PlacedArea> = near.iter().map(|n| &n.area).collect();
+        by_y.sort_by(|a, b| a.y_m.total_cmp(&b.y_m));
+        let reach_m = 2.0 * by_y.iter().map(|a| a.s_m).fold(ship.s_m, f64::max);
+        for (k, a) in by_y.iter().enumerate() {
+            for b in by_y[k + 1..].iter().take_while(|b| b.y_m - a.y_m < reach_m) {
+                for y_m in boundary_crossings(a, b, ship.s_m) {
+                    consider(y_m);
+                }
+            }
+        }
+        best.unwrap_or((
+            ship.y_min_m,
+            Opening {
+                bound_m: -1.0,
+                free_since_s: f64::INFINITY,
+            },
+        ))
+    }
+}
+
+/// Lateral positions where the entry bounds of two areas cross.
+fn boundary_crossings(a: &PlacedArea, b: &PlacedArea, own_s_m: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let (lo, hi) = if a.y_m <= b.y_m { (a, b) } else { (b, a) };
+    // Edge of `lo` rising to the right meets edge of `hi` falling to the left.
+    let from = lo.y_m.max(hi.y_m - hi.s_m);
+    let to = hi.y_m.min(lo.y_m + lo.s_m);
+    // Where the edges cross, the bound is at most either edge's value at the
+    // other end of the overlap; a crossing that must lie behind the entrance
+    // line cannot be an entry position, so it is not searched for.
+    let reachable = |from: f64, to: f64| {
+        lo.max_follower_bow_x_m(to, 0.0)
+            .min(hi.max_follower_bow_x_m(from, 0.0))
+            >= 0.0
+    };
+    if from < to && reachable(from, to) {
+        let gap = |y: f64| lo.max_follower_bow_x_m(y, 0.0) - hi.max_follower_bow_x_m(y, 0.0);
+        if gap(from) <= 0.0 && gap(to) >= 0.0 {
+            let (mut left, mut right) = (from, to);
+            for _ in 0..60 {
+                let mid = 0.5 * (left + right);
+                if gap(mid) < 0.0 {
+                    left = mid;
+                } else {
+                    right = mid;
+                }
+            }
+            out.push(0.5 * (left + right));
+        }
+    }
+    // An area's edge meets the other ship's "not level with" limit, which
+    // reaches `own_s_m` to each side of that bow.
+    for (edge, level) in [(a, b), (b, a)] {
+        let depth = edge.x_m - level.x_m;
+        if depth > 0.0 && depth < edge.r_m && own_s_m > level.s_m {
+            let eta = edge.s_m * (1.0 - (depth / edge.r_m).powi(2)).sqrt();
+            out.push(edge.y_m - eta);
+            out.push(edge.y_m + eta);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crossing_of_two_equal_areas_is_midway() {
+        // Two areas at the same x, 150 m apart across: the crossing is at 75 m.
+        let a = PlacedArea {
+            x_m: 300.0,
+            y_m: 0.0,
+            r_m: 200.0,
+            s_m: 110.0,
+        };
+        let b = PlacedArea {
+            x_m: 300.0,
+            y_m: 150.0,
+            r_m: 200.0,
+            s_m: 110.0,
+        };
+        let ys = boundary_crossings(&a, &b, 110.0);
+        assert!((ys[0] - 75.0).abs() < 1e-9, "{ys:?}");
+    }
+}

@@ -1,0 +1,279 @@
+//! Broad phase: a uniform grid over the fairway, rebuilt each step by a
+//! counting sort (O(N)). Each cell holds compact copies of its ships' bows
+//! and areas, so a query reads contiguous memory; a ship's copy is updated in
+//! place when it moves, so ships ahead are seen where they are now. A query
+//! visits only the cells that overlap a rectangle, so the cost per ship does
+//! not grow with the number of ships.
+
+use crate::blocking::rule::PlacedArea;
+use crate::fleet::ship::Ship;
+
+/// A ship as the grid holds it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct GridItem {
+    /// Bow x, m (current).
+    pub x_m: f64,
+    /// Bow y, m (current).
+    pub y_m: f64,
+    /// Semi-axis along the course, m.
+    pub r_m: f64,
+    /// Semi-axis across the course, m.
+    pub s_m: f64,
+    /// Index of the ship in the engine's list.
+    pub index: u32,
+}
+
+impl GridItem {
+    /// The item's blocking area.
+    pub fn area(&self) -> PlacedArea {
+        PlacedArea {
+            x_m: self.x_m,
+            y_m: self.y_m,
+            r_m: self.r_m,
+            s_m: self.s_m,
+        }
+    }
+}
+
+/// Ships bucketed by the cell of their position at the last rebuild.
+#[derive(Debug, Clone, Default)]
+pub struct Grid {
+    inv_cell_x: f64,
+    inv_cell_y: f64,
+    cells_x: usize,
+    cells_y: usize,
+    /// `starts[c]..starts[c + 1]` indexes `items` for cell `c`.
+    starts: Vec<u32>,
+    items: Vec<GridItem>,
+    /// Slot in `items` of each ship index.
+    slot_of: Vec<u32>,
+    /// Cell of each ship, and fill cursors: scratch kept between rebuilds.
+    cell_scratch: Vec<u32>,
+    fill: Vec<u32>,
+}
+
+impl Grid {
+    /// A grid over `[0, length_m] × [0, width_m]` with cells of the given
+    /// size (clamped to at least 1 m).
+    pub fn new(length_m: f64, width_m: f64, cell_x_m: f64, cell_y_m: f64) -> Self {
+        let cell_x_m = cell_x_m.max(1.0);
+        let cell_y_m = cell_y_m.max(1.0);
+        let cells_x = (length_m / cell_x_m).ceil().max(1.0) as usize + 1;
+        let cells_y = (width_m / cell_y_m).ceil().max(1.0) as usize + 1;
+        Self {
+            inv_cell_x: 1.0 / cell_x_m,
+            inv_cell_y: 1.0 / cell_y_m,
+            cells_x,
+            cells_y,
+            starts: vec![0; cells_x * cells_y + 1],
+            ..Self::default()
+        }
+    }
+
+    // `as usize` saturates negative values to 0, so no `max(0.0)` is needed.
+    fn column(&self, x_m: f64) -> usize {
+        ((x_m * self.inv_cell_x) as usize).min(self.cells_x - 1)
+    }
+
+    fn row(&self, y_m: f64) -> usize {
+        ((y_m * self.inv_cell_y) as usize).min(self.cells_y - 1)
+    }
+
+    /// Re-buckets every ship by its current position.
+    pub fn rebuild(&mut self, ships: &[Ship]) {
+        self.starts.iter_mut().for_each(|s| *s = 0);
+        self.cell_scratch.clear();
+        for ship in ships {
+            let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
+            self.cell_scratch.push(c as u32);
+            self.starts[c + 1] += 1;
+        }
+        for c in 1..self.starts.len() {
+            self.starts[c] += self.starts[c - 1];
+        }
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.starts);
+        self.items.resize(ships.len(), GridItem::default());
+        self.slot_of.resize(ships.len(), 0);
+        for (i, ship) in ships.iter().enumerate() {
+            let c = self.cell_scratch[i] as usize;
+            let slot = self.fill[c];
+            self.fill[c] += 1;
+            self.items[slot as usize] = GridItem {
+                x_m: ship.x_m,
+                y_m: ship.y_m,
+                r_m: ship.r_m,
+                s_m: ship.s_m,
+                index: i as u32,
+            };
+            self.slot_of[i] = slot;
+        }
+    }
+
+    /// Moves ship `index`'s copy to its new position (its cell stays the
+    /// one of the last rebuild; queries allow for the difference).
+    pub fn update(&mut self, index: usize, x_m: f64, y_m: f64) {
+        let item = &mut self.items[self.slot_of[index] as usize];
+        item.x_m = x_m;
+        item.y_m = y_m;
+    }
+
+    /// Calls `visit(item)` for every ship whose cell (at the last rebuild)
+    /// overlaps `[x0, x1] × [y0, y1]`. It may visit ships outside the
+    /// rectangle; callers test exactly.
+    pub fn for_each_near(
+        &self,
+        x0: f64,
+        x1: f64,
+        y0: f64,
+        y1: f64,
+        mut visit: impl FnMut(&GridItem),
+    ) {
+        let (cy0, cy1) = (self.row(y0), self.row(y1));
+        for cx in self.column(x0)..=self.column(x1) {
+            let first = self.starts[cx * self.cells_y + cy0] as usize;
+            let last = self.starts[cx * self.cells_y + cy1 + 1] as usize;
+            for item in &self.items[first..last] {
+                visit(item);
+            }
+        }
+    }
+}
+
+impl Grid {
+    /// Calls `visit(a, b)` once for every unordered pair of ships in the same
+    /// or adjacent cells (8-neighbourhood). With cells at least `r × s` of
+    /// the largest area, every pair that could intrude is among them.
+    pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
+        let cell = |cx: usize, cy: usize| {
+            let c = cx * self.cells_y + cy;
+            &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
+        };
+        for cx in 0..self.cells_x {
+            for cy in 0..self.cells_y {
+                let here = cell(cx, cy);
+                if here.is_empty() {
+                    continue;
+                }
+                for (k, a) in here.iter().enumerate() {
+                    for b in &here[k + 1..] {
+                        visit(a, b);
+                    }
+                }
+                // Half the neighbourhood: up in this column, and the whole
+                // next column, so each pair of cells is taken once.
+                let mut others: [Option<(usize, usize)>; 4] = [None; 4];
+                if cy + 1 < self.cells_y {
+                    others[0] = Some((cx, cy + 1));
+                }
+                if cx + 1 < self.cells_x {
+                    others[1] = Some((cx + 1, cy));
+                    if cy + 1 < self.cells_y {
+                        others[2] = Some((cx + 1, cy + 1));
+                    }
+                    if cy > 0 {
+                        others[3] = Some((cx + 1, cy - 1));
+                    }
+                }
+                for (ox, oy) in others.into_iter().flatten() {
+                    for b in cell(ox, oy) {
+                        for a in here {
+                            visit(a, b);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ship_at(x_m: f64, y_m: f64) -> Ship {
+        Ship {
+            id: 0,
+            x_m,
+            y_m,
+            speed_mps: 0.0,
+            desired_speed_mps: 0.0,
+            lpp_m: 25.0,
+            loa_m: 27.8,
+            breadth_m: 6.0,
+            r_m: 200.0,
+            s_m: 110.0,
+            y_min_m: 0.0,
+            y_max_m: 1000.0,
+            entered_s: 0.0,
+            steering: Default::default(),
+        }
+    }
+
+    fn found(grid: &Grid, ships: &[Ship], (x0, x1, y0, y1): (f64, f64, f64, f64)) -> Vec<usize> {
+        let mut found = Vec::new();
+        grid.for_each_near(x0, x1, y0, y1, |item| {
+            if (x0..=x1).contains(&item.x_m) && (y0..=y1).contains(&item.y_m) {
+                assert_eq!(ships[item.index as usize].x_m, item.x_m);
+                found.push(item.index as usize);
+            }
+        });
+        found.sort();
+        found
+    }
+
+    #[test]
+    fn neighbour_pairs_are_each_pair_of_nearby_ships_once() {
+        let ships: Vec<Ship> = (0..150)
+            .map(|k| ship_at((k * 37 % 500) as f64 * 10.0, (k * 53 % 100) as f64 * 10.0))
+            .collect();
+        let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
+        grid.rebuild(&ships);
+        let mut pairs = Vec::new();
+        grid.for_each_neighbour_pair(|a, b| {
+            let (i, j) = (a.index.min(b.index), a.index.max(b.index));
+            pairs.push((i, j));
+        });
+        let n = pairs.len();
+        pairs.sort();
+        pairs.dedup();
+        assert_eq!(pairs.len(), n, "a pair was visited twice");
+        // Every pair closer than one cell in each direction is among them.
+        for i in 0..ships.len() {
+            for j in i + 1..ships.len() {
+                let (a, b) = (&ships[i], &ships[j]);
+                if (a.x_m - b.x_m).abs() < 200.0 && (a.y_m - b.y_m).abs() < 110.0 {
+                    assert!(
+                        pairs.binary_search(&(i as u32, j as u32)).is_ok(),
+                        "{i} {j}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn query_finds_exactly_the_ships_a_brute_force_scan_finds() {
+        let mut ships: Vec<Ship> = (0..200)
+            .map(|k| ship_at((k * 37 % 1000) as f64 * 5.0, (k * 53 % 100) as f64 * 10.0))
+            .collect();
+        let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
+        grid.rebuild(&ships);
+        let rect = (1200.0, 1900.0, 250.0, 610.0);
+        let brute = |ships: &[Ship]| -> Vec<usize> {
+            (0..ships.len())
+                .filter(|&i| {
+                    (rect.0..=rect.1).contains(&ships[i].x_m)
+                        && (rect.2..=rect.3).contains(&ships[i].y_m)
+                })
+                .collect()
+        };
+        assert_eq!(found(&grid, &ships, rect), brute(&ships));
+        assert!(!brute(&ships).is_empty());
+        // A small move is seen through `update` without a rebuild.
+        let moved = brute(&ships)[0];
+        ships[moved].x_m += 3.0;
+        grid.update(moved, ships[moved].x_m, ships[moved].y_m);
+        assert_eq!(found(&grid, &ships, rect), brute(&ships));
+    }
+}

@@ -1,0 +1,405 @@
+//! The saturated-flow engine (`docs/simulator.md` §1–5), kinematic model.
+//!
+//! One [`Simulation`] owns the state of one run: ships sorted front to back,
+//! the broad-phase grid, the queue, the entry planner and the measurements.
+//! Each [`Simulation::step`] moves every ship front to back, removes ships
+//! past the end, lets ships enter, audits the rules and measures. Three
+//! `ChaCha8Rng` streams of the scenario seed keep arrivals, particulars and
+//! behaviour independent.
+
+pub mod audit;
+pub mod demand;
+pub mod entry;
+pub mod grid;
+pub mod motion;
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+use self::demand::Queue;
+use self::entry::{EntryPlanner, LatticeSlots, NearShip};
+use self::grid::Grid;
+use self::motion::{MotionParams, choose_move, sort_front_to_back, steered_move};
+use crate::fleet::factory::ShipFactory;
+use crate::fleet::ship::Ship;
+use crate::model::traffic::lanes::lane_count;
+use crate::model::traffic::strip::strip_packing;
+use crate::model::units::{kn_to_mps, mps_to_kn};
+use crate::scenario::{Dynamics, EntryPolicy, InitialState, Scenario};
+use crate::sim::measure::gate::{Crossing, crossing_time_s};
+use crate::sim::measure::region::RegionSums;
+use crate::sim::measure::relative::{self, RelativePosition};
+
+/// Stream numbers of the three generators (`docs/simulator.md` §6).
+pub mod streams {
+    /// Poisson arrivals.
+    pub const ARRIVALS: u64 = 0;
+    /// Ship particulars.
+    pub const PARTICULARS: u64 = 1;
+    /// Behaviour (random entry positions).
+    pub const BEHAVIOUR: u64 = 2;
+}
+
+/// Counters kept over the whole run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct Counters {
+    /// Ships that crossed the entrance.
+    pub entered: u64,
+    /// Ships that left at the end.
+    pub exited: u64,
+    /// Ordered pairs found with a bow inside another's area, summed over steps.
+    pub intrusions: u64,
+    /// Ship-steps with a bow outside its bank clearance.
+    pub clearance_violations: u64,
+    /// Steps at which `entered ≠ exited + present` (must stay 0).
+    pub conservation_failures: u64,
+    /// Ship-steps simulated (ship-updates).
+    pub ship_updates: u64,
+    /// Steps in the window that ended with an empty queue.
+    pub empty_queue_steps_in_window: u64,
+}
+
+/// The state of one run.
+#[derive(Debug, Clone)]
+pub struct Simulation {
+    scenario: Scenario,
+    factory: ShipFactory,
+    motion: MotionParams,
+    ships: Vec<Ship>,
+    grid: Grid,
+    queue: Queue,
+    planner: EntryPlanner,
+    arrivals_rng: ChaCha8Rng,
+    particulars_rng: ChaCha8Rng,
+    behaviour_rng: ChaCha8Rng,
+    step_index: u64,
+    counters: Counters,
+    crossings: Vec<Crossing>,
+    region: RegionSums,
+    relative: Vec<RelativePosition>,
+    next_relative_s: f64,
+}
+
+fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(stream);
+    rng
+}
+
+/// Rows (y, m) and along-row pitch (m) of the reference ship's strip
+/// packing, a hair wider than the pitch so that rounding never puts one slot
+/// inside the area ahead.
+fn lattice_rows(scenario: &Scenario) -> (Vec<f64>, f64) {
+    let width_m = scenario.fairway.width_m;
+    let b_m = scenario.reference.bank_clearance_m;
+    let packing = strip_packing(width_m, b_m, &scenario.reference.area).expect("validated width");
+    let rows_y_m = if packing.rows == 1 {
+        vec![width_m / 2.0]
+    } else {
+        (0..packing.rows)
+            .map(|m| b_m + f64::from(m) * packing.row_spacing_m)
+            .collect()
+    };
+    (rows_y_m, packing.pitch_m * (1.0 + 1e-9) + 1e-5)
+}
+
+fn planner_for(scenario: &Scenario) -> EntryPlanner {
+    let width_m = scenario.fairway.width_m;
+    let area = scenario.reference.area;
+    let b_m = scenario.reference.bank_clearance_m;
+    let mut lanes_y_m = Vec::new();
+    let mut lattice = None;
+    match scenario.entry.policy {
+        EntryPolicy::Lanes => {
+            let spacing_m = scenario.entry.lane_spacing_m.unwrap_or(area.s_m);
+            let lanes = lane_count(width_m, b_m, spacing_m).unwrap_or(1);
+            // Centre the set of lanes between the bank clearances.
+            let spare_m = (width_m - 2.0 * b_m - f64::from(lanes - 1) * spacing_m).max(0.0);
+            lanes_y_m = (0..lanes)
+                .map(|k| b_m + spare_m / 2.0 + f64::from(k) * spacing_m)
+                .collect();
+        }
+        EntryPolicy::Lattice => {
+            let (rows_y_m, pitch_m) = lattice_rows(scenario);
+            let period_s = pitch_m / kn_to_mps(scenario.reference.speed_kn);
+            lattice = Some(LatticeSlots::new(rows_y_m, period_s));
+        }
+        EntryPolicy::Earliest | EntryPolicy::Random => {}
+    }
+    EntryPlanner::new(scenario.entry.policy, width_m, lanes_y_m, lattice)
+}
+
+impl Simulation {
+    /// A fresh run of `scenario` at time 0 with an empty fairway.
+    pub fn new(scenario: &Scenario) -> Self {
+        let factory = scenario.factory();
+        let (max_r_m, max_s_m, max_speed_mps) = factory.extremes();
+        let motion = MotionParams {
+            dt_s: scenario.time.dt_s,
+            lateral_speed_mps: scenario.lateral_speed_mps,
+            max_r_m,
+            max_s_m,
+            max_speed_mps,
+        };
+        let mut arrivals_rng = stream(scenario.seed, streams::ARRIVALS);
+        let queue = Queue::new(scenario.demand, &mut arrivals_rng);
+        let mut sim = Self {
+            grid: Grid::new(
+                scenario.fairway.length_m,
+                scenario.fairway.width_m,
+                max_r_m,
+                max_s_m,
+            ),
+            planner: planner_for(scenario),
+            scenario: scenario.clone(),
+            factory,
+            motion,
+            ships: Vec::new(),
+            queue,
+            arrivals_rng,
+            particulars_rng: stream(scenario.seed, streams::PARTICULARS),
+            behaviour_rng: stream(scenario.seed, streams::BEHAVIOUR),
+            step_index: 0,
+            counters: Counters::default(),
+            crossings: Vec::new(),
+            region: RegionSums::default(),
+            relative: Vec::new(),
+            next_relative_s: scenario.measure.window_start_s,
+        };
+        if scenario.time.initial == InitialState::Lattice {
+            sim.warm_start();
+        }
+        sim
+    }
+
+    /// Fills the fairway with ships on the strip-packing slots, front to
+    /// back, skipping any slot where a drawn ship would break the rule (a
+    /// larger ship of a mixed fleet) or does not fit its bank clearance.
+    fn warm_start(&mut self) {
+        let (rows_y_m, pitch_m) = lattice_rows(&self.scenario);
+        let length_m = self.scenario.fairway.length_m;
+        let mut slots: Vec<(f64, f64)> = Vec::new();
+        for (m, &y_m) in rows_y_m.iter().enumerate() {
+            let phase_m = if m % 2 == 1 { pitch_m / 2.0 } else { 0.0 };
+            let mut x_m = length_m - pitch_m / 4.0 - phase_m;
+            while x_m > 0.0 {
+                slots.push((x_m, y_m));
+                x_m -= pitch_m;
+            }
+        }
+        slots.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.total_cmp(&b.1)));
+        let max_r_m = self.motion.max_r_m;
+        for (x_m, y_m) in slots {
+            let mut ship = self.queue.spawn(&self.factory, &mut self.particulars_rng);
+            if !(ship.y_min_m - 1e-6..=ship.y_max_m + 1e-6).contains(&y_m) {
+                continue;
+            }
+            ship.x_m = x_m;
+            ship.y_m = ship.clamp_y_m(y_m);
+            ship.entered_s = 0.0;
+            let area = ship.area();
+            let clear = self
+                .ships
+                .iter()
+                .rev()
+                .take_while(|other| other.x_m - x_m <= max_r_m)
+                .all(|other| {
+                    !other.area().contains(ship.x_m, ship.y_m)
+                        && !area.contains(other.x_m, other.y_m)
+                });
+            if clear {
+                self.ships.push(ship);
+                self.counters.entered += 1;
+            }
+        }
+        self.grid.rebuild(&self.ships);
+    }
+
+    /// Simulated time, s.
+    pub fn time_s(&self) -> f64 {
+        self.step_index as f64 * self.scenario.time.dt_s
+    }
+
+    /// Ships in the fairway, front to back.
+    pub fn ships(&self) -> &[Ship] {
+        &self.ships
+    }
+
+    /// The run's counters.
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+
+    /// Gate crossings so far, in time order.
+    pub fn crossings(&self) -> &[Crossing] {
+        &self.crossings
+    }
+
+    /// Region sums over the window so far.
+    pub fn region(&self) -> &RegionSums {
+        &self.region
+    }
+
+    /// Relative-position samples so far.
+    pub fn relative_positions(&self) -> &[RelativePosition] {
+        &self.relative
+    }
+
+    /// The scenario being run.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// Largest `r` and `s` of the fleet, m.
+    pub fn max_area_m(&self) -> (f64, f64) {
+        (self.motion.max_r_m, self.motion.max_s_m)
+    }
+
+    /// Advances the run by one time step.
+    pub fn step(&mut self) {
+        let dt_s = self.scenario.time.dt_s;
+        let t0_s = self.time_s();
+        let t1_s = t0_s + dt_s;
+        self.move_ships(t0_s);
+        self.remove_exited();
+        self.enter_ships(t0_s, t1_s);
+        self.step_index += 1;
+        self.grid.rebuild(&self.ships);
+        self.audit();
+        self.measure(t1_s);
+    }
+
+    fn move_ships(&mut self, t0_s: f64) {
+        let dt_s = self.motion.dt_s;
+        let gate_x_m = self.scenario.measure.gate_x_m;
+        let steered = self.scenario.dynamics == Dynamics::Nomoto;
+        for idx in 0..self.ships.len() {
+            let x0_m = self.ships[idx].x_m;
+            if steered {
+                let m = steered_move(&self.ships, &self.grid, &self.motion, idx);
+                let ship = &mut self.ships[idx];
+                ship.x_m += m.advance_m;
+                ship.y_m = m.y_m;
+                ship.speed_mps = m.speed_mps;
+                ship.steering = m.steering;
+            } else {
+                let chosen = choose_move(&self.ships, &self.grid, &self.motion, idx);
+                let ship = &mut self.ships[idx];
+                ship.x_m += chosen.advance_m;
+                ship.y_m = chosen.y_m;
+                ship.speed_mps = chosen.advance_m / dt_s;
+            }
+            let ship = &mut self.ships[idx];
+            self.grid.update(idx, ship.x_m, ship.y_m);
+            if let Some(t_s) = crossing_time_s(x0_m, ship.x_m, gate_x_m, t0_s, dt_s) {
+                self.crossings.push(Crossing {
+                    t_s,
+                    ship_id: ship.id,
+                    y_m: ship.y_m,
+                    lpp_m: ship.lpp_m,
+                    speed_kn: mps_to_kn(ship.speed_mps),
+                });
+            }
+        }
+        self.counters.ship_updates += self.ships.len() as u64;
+        sort_front_to_back(&mut self.ships);
+    }
+
+    fn remove_exited(&mut self) {
+        let length_m = self.scenario.fairway.length_m;
+        let gone = self.ships.iter().take_while(|s| s.x_m >= length_m).count();
+        self.ships.drain(..gone);
+        self.counters.exited += gone as u64;
+    }
+
+    fn near_entrance(&self) -> Vec<NearShip> {
+        let reach_m = self.motion.max_r_m + 2.0 * self.motion.max_speed_mps * self.motion.dt_s;
+        self.ships
+            .iter()
+            .rev()
+            .take_while(|s| s.x_m <= reach_m)
+            .map(|s| NearShip {
+                area: s.area(),
+                speed_mps: s.speed_mps,
+            })
+            .collect()
+    }
+
+    fn enter_ships(&mut self, t0_s: f64, t1_s: f64) {
+        let mut near = self.near_entrance();
+        loop {
+            self.queue.fill(
+                t1_s,
+                &self.factory,
+                &mut self.arrivals_rng,
+                &mut self.particulars_rng,
+            );
+            let Some(&(available_s, head)) = self.queue.head() else {
+                break;
+            };
+            let Some(placed) = self.planner.try_enter(
+                &head,
+                &near,
+                available_s,
+                (t0_s, t1_s),
+                &mut self.behaviour_rng,
+            ) else {
+                break;
+            };
+            self.queue.pop();
+            let mut speed_mps = placed.x_m / (t1_s - placed.crossed_s).max(f64::MIN_POSITIVE);
+            if self.scenario.dynamics == Dynamics::Nomoto {
+                // Enter no faster than the ship could still stop behind the
+                // ship ahead (which is taken to brake as hard as it can).
+                let (bound_m, leader_mps) = entry::binding(&near, placed.y_m, head.s_m);
+                let a = head.steering.decel_mps2;
+                speed_mps = speed_mps.min(crate::model::manoeuvring::safe_speed::safe_speed_mps(
+                    bound_m - placed.x_m,
+                    leader_mps,
+                    a,
+                    a,
+                    0.0,
+                ));
+            }
+            let ship = Ship {
+                x_m: placed.x_m,
+                y_m: placed.y_m,
+                speed_mps,
+                entered_s: placed.crossed_s,
+                ..head
+            };
+            let at = self.ships.partition_point(|s| s.x_m >= ship.x_m);
+            self.ships.insert(at, ship);
+            near.push(NearShip {
+                area: ship.area(),
+                speed_mps: ship.speed_mps,
+            });
+            self.counters.entered += 1;
+        }
+    }
+
+    fn audit(&mut self) {
+        self.counters.intrusions += audit::count_intrusions(&self.grid, &self.ships);
+        self.counters.clearance_violations += audit::count_clearance_violations(&self.ships);
+        let present = self.ships.len() as u64;
+        if self.counters.entered != self.counters.exited + present {
+            self.counters.conservation_failures += 1;
+        }
+    }
+
+    fn measure(&mut self, t1_s: f64) {
+        let spec = self.scenario.measure;
+        if !spec.in_window(t1_s) {
+            return;
+        }
+        self.region
+            .sample(&self.ships, spec.region_x0_m, spec.region_x1_m);
+        if self.queue.is_empty() {
+            self.counters.empty_queue_steps_in_window += 1;
+        }
+        if t1_s + 1e-9 >= self.next_relative_s {
+            relative::sample(&self.ships, t1_s, &mut self.relative);
+            self.next_relative_s += spec.relative_sample_s;
+        }
+    }
+}

@@ -1,0 +1,265 @@
+//! Longitudinal motion and lateral shifts (`docs/simulator.md` §3, kinematic).
+//!
+//! Ships are updated front to back. Each advances by the largest distance up
+//! to `V0·dt` that keeps its bow out of the areas of the ships at or ahead of
+//! it, which have already moved this step: a closed form
+//! ([`PlacedArea::max_follower_bow_x_m`]), so no iteration is needed. A ship
+//! held below `V0` may shift across by at most `v_lat·dt`, to a position where
+//! it can go faster and where its own area covers no follower's bow.
+
+use super::grid::Grid;
+use crate::blocking::rule::PlacedArea;
+use crate::fleet::ship::Ship;
+use crate::model::manoeuvring::nomoto::FirstOrder;
+use crate::model::manoeuvring::safe_speed::safe_speed_mps;
+
+/// Fraction of a step by which a ship must be held, and a lateral shift
+/// must gain, before it shifts across.
+pub const HELD_TOLERANCE: f64 = 1e-6;
+
+/// Reach of the neighbour queries, fixed for a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MotionParams {
+    /// Time step, s.
+    pub dt_s: f64,
+    /// Largest lateral speed, m/s (0: no lateral moves).
+    pub lateral_speed_mps: f64,
+    /// Largest `r` in the fleet, m.
+    pub max_r_m: f64,
+    /// Largest `s` in the fleet, m.
+    pub max_s_m: f64,
+    /// Largest desired speed in the fleet, m/s.
+    pub max_speed_mps: f64,
+}
+
+impl MotionParams {
+    fn max_step_m(&self) -> f64 {
+        self.max_speed_mps * self.dt_s
+    }
+
+    fn lateral_step_m(&self) -> f64 {
+        self.lateral_speed_mps * self.dt_s
+    }
+}
+
+/// Largest bow position for ship `idx` at lateral position `y_m`, given every
+/// other ship whose bow is at or ahead of its own (current positions).
+pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, y_m: f64) -> f64 {
+    bound_and_leader(ships, grid, p, idx, y_m).0
+}
+
+/// [`forward_bound_m`] and the index of the ship that sets it, if any.
+pub fn bound_and_leader(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    y_m: f64,
+) -> (f64, Option<usize>) {
+    let me = &ships[idx];
+    let mut leader = None;
+    let reach_y_m = p.max_s_m.max(me.s_m) + p.lateral_step_m();
+    let mut bound = f64::INFINITY;
+    // The grid holds positions from the start of the step; ships ahead have
+    // since moved forward by at most one step.
+    grid.for_each_near(
+        me.x_m - p.max_step_m(),
+        me.x_m + p.max_r_m + 2.0 * p.max_step_m(),
+        y_m - reach_y_m,
+        y_m + reach_y_m,
+        |other| {
+            if other.x_m >= me.x_m && other.index as usize != idx {
+                let b = other.area().max_follower_bow_x_m(y_m, me.s_m);
+                if b < bound {
+                    bound = b;
+                    leader = Some(other.index as usize);
+                }
+            }
+        },
+    );
+    (bound, leader)
+}
+
+/// Whether ship `idx`, moved to `(x_m, y_m)`, keeps every ship behind it
+/// out of its own area (the rule "both ways").
+pub fn followers_clear(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    x_m: f64,
+    y_m: f64,
+) -> bool {
+    let me = &ships[idx];
+    let area = PlacedArea {
+        x_m,
+        y_m,
+        r_m: me.r_m,
+        s_m: me.s_m,
+    };
+    let mut clear = true;
+    grid.for_each_near(
+        x_m - me.r_m - p.max_step_m(),
+        x_m + p.max_step_m(),
+        y_m - me.s_m,
+        y_m + me.s_m,
+        |other| {
+            if other.x_m < me.x_m && area.contains(other.x_m, other.y_m) {
+                clear = false;
+            }
+        },
+    );
+    clear
+}
+
+/// The move chosen for one ship this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Move {
+    /// Forward advance, m (≥ 0).
+    pub advance_m: f64,
+    /// New lateral position, m.
+    pub y_m: f64,
+}
+
+/// Chooses ship `idx`'s move: straight ahead as far as allowed, or, when
+/// held below `V0` and lateral moves are on, the better of a shift to either
+/// side (ties to the lower `y`).
+pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
+    let me = &ships[idx];
+    let desired_m = me.desired_speed_mps * p.dt_s;
+    let straight_m = (forward_bound_m(ships, grid, p, idx, me.y_m) - me.x_m).clamp(0.0, desired_m);
+    let mut best = Move {
+        advance_m: straight_m,
+        y_m: me.y_m,
+    };
+    // "Held" means held by more than rounding: a ship sailing exactly on the
+    // edge of the area ahead at the same speed must not start to wander.
+    let slack_m = HELD_TOLERANCE * desired_m;
+    if straight_m >= desired_m - slack_m || p.lateral_speed_mps <= 0.0 {
+        return best;
+    }
+    for side in [-1.0, 1.0] {
+        let y_m = me.clamp_y_m(me.y_m + side * p.lateral_step_m());
+        if y_m == me.y_m {
+            continue;
+        }
+        let bound_m = forward_bound_m(ships, grid, p, idx, y_m);
+        if bound_m < me.x_m {
+            continue;
+        }
+        let advance_m = (bound_m - me.x_m).min(desired_m);
+        if advance_m > best.advance_m + slack_m
+            && followers_clear(ships, grid, p, idx, me.x_m + advance_m, y_m)
+        {
+            best = Move { advance_m, y_m };
+        }
+    }
+    best
+}
+
+/// Restores front-to-back order (x descending) after a step. Ships rarely
+/// change order, so insertion sort is linear in practice; it is stable, so
+/// ties keep their previous order and the run stays deterministic.
+pub fn sort_front_to_back(ships: &mut [Ship]) {
+    for i in 1..ships.len() {
+        let mut j = i;
+        while j > 0 && ships[j - 1].x_m < ships[j].x_m {
+            ships.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+}
+
+/// Gain of the heading autopilot, rudder per radian of heading error.
+pub const AUTOPILOT_GAIN: f64 = 2.0;
+/// Largest heading the autopilot orders for a lateral move, rad (about 14°).
+pub const MAX_ORDERED_HEADING_RAD: f64 = 0.25;
+/// Largest rudder angle, rad (35°).
+pub const MAX_RUDDER_RAD: f64 = 0.610_865_238;
+
+/// A ship's move under the Nomoto dynamics.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteeredMove {
+    /// Forward advance, m.
+    pub advance_m: f64,
+    /// New lateral position, m.
+    pub y_m: f64,
+    /// New speed, m/s.
+    pub speed_mps: f64,
+    /// New steering state.
+    pub steering: crate::fleet::ship::Steering,
+}
+
+/// Ship `idx`'s move under the Nomoto dynamics (`docs/simulator.md` §3
+/// "Dynamics"): the speed aims at the safe speed behind the ships ahead but
+/// changes by at most `a dt` per step (`a = V0²/(2 D_stop)`) and the step
+/// aims to stay behind the area edge ahead; a held ship
+/// that the kinematic rule would shift across instead steers, through a
+/// heading autopilot with the rule's rudder rate and the K–T response. The
+/// rule is not enforced: what the dynamics cannot avoid is counted as an
+/// intrusion.
+pub fn steered_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> SteeredMove {
+    let me = &ships[idx];
+    let st = me.steering;
+    let dt = p.dt_s;
+    let (bound_m, leader) = bound_and_leader(ships, grid, p, idx, me.y_m);
+    let safe = match leader {
+        Some(j) if bound_m.is_finite() => {
+            let l = &ships[j];
+            // Reaction time neglected, as in eq. 12–13 (and so no dependence on dt).
+            safe_speed_mps(
+                bound_m - me.x_m,
+                l.speed_mps,
+                l.steering.decel_mps2,
+                st.decel_mps2,
+                0.0,
+            )
+        }
+        _ => f64::INFINITY,
+    };
+    // Gipps' safe speed plans for the stop; the rule itself also caps the
+    // step at the area edge ahead. Only the deceleration limit can break it.
+    let within_rule = ((bound_m - me.x_m) / dt).max(0.0);
+    let target = safe.min(within_rule).min(me.desired_speed_mps);
+    let speed_mps = target
+        .clamp(
+            me.speed_mps - st.decel_mps2 * dt,
+            me.speed_mps + st.decel_mps2 * dt,
+        )
+        .max(0.0);
+    // Heading order: towards the side the kinematic rule would shift to.
+    let held = target < me.desired_speed_mps * (1.0 - HELD_TOLERANCE);
+    let ordered_heading = if held && p.lateral_speed_mps > 0.0 {
+        let side = (choose_move(ships, grid, p, idx).y_m - me.y_m).signum();
+        let sin = (p.lateral_speed_mps / me.desired_speed_mps).min(MAX_ORDERED_HEADING_RAD.sin());
+        side * sin.asin()
+    } else {
+        0.0
+    };
+    let order = (AUTOPILOT_GAIN * (ordered_heading - st.heading_rad - st.t_s * st.yaw_rate_per_s))
+        .clamp(-MAX_RUDDER_RAD, MAX_RUDDER_RAD);
+    let max_turn = crate::model::manoeuvring::steering::rule_rate_deg_per_s().to_radians() * dt;
+    let rudder_rad = st.rudder_rad + (order - st.rudder_rad).clamp(-max_turn, max_turn);
+    // Exact first-order yaw response over the step, rudder at mid-step.
+    let response = FirstOrder {
+        k_per_s: st.k_per_s,
+        t_s: st.t_s,
+    };
+    let (yaw_rate_per_s, dpsi) =
+        response.step(st.yaw_rate_per_s, 0.5 * (st.rudder_rad + rudder_rad), dt);
+    let mid = st.heading_rad + 0.5 * dpsi;
+    // The new speed holds over the step, so the rule's cap on it is a cap on
+    // the advance.
+    let step_m = speed_mps * dt;
+    SteeredMove {
+        advance_m: step_m * mid.cos(),
+        y_m: me.clamp_y_m(me.y_m + step_m * mid.sin()),
+        speed_mps,
+        steering: crate::fleet::ship::Steering {
+            heading_rad: st.heading_rad + dpsi,
+            yaw_rate_per_s,
+            rudder_rad,
+            ..st
+        },
+    }
+}

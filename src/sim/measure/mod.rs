@@ -1,0 +1,7 @@
+//! Measurement (`docs/simulator.md` §5), as traffic engineering does it: a gate
+//! line for flow and headways, a region for density and space-mean speed,
+//! the saturation flag, and relative positions of followers.
+
+pub mod gate;
+pub mod region;
+pub mod relative;

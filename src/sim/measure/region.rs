@@ -1,0 +1,58 @@
+//! Density and space-mean speed in a region, averaged over the window.
+
+use serde::Serialize;
+
+use crate::fleet::ship::Ship;
+use crate::model::units::{M2_PER_KM2, mps_to_kn};
+
+/// Running sums over region samples.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct RegionSums {
+    /// Samples taken.
+    pub samples: u64,
+    /// Sum over samples of the bows inside.
+    pub bows: f64,
+    /// Sum over samples of `Σ r_i s_i` of the bows inside, m².
+    pub r_s_m2: f64,
+    /// Sum over samples of `Σ u_i` of the bows inside, m/s.
+    pub speed_mps: f64,
+}
+
+impl RegionSums {
+    /// Adds one sample of the ships whose bow is in `[x0_m, x1_m]`.
+    pub fn sample(&mut self, ships: &[Ship], x0_m: f64, x1_m: f64) {
+        self.samples += 1;
+        for s in ships.iter().filter(|s| (x0_m..=x1_m).contains(&s.x_m)) {
+            self.bows += 1.0;
+            self.r_s_m2 += s.r_m * s.s_m;
+            self.speed_mps += s.speed_mps;
+        }
+    }
+}
+
+/// Averages over the window.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RegionStats {
+    /// Mean bow density, per km².
+    pub density_per_km2: f64,
+    /// Mean packing number `Σ r_i s_i / area` (= `ρ r s` for one size).
+    pub packing_rs: f64,
+    /// Space-mean speed, kn.
+    pub space_mean_speed_kn: f64,
+}
+
+impl RegionSums {
+    /// The window averages for a region of `area_m2`.
+    pub fn stats(&self, area_m2: f64) -> RegionStats {
+        let samples = self.samples.max(1) as f64;
+        RegionStats {
+            density_per_km2: self.bows / samples / area_m2 * M2_PER_KM2,
+            packing_rs: self.r_s_m2 / samples / area_m2,
+            space_mean_speed_kn: if self.bows > 0.0 {
+                mps_to_kn(self.speed_mps / self.bows)
+            } else {
+                f64::NAN
+            },
+        }
+    }
+}

@@ -1,0 +1,256 @@
+//! One simulation run, start to finish, and its summary (`docs/simulator.md` §5):
+//! every measured capacity is reported next to its theory.
+
+use std::time::Instant;
+
+use serde::Serialize;
+
+use crate::fleet::ship::Ship;
+use crate::model::traffic::theory::CapacityTheory;
+use crate::scenario::Scenario;
+use crate::sim::engine::Simulation;
+use crate::sim::measure::gate::{Crossing, gate_flow};
+use crate::sim::measure::relative::RelativePosition;
+
+/// The theory printed beside a run (`docs/simulator.md` §5 "Theory alongside").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TheoryAlongside {
+    /// Length of the reference ship the theory is evaluated for, m.
+    pub reference_lpp_m: f64,
+    /// Eq. 10 (with eq. 11 for a fixed group speed), ships/h.
+    pub eq10_ships_per_h: f64,
+    /// Low end of the ±0.14 band, ships/h.
+    pub eq10_low_ships_per_h: f64,
+    /// High end of the ±0.14 band, ships/h.
+    pub eq10_high_ships_per_h: f64,
+    /// Densest staggered strip packing (Appendix III), ships/h.
+    pub strip_ships_per_h: f64,
+    /// Its rows.
+    pub strip_rows: u32,
+    /// Its packing number `ρ r s`.
+    pub strip_packing_rs: f64,
+    /// Oler's upper bound for any arrangement, ships/h.
+    pub strip_upper_bound_ships_per_h: f64,
+    /// Lanes (Appendix IV), ships/h.
+    pub lanes_ships_per_h: f64,
+    /// Number of lanes.
+    pub lanes: u32,
+    /// Hexagonal packing number `2/√3`.
+    pub hex_packing_rs: f64,
+}
+
+impl From<&CapacityTheory> for TheoryAlongside {
+    fn from(t: &CapacityTheory) -> Self {
+        Self {
+            reference_lpp_m: t.lpp_m,
+            eq10_ships_per_h: t.eq10.ships_per_h,
+            eq10_low_ships_per_h: t.eq10.low_ships_per_h,
+            eq10_high_ships_per_h: t.eq10.high_ships_per_h,
+            strip_ships_per_h: t.strip.ships_per_h,
+            strip_rows: t.strip.rows,
+            strip_packing_rs: t.strip.packing_rs,
+            strip_upper_bound_ships_per_h: t.strip.upper_bound_ships_per_h,
+            lanes_ships_per_h: t.lanes.ships_per_h,
+            lanes: t.lanes.lanes,
+            hex_packing_rs: t.hex.packing_rs,
+        }
+    }
+}
+
+/// The wind's effect on the reference ship, and the theory in that wind.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WindSummary {
+    /// Relative wind, drift and swept width of the reference ship.
+    pub reference: crate::model::wind::drift::WindEffect,
+    /// `s` of the reference ship widened by its extra swept width, m.
+    pub s_in_wind_m: f64,
+    /// Strip packing with the widened area (possible capacity), ships/h.
+    pub possible_strip_ships_per_h: f64,
+    /// Lanes with the widened area, ships/h.
+    pub possible_lanes_ships_per_h: f64,
+    /// Measured flow over the possible strip capacity.
+    pub ratio_to_possible_strip: f64,
+}
+
+/// The summary of one run: `summary.json`, and what `--json` prints.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// Scenario name.
+    pub name: String,
+    /// Seed.
+    pub seed: u64,
+    /// Bows crossing the gate per hour of window.
+    pub flow_ships_per_h: f64,
+    /// Crossings in the window.
+    pub crossings: u64,
+    /// Mean time headway at the gate, s.
+    pub headway_mean_s: f64,
+    /// Coefficient of variation of the time headways.
+    pub headway_cv: f64,
+    /// Mean bow density in the region, per km².
+    pub density_per_km2: f64,
+    /// Packing number `ρ r s` in the region.
+    pub packing_rs: f64,
+    /// Space-mean speed in the region, kn.
+    pub space_mean_speed_kn: f64,
+    /// `flow / (density · W · speed)`: 1 when `q = k v` holds.
+    pub flow_over_kv: f64,
+    /// Whether the queue stayed non-empty through the window. A flow measured
+    /// without saturation is not a capacity.
+    pub saturated: bool,
+    /// Ships that entered.
+    pub ships_entered: u64,
+    /// Ships that left at the end.
+    pub ships_exited: u64,
+    /// Ships in the fairway at the end.
+    pub ships_present: u64,
+    /// Intrusions into blocking areas, summed over steps (0 in the
+    /// kinematic model).
+    pub intrusions: u64,
+    /// Ship-steps with a bow outside its bank clearance.
+    pub clearance_violations: u64,
+    /// Steps at which ships were not conserved.
+    pub conservation_failures: u64,
+    /// The same case in theory.
+    pub theory: TheoryAlongside,
+    /// Measured flow over eq. 10.
+    pub ratio_to_eq10: f64,
+    /// Measured flow over the strip packing.
+    pub ratio_to_strip: f64,
+    /// Measured flow over lanes.
+    pub ratio_to_lanes: f64,
+    /// Measured packing over the strip optimum's packing.
+    pub packing_over_strip: f64,
+    /// The wind on the reference ship and the possible capacity in it, if
+    /// there is a wind.
+    pub wind: Option<WindSummary>,
+    /// Relative-position samples kept (at most `relative::MAX_SAMPLES`).
+    pub relative_samples: u64,
+    /// Notes on how to read this run; empty when none apply.
+    pub warnings: Vec<String>,
+    /// Steps simulated.
+    pub steps: u64,
+    /// Ship-updates (ship-steps) simulated.
+    pub ship_updates: u64,
+    /// Wall-clock time of the simulation, s (the only field that is not
+    /// reproducible).
+    pub wall_s: f64,
+}
+
+/// Everything a run produces.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    /// The summary.
+    pub summary: RunSummary,
+    /// The full theory of the reference case.
+    pub theory: CapacityTheory,
+    /// Gate crossings, in time order.
+    pub crossings: Vec<Crossing>,
+    /// Relative positions sampled in the window.
+    pub relative_positions: Vec<RelativePosition>,
+    /// Ships in the fairway at the end, front to back.
+    pub final_ships: Vec<Ship>,
+}
+
+/// Runs `scenario` to the end of its window. `progress(done, total)` is
+/// called every few hundred steps.
+pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(u64, u64)) -> RunOutput {
+    let started = Instant::now();
+    let mut sim = Simulation::new(scenario);
+    let steps = scenario.steps();
+    for step in 0..steps {
+        sim.step();
+        if step % 256 == 255 {
+            progress(step + 1, steps);
+        }
+    }
+    progress(steps, steps);
+    let wall_s = started.elapsed().as_secs_f64();
+    finish(&sim, steps, wall_s)
+}
+
+fn wind_summary(scenario: &Scenario, flow: f64) -> Option<WindSummary> {
+    let reference = scenario.reference.wind?;
+    let possible = scenario.possible_theory.as_ref()?;
+    Some(WindSummary {
+        reference,
+        s_in_wind_m: possible.s_m,
+        possible_strip_ships_per_h: possible.strip.ships_per_h,
+        possible_lanes_ships_per_h: possible.lanes.ships_per_h,
+        ratio_to_possible_strip: flow / possible.strip.ships_per_h,
+    })
+}
+
+fn run_warnings(scenario: &Scenario, relative_samples: usize) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if relative_samples >= crate::sim::measure::relative::MAX_SAMPLES {
+        warnings.push(format!(
+            "relative positions stopped at {relative_samples} samples; raise measure.relative_sample_s"
+        ));
+    }
+    if scenario.time.initial == crate::scenario::InitialState::Lattice {
+        let reach_s =
+            scenario.measure.gate_x_m / crate::model::units::kn_to_mps(scenario.reference.speed_kn);
+        if scenario.measure.window_start_s < reach_s {
+            warnings.push(format!(
+                "warm start: the window opens at {:.0} s, before ships that entered reach the gate \
+                 (about {reach_s:.0} s), so the flow measures the initial lattice, not the entry policy",
+                scenario.measure.window_start_s
+            ));
+        }
+    }
+    warnings
+}
+
+fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
+    let scenario = sim.scenario();
+    let theory = scenario.theory.clone();
+    let spec = scenario.measure;
+    let gate = gate_flow(sim.crossings(), spec.window_start_s, spec.window_end_s);
+    let region_area_m2 = (spec.region_x1_m - spec.region_x0_m) * scenario.fairway.width_m;
+    let region = sim.region().stats(region_area_m2);
+    let counters = *sim.counters();
+    let alongside = TheoryAlongside::from(&theory);
+    let flow = gate.flow_ships_per_h;
+    let kv_ships_per_h = region.density_per_km2 / 1e6
+        * scenario.fairway.width_m
+        * crate::model::units::kn_to_mps(region.space_mean_speed_kn)
+        * 3600.0;
+    let summary = RunSummary {
+        name: scenario.name.clone(),
+        seed: scenario.seed,
+        flow_ships_per_h: flow,
+        crossings: gate.crossings,
+        headway_mean_s: gate.headway_mean_s,
+        headway_cv: gate.headway_cv,
+        density_per_km2: region.density_per_km2,
+        packing_rs: region.packing_rs,
+        space_mean_speed_kn: region.space_mean_speed_kn,
+        flow_over_kv: flow / kv_ships_per_h,
+        saturated: counters.empty_queue_steps_in_window == 0,
+        ships_entered: counters.entered,
+        ships_exited: counters.exited,
+        ships_present: sim.ships().len() as u64,
+        intrusions: counters.intrusions,
+        clearance_violations: counters.clearance_violations,
+        conservation_failures: counters.conservation_failures,
+        theory: alongside,
+        ratio_to_eq10: flow / alongside.eq10_ships_per_h,
+        ratio_to_strip: flow / alongside.strip_ships_per_h,
+        ratio_to_lanes: flow / alongside.lanes_ships_per_h,
+        packing_over_strip: region.packing_rs / alongside.strip_packing_rs,
+        wind: wind_summary(scenario, flow),
+        relative_samples: sim.relative_positions().len() as u64,
+        warnings: run_warnings(scenario, sim.relative_positions().len()),
+        steps,
+        ship_updates: counters.ship_updates,
+        wall_s,
+    };
+    RunOutput {
+        summary,
+        theory,
+        crossings: sim.crossings().to_vec(),
+        relative_positions: sim.relative_positions().to_vec(),
+        final_ships: sim.ships().to_vec(),
+    }
+}

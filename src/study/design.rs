@@ -1,0 +1,290 @@
+//! Designer tools (`fairway rudder`, `fairway manoeuvre`): the rudder-area
+//! rules and the standard manoeuvres of `docs/models.md` §2, with every input
+//! echoed next to its result. Field names are the JSON contract.
+
+use serde::Serialize;
+
+use crate::model::manoeuvring::manoeuvre::{
+    ManoeuvreShip, TurningCircle, ZigZag, default_indices, turning_circle, zigzag,
+};
+use crate::model::manoeuvring::nomoto::norrbin_p;
+use crate::model::manoeuvring::rudder::{
+    Hull, NkInputs, dnv, murahashi_yamada_stability, murahashi_yamada_turning, nk,
+};
+use crate::model::manoeuvring::steering::{RULE_TIME_S, rule_rate_deg_per_s};
+use crate::model::regression::{ADVANCE, TACTICAL_DIAMETER, TRANSFER, TURNING_RADIUS};
+use crate::model::traffic::speed::regression_speed_kn;
+use crate::model::units::{kn_to_mps, lambda_from_lpp};
+
+/// Flow-straightening coefficient `γ` of eq. 2 when none is given. The
+/// paper gives no value; 0.5 is an assumption, reported with every result.
+pub const DEFAULT_GAMMA: f64 = 0.5;
+
+/// Murahashi–Yamada results.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MurahashiYamada {
+    /// Course-stability requirement, eq. 2.
+    pub stability: f64,
+    /// Turning requirement, eq. 3.
+    pub turning: f64,
+    /// The larger of the two.
+    pub required: f64,
+    /// `γ` used in eq. 2.
+    pub gamma: f64,
+}
+
+/// `fairway rudder`: `A_R / (L d)` by each rule.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RudderReport {
+    /// The hull.
+    pub hull: Hull,
+    /// `p = B C_B / d`.
+    pub p: f64,
+    /// `k = 2 d / L`.
+    pub k: f64,
+    /// DNV 1964, eq. 1.
+    pub dnv: f64,
+    /// Murahashi–Yamada, eq. 2–3.
+    pub murahashi_yamada: MurahashiYamada,
+    /// NK proposal inputs, when given.
+    pub nk_inputs: Option<NkInputs>,
+    /// NK proposal at the rule's 28 s, eq. 4–7 (absent without its inputs,
+    /// or when no area allows 28 s).
+    pub nk: Option<f64>,
+}
+
+impl RudderReport {
+    /// Evaluates every rule.
+    pub fn new(hull: Hull, gamma: f64, nk_inputs: Option<NkInputs>) -> Self {
+        let stability = murahashi_yamada_stability(&hull, gamma);
+        let turning = murahashi_yamada_turning(&hull);
+        Self {
+            p: hull.p(),
+            k: hull.k(),
+            dnv: dnv(&hull),
+            murahashi_yamada: MurahashiYamada {
+                stability,
+                turning,
+                required: stability.max(turning),
+                gamma,
+            },
+            nk: nk_inputs.as_ref().and_then(|i| nk(&hull, i, RULE_TIME_S)),
+            nk_inputs,
+            hull,
+        }
+    }
+}
+
+/// Fujii's Table 2 values for the same ship, to compare with.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Table2Turning {
+    /// Advance `D_A`, m.
+    pub advance_m: f64,
+    /// Transfer `D_t`, m.
+    pub transfer_m: f64,
+    /// Tactical diameter `D_T`, m.
+    pub tactical_diameter_m: f64,
+    /// Steady turning radius `D_p`, m.
+    pub turning_radius_m: f64,
+}
+
+/// `fairway manoeuvre`: turning circle and zig-zag of one ship.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ManoeuvreReport {
+    /// Length, m.
+    pub lpp_m: f64,
+    /// Speed, kn.
+    pub speed_kn: f64,
+    /// `K′`.
+    pub k_prime: f64,
+    /// `T′`.
+    pub t_prime: f64,
+    /// Where `K′`, `T′` came from.
+    pub indices_source: &'static str,
+    /// `K`, 1/s.
+    pub k_per_s: f64,
+    /// `T`, s.
+    pub t_s: f64,
+    /// Norrbin's P (eq. 8).
+    pub norrbin_p: f64,
+    /// Steering-gear rate, °/s.
+    pub rudder_rate_deg_per_s: f64,
+    /// Turning-circle rudder, degrees.
+    pub rudder_deg: f64,
+    /// Advance, m.
+    pub advance_m: f64,
+    /// Transfer, m.
+    pub transfer_m: f64,
+    /// Tactical diameter, m.
+    pub tactical_diameter_m: f64,
+    /// Steady radius from the track, m.
+    pub steady_radius_m: f64,
+    /// Analytic steady radius `V/(K δ)`, m.
+    pub analytic_radius_m: f64,
+    /// 10°/10° zig-zag.
+    pub zigzag: ZigZag,
+    /// Fujii's Table 2 turning values for this length (medians).
+    pub table2: Table2Turning,
+}
+
+/// Why a manoeuvre cannot be simulated.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DesignError {
+    /// A number that must be positive is not.
+    #[error("{name} must be a finite number > 0, got {value}")]
+    NotPositive {
+        /// Which input.
+        name: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// Only one of K′ and T′ was given.
+    #[error("give both --k-prime and --t-prime, or neither (for the Table 2 fit)")]
+    HalfIndices,
+    /// The rudder angle is outside (0°, 45°].
+    #[error("--rudder-deg must be in (0, 45], got {0}")]
+    BadRudder(f64),
+    /// C_B outside (0, 1].
+    #[error("--cb must be in (0, 1], got {0}")]
+    BadCb(f64),
+    /// Some but not all of the NK proposal's inputs were given.
+    #[error(
+        "the NK rule needs all of --speed-kn, --propeller-diameter, --rudder-height and --aspect-ratio"
+    )]
+    PartialNk,
+}
+
+/// The NK proposal's inputs: all four, or none.
+///
+/// ```
+/// use fairway::study::design::{DesignError, nk_inputs};
+/// assert_eq!(nk_inputs(None, None, None, None), Ok(None));
+/// assert_eq!(nk_inputs(Some(14.0), None, None, None), Err(DesignError::PartialNk));
+/// assert!(nk_inputs(Some(14.0), Some(4.0), Some(5.0), Some(1.5)).unwrap().is_some());
+/// ```
+pub fn nk_inputs(
+    speed_kn: Option<f64>,
+    propeller_diameter_m: Option<f64>,
+    rudder_height_m: Option<f64>,
+    aspect_ratio: Option<f64>,
+) -> Result<Option<NkInputs>, DesignError> {
+    match (
+        speed_kn,
+        propeller_diameter_m,
+        rudder_height_m,
+        aspect_ratio,
+    ) {
+        (Some(speed_kn), Some(d), Some(h), Some(aspect)) => Ok(Some(NkInputs {
+            speed_kn,
+            propeller_diameter_m: d,
+            rudder_height_m: h,
+            aspect_ratio: aspect,
+        })),
+        (None, None, None, None) => Ok(None),
+        _ => Err(DesignError::PartialNk),
+    }
+}
+
+/// `(K′, T′)` given together, or neither (the Table 2 fit).
+pub fn indices(
+    k_prime: Option<f64>,
+    t_prime: Option<f64>,
+) -> Result<Option<(f64, f64)>, DesignError> {
+    match (k_prime, t_prime) {
+        (Some(k), Some(t)) => Ok(Some((k, t))),
+        (None, None) => Ok(None),
+        _ => Err(DesignError::HalfIndices),
+    }
+}
+
+/// Checks that `value` is a positive finite number.
+pub fn positive(name: &'static str, value: f64) -> Result<f64, DesignError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(DesignError::NotPositive { name, value })
+    }
+}
+
+impl ManoeuvreReport {
+    /// Simulates the turning circle at `rudder_deg` and a 10°/10° zig-zag.
+    pub fn new(
+        lpp_m: f64,
+        indices: Option<(f64, f64)>,
+        speed_kn: Option<f64>,
+        rudder_deg: f64,
+    ) -> Result<Self, DesignError> {
+        positive("--lpp", lpp_m)?;
+        if !(rudder_deg > 0.0 && rudder_deg <= 45.0) {
+            return Err(DesignError::BadRudder(rudder_deg));
+        }
+        let speed_kn = positive(
+            "--speed-kn",
+            speed_kn.unwrap_or_else(|| regression_speed_kn(lpp_m)),
+        )?;
+        let ((k_prime, t_prime), indices_source) = match indices {
+            Some((k, t)) => (
+                (positive("--k-prime", k)?, positive("--t-prime", t)?),
+                "given",
+            ),
+            None => (
+                default_indices(lpp_m),
+                "fitted to Fujii Table 2: K′ from D_p at 35°, T′ from D_A (eq. 4 speed)",
+            ),
+        };
+        let ship = ManoeuvreShip {
+            lpp_m,
+            speed_mps: kn_to_mps(speed_kn),
+            k_prime,
+            t_prime,
+            rudder_rate_deg_per_s: rule_rate_deg_per_s(),
+        };
+        let model = ship.model();
+        let TurningCircle {
+            advance_m,
+            transfer_m,
+            tactical_diameter_m,
+            steady_radius_m,
+            analytic_radius_m,
+            ..
+        } = turning_circle(&ship, rudder_deg);
+        let lambda = lambda_from_lpp(lpp_m);
+        Ok(Self {
+            lpp_m,
+            speed_kn,
+            k_prime,
+            t_prime,
+            indices_source,
+            k_per_s: model.k_per_s,
+            t_s: model.t_s,
+            norrbin_p: norrbin_p(k_prime, t_prime),
+            rudder_rate_deg_per_s: ship.rudder_rate_deg_per_s,
+            rudder_deg,
+            advance_m,
+            transfer_m,
+            tactical_diameter_m,
+            steady_radius_m,
+            analytic_radius_m,
+            zigzag: zigzag(&ship, 10.0, 10.0),
+            table2: Table2Turning {
+                advance_m: ADVANCE.median(lambda),
+                transfer_m: TRANSFER.median(lambda),
+                tactical_diameter_m: TACTICAL_DIAMETER.median(lambda),
+                turning_radius_m: TURNING_RADIUS.median(lambda),
+            },
+        })
+    }
+}
+
+/// Checks a hull's inputs.
+pub fn hull(lpp_m: f64, beam_m: f64, draught_m: f64, cb: f64) -> Result<Hull, DesignError> {
+    if !(cb > 0.0 && cb <= 1.0) {
+        return Err(DesignError::BadCb(cb));
+    }
+    Ok(Hull {
+        lpp_m: positive("--lpp", lpp_m)?,
+        beam_m: positive("--beam", beam_m)?,
+        draught_m: positive("--draught", draught_m)?,
+        cb,
+    })
+}

@@ -1,0 +1,419 @@
+//! `runs.csv`: one typed [`RunRecord`] per run. The fields of
+//! [`RunMetrics`] are the columns after `task_id, grid_point, <axis keys…>`;
+//! nothing else lists them. Records are built once and written as they are,
+//! by a whole sweep or by a shard, so a merge of shards gives the same bytes
+//! as one run. `wall_s` is left out: it is the one value that is not
+//! reproducible.
+//!
+//! Numbers are written in Rust's shortest round-trip decimal form (never an
+//! exponent), and every field is type-checked when a file is read back.
+
+use serde::de::{self, Visitor};
+use serde::{Deserialize, Serialize};
+
+use super::grid::{Sweep, Task};
+use crate::scenario::Scenario;
+use crate::sim::run::RunSummary;
+
+/// Writes an `f64` as `Display` does: `25`, `0.5`, `0.0000001`.
+fn display<S: serde::Serializer>(value: &f64, serializer: S) -> Result<S::Ok, S::Error> {
+    serializer.collect_str(value)
+}
+
+/// The measured and theoretical values of one run: the columns of
+/// `runs.csv` after the task and its axis values, in order.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RunMetrics {
+    /// Replicate index.
+    pub replicate: u32,
+    /// The run's seed.
+    pub seed: u64,
+    /// Reference ship length, m.
+    #[serde(serialize_with = "display")]
+    pub reference_lpp_m: f64,
+    /// Fairway width, m.
+    #[serde(serialize_with = "display")]
+    pub width_m: f64,
+    /// Width over the reference ship's `s`.
+    #[serde(serialize_with = "display")]
+    pub width_over_s: f64,
+    /// Reference `r`, m.
+    #[serde(serialize_with = "display")]
+    pub r_m: f64,
+    /// Reference `s`, m.
+    #[serde(serialize_with = "display")]
+    pub s_m: f64,
+    /// Measured flow, ships/h.
+    #[serde(serialize_with = "display")]
+    pub flow_ships_per_h: f64,
+    /// Gate crossings in the window.
+    pub crossings: u64,
+    /// Mean time headway, s.
+    #[serde(serialize_with = "display")]
+    pub headway_mean_s: f64,
+    /// Coefficient of variation of the headways.
+    #[serde(serialize_with = "display")]
+    pub headway_cv: f64,
+    /// Bow density, per km².
+    #[serde(serialize_with = "display")]
+    pub density_per_km2: f64,
+    /// Packing number `ρ r s`.
+    #[serde(serialize_with = "display")]
+    pub packing_rs: f64,
+    /// Space-mean speed, kn.
+    #[serde(serialize_with = "display")]
+    pub space_mean_speed_kn: f64,
+    /// `q / (k W v)`.
+    #[serde(serialize_with = "display")]
+    pub flow_over_kv: f64,
+    /// Whether the queue stayed non-empty through the window.
+    pub saturated: bool,
+    /// Ships that entered.
+    pub ships_entered: u64,
+    /// Ships that left.
+    pub ships_exited: u64,
+    /// Ships present at the end.
+    pub ships_present: u64,
+    /// Intrusions, summed over steps.
+    pub intrusions: u64,
+    /// Ship-steps outside the bank clearance.
+    pub clearance_violations: u64,
+    /// Eq. 10, ships/h.
+    #[serde(serialize_with = "display")]
+    pub eq10_ships_per_h: f64,
+    /// Low end of eq. 10's band, ships/h.
+    #[serde(serialize_with = "display")]
+    pub eq10_low_ships_per_h: f64,
+    /// High end of eq. 10's band, ships/h.
+    #[serde(serialize_with = "display")]
+    pub eq10_high_ships_per_h: f64,
+    /// Strip packing, ships/h.
+    #[serde(serialize_with = "display")]
+    pub strip_ships_per_h: f64,
+    /// Its rows.
+    pub strip_rows: u32,
+    /// Its packing number.
+    #[serde(serialize_with = "display")]
+    pub strip_packing_rs: f64,
+    /// Oler's bound, ships/h.
+    #[serde(serialize_with = "display")]
+    pub strip_upper_bound_ships_per_h: f64,
+    /// Lanes, ships/h.
+    #[serde(serialize_with = "display")]
+    pub lanes_ships_per_h: f64,
+    /// Number of lanes.
+    pub lanes: u32,
+    /// Flow over eq. 10.
+    #[serde(serialize_with = "display")]
+    pub ratio_to_eq10: f64,
+    /// Flow over the strip packing.
+    #[serde(serialize_with = "display")]
+    pub ratio_to_strip: f64,
+    /// Flow over lanes.
+    #[serde(serialize_with = "display")]
+    pub ratio_to_lanes: f64,
+    /// Packing over the strip optimum's.
+    #[serde(serialize_with = "display")]
+    pub packing_over_strip: f64,
+    /// Steps simulated.
+    pub steps: u64,
+    /// Ship-updates simulated.
+    pub ship_updates: u64,
+    /// Steps at which ships were not conserved.
+    pub conservation_failures: u64,
+    /// Time step, s.
+    #[serde(serialize_with = "display")]
+    pub dt_s: f64,
+}
+
+impl RunMetrics {
+    /// The metrics of a finished task.
+    pub fn new(task: &Task, scenario: &Scenario, s: &RunSummary) -> Self {
+        let area = scenario.reference.area;
+        let t = &s.theory;
+        Self {
+            replicate: task.replicate,
+            seed: task.seed,
+            reference_lpp_m: t.reference_lpp_m,
+            width_m: scenario.fairway.width_m,
+            width_over_s: scenario.fairway.width_m / area.s_m,
+            r_m: area.r_m,
+            s_m: area.s_m,
+            flow_ships_per_h: s.flow_ships_per_h,
+            crossings: s.crossings,
+            headway_mean_s: s.headway_mean_s,
+            headway_cv: s.headway_cv,
+            density_per_km2: s.density_per_km2,
+            packing_rs: s.packing_rs,
+            space_mean_speed_kn: s.space_mean_speed_kn,
+            flow_over_kv: s.flow_over_kv,
+            saturated: s.saturated,
+            ships_entered: s.ships_entered,
+            ships_exited: s.ships_exited,
+            ships_present: s.ships_present,
+            intrusions: s.intrusions,
+            clearance_violations: s.clearance_violations,
+            eq10_ships_per_h: t.eq10_ships_per_h,
+            eq10_low_ships_per_h: t.eq10_low_ships_per_h,
+            eq10_high_ships_per_h: t.eq10_high_ships_per_h,
+            strip_ships_per_h: t.strip_ships_per_h,
+            strip_rows: t.strip_rows,
+            strip_packing_rs: t.strip_packing_rs,
+            strip_upper_bound_ships_per_h: t.strip_upper_bound_ships_per_h,
+            lanes_ships_per_h: t.lanes_ships_per_h,
+            lanes: t.lanes,
+            ratio_to_eq10: s.ratio_to_eq10,
+            ratio_to_strip: s.ratio_to_strip,
+            ratio_to_lanes: s.ratio_to_lanes,
+            packing_over_strip: s.packing_over_strip,
+            steps: s.steps,
+            ship_updates: s.ship_updates,
+            conservation_failures: s.conservation_failures,
+            dt_s: scenario.time.dt_s,
+        }
+    }
+
+    /// The column names, in order: the field names as serde sees them.
+    ///
+    /// ```
+    /// use fairway::sweep::record::RunMetrics;
+    /// let columns = RunMetrics::columns();
+    /// assert_eq!(columns.len(), 38);
+    /// assert_eq!((columns[0], columns[37]), ("replicate", "dt_s"));
+    /// ```
+    pub fn columns() -> &'static [&'static str] {
+        let mut fields: &'static [&'static str] = &[];
+        let _ = Self::deserialize(FieldNames(&mut fields));
+        fields
+    }
+}
+
+/// A deserializer that only records the field names of the struct asked
+/// for, so that the columns are read off the type itself.
+struct FieldNames<'a>(&'a mut &'static [&'static str]);
+
+impl<'de> serde::Deserializer<'de> for FieldNames<'_> {
+    type Error = de::value::Error;
+
+    fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Self::Error> {
+        Err(de::Error::custom("not a struct"))
+    }
+
+    fn deserialize_struct<V: Visitor<'de>>(
+        self,
+        _name: &'static str,
+        fields: &'static [&'static str],
+        _visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        *self.0 = fields;
+        Err(de::Error::custom("field names recorded"))
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
+        bytes byte_buf option unit unit_struct newtype_struct seq tuple
+        tuple_struct map enum identifier ignored_any
+    }
+}
+
+/// One row of `runs.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunRecord {
+    /// The task.
+    pub task_id: u64,
+    /// Its grid point.
+    pub grid_point: u64,
+    /// The grid point's axis values, as CSV cells ([`cell`]).
+    pub axis_values: Vec<String>,
+    /// What the run measured, with its theory.
+    pub metrics: RunMetrics,
+}
+
+impl RunRecord {
+    /// The record of one finished task.
+    pub fn new(sweep: &Sweep, task: &Task, scenario: &Scenario, summary: &RunSummary) -> Self {
+        Self {
+            task_id: task.task_id,
+            grid_point: task.grid_point,
+            axis_values: sweep
+                .point_values(task.grid_point)
+                .into_iter()
+                .map(cell)
+                .collect(),
+            metrics: RunMetrics::new(task, scenario, summary),
+        }
+    }
+}
+
+/// The header of `runs.csv` for `sweep`.
+pub fn header(sweep: &Sweep) -> Vec<String> {
+    ["task_id", "grid_point"]
+        .into_iter()
+        .map(str::to_string)
+        .chain(sweep.axes.iter().map(|a| a.key.clone()))
+        .chain(RunMetrics::columns().iter().map(|c| c.to_string()))
+        .collect()
+}
+
+/// An axis value as a CSV cell: strings without their TOML quotes, inline
+/// tables compacted (`{ kind = "fixed", lpp_m = 25.0 }` → `fixed lpp_m=25.0`).
+///
+/// ```
+/// use fairway::sweep::record::cell;
+/// assert_eq!(cell("\"earliest\""), "earliest");
+/// assert_eq!(cell("{ kind = \"fixed\", lpp_m = 25.0 }"), "fixed lpp_m=25.0");
+/// ```
+pub fn cell(value: &str) -> String {
+    let v = value.trim();
+    if let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) {
+        return inner
+            .split(',')
+            .map(|part| {
+                let (key, val) = part.split_once('=').unwrap_or(("", part));
+                let val = val.trim().trim_matches('"');
+                match key.trim() {
+                    "kind" | "" => val.to_string(),
+                    k => format!("{k}={val}"),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(" ");
+    }
+    v.strip_prefix('"')
+        .and_then(|v| v.strip_suffix('"'))
+        .unwrap_or(v)
+        .to_string()
+}
+
+/// `runs.csv` (or a shard's records) as bytes: `header`, then `records`.
+pub fn csv_bytes(header: &[String], records: &[RunRecord]) -> Result<Vec<u8>, csv::Error> {
+    let mut writer = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
+    writer.write_record(header)?;
+    for r in records {
+        writer.write_field(r.task_id.to_string())?;
+        writer.write_field(r.grid_point.to_string())?;
+        for v in &r.axis_values {
+            writer.write_field(v)?;
+        }
+        writer.serialize(r.metrics)?;
+    }
+    writer
+        .into_inner()
+        .map_err(|e| csv::Error::from(e.into_error()))
+}
+
+/// Why records could not be read back.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("line {line}: {message}")]
+pub struct RecordError {
+    /// 1-based line in the file.
+    pub line: u64,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Reads records written by [`csv_bytes`] for a sweep whose header is
+/// `expected`: the header must match, and every field must have its type.
+pub fn parse_csv(bytes: &[u8], expected: &[String]) -> Result<Vec<RunRecord>, RecordError> {
+    let err = |line: u64, message: String| RecordError { line, message };
+    let mut reader = csv::Reader::from_reader(bytes);
+    let head = reader.headers().map_err(|e| err(1, e.to_string()))?;
+    if head.iter().ne(expected.iter().map(String::as_str)) {
+        return Err(err(1, "columns differ from this sweep's".into()));
+    }
+    let axes = expected.len() - 2 - RunMetrics::columns().len();
+    let mut out = Vec::new();
+    for (k, row) in reader.records().enumerate() {
+        let line = k as u64 + 2;
+        let row = row.map_err(|e| err(line, e.to_string()))?;
+        let id = |i: usize| {
+            row[i].parse::<u64>().map_err(|_| {
+                err(
+                    line,
+                    format!("{}: `{}` is not a whole number", expected[i], &row[i]),
+                )
+            })
+        };
+        let metrics_cells: csv::StringRecord = row.iter().skip(2 + axes).collect();
+        let metrics =
+            metrics_cells
+                .deserialize::<RunMetrics>(None)
+                .map_err(|e| match e.kind() {
+                    csv::ErrorKind::Deserialize { err: d, .. } => {
+                        let column = d
+                            .field()
+                            .and_then(|f| expected.get(2 + axes + f as usize))
+                            .map_or("a field", String::as_str);
+                        err(line, format!("{column}: {}", d.kind()))
+                    }
+                    _ => err(line, e.to_string()),
+                })?;
+        out.push(RunRecord {
+            task_id: id(0)?,
+            grid_point: id(1)?,
+            axis_values: row.iter().skip(2).take(axes).map(str::to_string).collect(),
+            metrics,
+        });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn metrics() -> RunMetrics {
+        let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
+                    446,398,48,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
+                    0.965,0.892,10800,400000,0,1";
+        csv::StringRecord::from(text.split(',').collect::<Vec<_>>())
+            .deserialize(None)
+            .unwrap()
+    }
+
+    fn sweep_header() -> Vec<String> {
+        ["task_id", "grid_point", "entry.policy"]
+            .into_iter()
+            .chain(RunMetrics::columns().iter().copied())
+            .map(str::to_string)
+            .collect()
+    }
+
+    #[test]
+    fn records_round_trip_with_display_numbers() {
+        let record = RunRecord {
+            task_id: 3,
+            grid_point: 1,
+            axis_values: vec!["earliest".into()],
+            metrics: RunMetrics {
+                dt_s: 1e-7,
+                ..metrics()
+            },
+        };
+        let bytes = csv_bytes(&sweep_header(), std::slice::from_ref(&record)).unwrap();
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        // Display, not an exponent, and 25 rather than 25.0.
+        assert!(text.ends_with(",0.0000001\n"), "{text}");
+        assert!(text.contains("\n3,1,earliest,0,7,25,250,"), "{text}");
+        assert_eq!(parse_csv(&bytes, &sweep_header()).unwrap(), vec![record]);
+    }
+
+    #[test]
+    fn a_field_of_the_wrong_type_is_named() {
+        let record = RunRecord {
+            task_id: 0,
+            grid_point: 0,
+            axis_values: vec!["earliest".into()],
+            metrics: metrics(),
+        };
+        let text = String::from_utf8(csv_bytes(&sweep_header(), &[record]).unwrap()).unwrap();
+        let broken = text.replace(",true,", ",maybe,");
+        let e = parse_csv(broken.as_bytes(), &sweep_header()).unwrap_err();
+        assert_eq!(e.line, 2);
+        assert!(e.message.starts_with("saturated:"), "{e}");
+        let e = parse_csv(text.replace("\n0,0,", "\nx,0,").as_bytes(), &sweep_header());
+        assert!(e.unwrap_err().message.starts_with("task_id:"));
+    }
+}

@@ -1,0 +1,21 @@
+//! The integration tests, one binary; each module is named for the
+//! behaviour it checks.
+
+mod blocking_vs_parry;
+mod cli_capacity;
+mod cli_design;
+mod cli_observe;
+mod cli_run;
+mod cli_wind;
+mod common;
+mod engine_invariants;
+mod flow_vs_theory;
+mod layers;
+mod nomoto_dynamics;
+mod observe_closed_loop;
+mod scenario_errors;
+mod scenario_resolve;
+mod strip_properties;
+mod sweep_shards;
+mod sweep_status;
+mod wind_in_runs;

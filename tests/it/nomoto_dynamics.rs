@@ -1,0 +1,69 @@
+//! `dynamics = "nomoto"` : ships are conserved and keep their bank
+//! clearance, speed changes stay within the stopping-distance deceleration,
+//! and intrusions are counted, not hidden: the engine's count equals an
+//! independent brute-force count with areas turned by each ship's heading.
+
+use crate::common::Case;
+use fairway::scenario::resolve;
+use fairway::sim::engine::Simulation;
+
+fn nomoto(case: &Case) -> fairway::scenario::Scenario {
+    let text = case
+        .toml()
+        .replace("[time]", "dynamics = \"nomoto\"\n\n[time]");
+    resolve::parse("nomoto.toml", &text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+}
+
+#[test]
+fn nomoto_runs_are_conserved_bounded_and_audited() {
+    let case = Case {
+        length_kind: r#"{ kind = "lambda_uniform", lambda_min = 1.2, lambda_max = 1.6 }"#.into(),
+        speed: r#"{ kind = "regression", residual_sd = 0.063 }"#.into(),
+        lateral_speed_mps: 0.5,
+        length_m: 4000.0,
+        warmup_h: 0.3,
+        measure_h: 0.3,
+        ..Case::fixed(600.0, "earliest")
+    };
+    let scenario = nomoto(&case);
+    assert_eq!(scenario.dynamics, fairway::scenario::Dynamics::Nomoto);
+    let dt = scenario.time.dt_s;
+    let mut sim = Simulation::new(&scenario);
+    let mut brute_force = 0u64;
+    let mut previous: Vec<(u64, f64)> = Vec::new();
+    let mut turned = false;
+    for _ in 0..scenario.steps() {
+        sim.step();
+        let ships = sim.ships();
+        let c = sim.counters();
+        assert_eq!(c.entered, c.exited + ships.len() as u64);
+        for a in ships {
+            assert!(a.y_m >= a.y_min_m && a.y_m <= a.y_max_m);
+            turned |= a.steering.heading_rad.abs() > 1e-4;
+            if let Some((_, u)) = previous.iter().find(|(id, _)| *id == a.id) {
+                let limit = a.steering.decel_mps2 * dt * (1.0 + 1e-9) + 1e-12;
+                assert!(
+                    (a.speed_mps - u).abs() <= limit,
+                    "ship {} changed speed too fast",
+                    a.id
+                );
+            }
+            for b in ships {
+                let heading = fairway::model::frame::Heading::from_rad(b.steering.heading_rad);
+                if a.id != b.id && b.area().contains_turned(a.x_m, a.y_m, heading) {
+                    brute_force += 1;
+                }
+            }
+        }
+        previous = ships.iter().map(|s| (s.id, s.speed_mps)).collect();
+    }
+    assert!(turned, "no ship ever steered");
+    assert_eq!(sim.counters().intrusions, brute_force);
+    assert_eq!(sim.counters().clearance_violations, 0);
+}
+
+#[test]
+fn kinematic_stays_the_default() {
+    let scenario = Case::fixed(250.0, "earliest").scenario();
+    assert_eq!(scenario.dynamics, fairway::scenario::Dynamics::Kinematic);
+}
