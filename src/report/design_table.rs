@@ -70,18 +70,22 @@ pub fn render_manoeuvre(m: &ManoeuvreReport) -> String {
     let _ = writeln!(
         out,
         "  turning circle, {}° rudder at {:.2}°/s      simulated   Fujii Table 2   ratio",
-        m.rudder_deg, m.rudder_rate_deg_per_s
+        m.turning.rudder_deg, m.rudder_rate_deg_per_s
     );
     let t = &m.table2;
     for (label, sim, fujii) in [
-        ("advance", m.advance_m, t.advance_m),
-        ("transfer", m.transfer_m, t.transfer_m),
+        ("advance", m.turning.advance_m, t.advance_m),
+        ("transfer", m.turning.transfer_m, t.transfer_m),
         (
             "tactical diameter",
-            m.tactical_diameter_m,
+            m.turning.tactical_diameter_m,
             t.tactical_diameter_m,
         ),
-        ("steady radius", m.steady_radius_m, t.turning_radius_m),
+        (
+            "steady radius",
+            m.turning.steady_radius_m,
+            t.turning_radius_m,
+        ),
     ] {
         let _ = writeln!(
             out,
@@ -92,7 +96,7 @@ pub fn render_manoeuvre(m: &ManoeuvreReport) -> String {
     let _ = writeln!(
         out,
         "    analytic steady radius V/(K δ)         {:>9.1} m",
-        m.analytic_radius_m
+        m.turning.analytic_radius_m
     );
     let z = &m.zigzag;
     let _ = writeln!(
@@ -104,7 +108,7 @@ pub fn render_manoeuvre(m: &ManoeuvreReport) -> String {
         z.second_overshoot_deg,
         z.time_to_first_switch_s
     );
-    if m.rudder_deg != 35.0 {
+    if m.turning.rudder_deg != 35.0 {
         let _ = writeln!(
             out,
             "  (Table 2 values are for full rudder; compare at --rudder-deg 35)"

@@ -109,18 +109,9 @@ pub struct ManoeuvreReport {
     pub norrbin_p: f64,
     /// Steering-gear rate, °/s.
     pub rudder_rate_deg_per_s: f64,
-    /// Turning-circle rudder, degrees.
-    pub rudder_deg: f64,
-    /// Advance, m.
-    pub advance_m: f64,
-    /// Transfer, m.
-    pub transfer_m: f64,
-    /// Tactical diameter, m.
-    pub tactical_diameter_m: f64,
-    /// Steady radius from the track, m.
-    pub steady_radius_m: f64,
-    /// Analytic steady radius `V/(K δ)`, m.
-    pub analytic_radius_m: f64,
+    /// The turning circle (its fields inline in the JSON).
+    #[serde(flatten)]
+    pub turning: TurningCircle,
     /// 10°/10° zig-zag.
     pub zigzag: ZigZag,
     /// Fujii's Table 2 turning values for this length (medians).
@@ -240,14 +231,6 @@ impl ManoeuvreReport {
             rudder_rate_deg_per_s: rule_rate_deg_per_s(),
         };
         let model = ship.model();
-        let TurningCircle {
-            advance_m,
-            transfer_m,
-            tactical_diameter_m,
-            steady_radius_m,
-            analytic_radius_m,
-            ..
-        } = turning_circle(&ship, rudder_deg);
         let lambda = lambda_from_lpp(lpp_m);
         Ok(Self {
             lpp_m,
@@ -259,12 +242,7 @@ impl ManoeuvreReport {
             t_s: model.t_s,
             norrbin_p: norrbin_p(k_prime, t_prime),
             rudder_rate_deg_per_s: ship.rudder_rate_deg_per_s,
-            rudder_deg,
-            advance_m,
-            transfer_m,
-            tactical_diameter_m,
-            steady_radius_m,
-            analytic_radius_m,
+            turning: turning_circle(&ship, rudder_deg),
             zigzag: zigzag(&ship, 10.0, 10.0),
             table2: Table2Turning {
                 advance_m: ADVANCE.median(lambda),

@@ -12,6 +12,10 @@
 //!   model (rudder at the gear rate) while the follower brakes; the leader's
 //!   hull is a rectangle `LOA × B` behind its bow. The smallest headway with
 //!   no contact is found by bisection on a simulated track.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.11; Nomoto and Motora
+//! (References 2), §2.2 and §2.5.
 
 use crate::model::frame::Heading;
 use crate::model::manoeuvring::nomoto::FirstOrder;

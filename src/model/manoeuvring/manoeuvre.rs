@@ -10,6 +10,10 @@
 //! so that the simulated advance equals the Table 2 advance `D_A`.
 //! [`default_indices`] says so; the CLI reports how well transfer and
 //! tactical diameter then agree.
+//!
+//! # References
+//! Nomoto and Motora (`docs/models.md` References 2), §2.2 and §2.5; Fujii
+//! (References 1), §1.3, Table 2, for the fit.
 
 use crate::model::manoeuvring::nomoto::FirstOrder;
 use crate::model::manoeuvring::steering::rule_rate_deg_per_s;

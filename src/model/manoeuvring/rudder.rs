@@ -1,5 +1,8 @@
 //! Rudder-area rules (`docs/models.md` §2.4, Nomoto–Motora eq. 1–10). Each returns
 //! the rudder-area ratio `A_R / (L d)`.
+//!
+//! # References
+//! Nomoto and Motora (`docs/models.md` References 2), §2.4.
 
 /// A ship's main particulars for the rudder rules.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]

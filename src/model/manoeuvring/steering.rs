@@ -1,4 +1,7 @@
 //! Steering speed (`docs/models.md` §2.5).
+//!
+//! # References
+//! Nomoto and Motora (`docs/models.md` References 2), §2.5.
 
 /// Rudder swing of the classification rule: 35° on one side to 30° on the
 /// other, degrees.

@@ -5,6 +5,9 @@
 //! it. Eq. 6 holds at the regression speed `V^co`; how `r` depends on speed
 //! is unknown (§1.5), so it is a parameter here: `r = r^co (V / V^co)^k`
 //! with speed exponent `k = ∂ log r / ∂σ`, default 0.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.5, eq. 5 and 6.
 
 use crate::model::traffic::speed::regression_speed_kn;
 use crate::model::units::lambda_from_lpp;

@@ -5,6 +5,9 @@
 //! Eq. 9 and 10 are the paper's closed forms in `λ`, with the `± 0.14`
 //! band; they agree with eq. 8 to the rounding of their coefficients
 //! (at most 0.006 in log10 for `λ ≤ 2.4`, tested below).
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.7–1.8, eq. 2 and 8–11.
 
 use crate::model::traffic::blocking::BlockingArea;
 use crate::model::traffic::packing::rho_max_per_m2;

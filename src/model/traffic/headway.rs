@@ -7,6 +7,9 @@
 //!
 //! Eq. 12 and 13 are evaluated here from the Table 2 rows; eq. 14 and 15 are
 //! the paper's rounded closed forms. They agree to within 1 % (tested).
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.11, Appendix IV, eq. 12–15.
 
 use crate::model::regression::{ADVANCE, BREADTH_WIDE, STOPPING_DISTANCE};
 use crate::model::units::lambda_from_lpp;

@@ -3,6 +3,9 @@
 //! Each ship keeps a lane `s` wide and a bow-to-bow headway `r`. The density
 //! is `1/(r s)`, which is `√3/2` of eq. 7. Lane centres lie at least `b` from
 //! each bank and `s` apart, so a fairway holds `⌊(W − 2b)/s⌋ + 1` lanes.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.10, Appendix IV.
 
 use crate::model::traffic::blocking::BlockingArea;
 

@@ -4,6 +4,9 @@
 //! `Lpp = factor × LOA`, with the factor constant on bands of LOA. The table
 //! covers LOA from 10 m to 320 m; outside it the end factors are extended,
 //! and [`table3_covers_loa`] tells the caller so.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.4, Table 3.
 
 /// Upper LOA bound (m) of each band of Table 3, and the band's factor.
 /// Bands are half-open `[lower, upper)`, the last one closed at 320 m.

@@ -4,6 +4,9 @@
 //! Stretching the across-course axis by `r/s` turns every blocking area
 //! into a half disc of radius `r`, so bows of one size must stay `r` apart:
 //! hard discs of diameter `r`. The densest plane packing is hexagonal.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.6, eq. 7.
 
 use crate::model::traffic::blocking::BlockingArea;
 

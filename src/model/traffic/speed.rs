@@ -1,4 +1,7 @@
 //! Speed against length (`docs/models.md` §1.2, Fujii eq. 4 and 4').
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.2, eq. 4 and 4′.
 
 use crate::model::regression::FULL_LOAD_SPEED;
 use crate::model::units::{MPS_PER_KN, lambda_from_lpp};

@@ -39,6 +39,11 @@
 //!   packing at every width is *not* proven, and for some intermediate widths
 //!   irregular arrangements may beat it. The gap to Oler's bound is reported
 //!   with every result so that the reader can see how much is at stake.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.9, Appendix III; G. Oler, "An
+//! inequality in the geometry of numbers", Acta Math. 105 (1961), for the
+//! bound.
 
 use crate::model::traffic::blocking::BlockingArea;
 use crate::model::traffic::packing::HEX_PACKING_NUMBER;

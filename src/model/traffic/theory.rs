@@ -7,6 +7,9 @@
 //! (Appendix IV), the hexagonal density (eq. 7) and the headways of eq. 14
 //! and 15. The field names of [`CapacityTheory`] are the JSON contract of
 //! `fairway capacity --json`.
+//!
+//! # References
+//! Fujii (`docs/models.md` References 1), §1.5–1.11.
 
 use serde::Serialize;
 

@@ -18,6 +18,10 @@
 //! by the extra width `w − B` (so two crabbing ships abreast keep the
 //! clearance two straight ships have), and its bow keeps `(w − B)/2` more
 //! from each bank.
+//!
+//! # References
+//! Ueda et al. (`docs/models.md` References 3), §3.1; Clarke, Gedling and
+//! Hine (1983), as cited above.
 
 /// Sea-water density `ρ_w`, kg/m³.
 pub const WATER_DENSITY_KG_M3: f64 = 1025.0;

@@ -3,6 +3,10 @@
 //! `model::wind` tests. A dash in the paper is 0.
 //!
 //! Do not edit by hand: the tables are the paper's, digit for digit.
+//!
+//! # References
+//! Ueda et al. (`docs/models.md` References 3) and Isherwood (References 4),
+//! §3.2–3.3.
 
 // 3.14 is Isherwood's A1 at 150°, not π.
 #![allow(clippy::approx_constant)]
