@@ -8,7 +8,7 @@ use clap::Args;
 use fairway::observe::Class;
 use fairway::observe::analysis::analyse;
 use fairway::output::observe_files::observe_files;
-use fairway::output::store::write_files;
+use fairway::output::store::{OutputKind, check_target, write_folder};
 use fairway::report::observe_table::render;
 
 use super::print_json;
@@ -32,14 +32,20 @@ pub struct ObserveArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
+    /// Replace --out even if it holds files that are not an observation output.
+    #[arg(long)]
+    force: bool,
 }
 
 pub fn exec(args: &ObserveArgs) -> Result<ExitCode> {
+    if let Some(dir) = &args.out {
+        check_target(dir, OutputKind::Observe, args.force)?;
+    }
     let analysis = analyse(&args.input, args.lpp_class, args.speed_class, args.seed)?;
     if let Some(dir) = &args.out {
-        let files = observe_files(&analysis).map_err(|e| anyhow::anyhow!(e))?;
-        std::fs::create_dir_all(dir)?;
-        write_files(dir, &files)?;
+        let input = args.input.display().to_string();
+        let files = observe_files(&analysis, &input, args.seed).map_err(|e| anyhow::anyhow!(e))?;
+        write_folder(dir, &files)?;
     }
     if args.json {
         // Through a JSON value, whose keys are sorted.

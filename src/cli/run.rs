@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::Args;
 use fairway::output::run_files::{Manifest, run_files};
-use fairway::output::store::write_folder;
+use fairway::output::store::{OutputKind, check_target, write_folder};
 use fairway::report::run_summary::render_run;
 use fairway::scenario;
 
@@ -25,17 +25,21 @@ pub struct RunArgs {
     /// Print the summary as JSON instead of a table.
     #[arg(long)]
     json: bool,
+    /// Replace --out even if it holds files that are not a run's output.
+    #[arg(long)]
+    force: bool,
 }
 
 pub fn exec(args: &RunArgs) -> Result<ExitCode> {
     let (scenario, source) = scenario::load(args.scenario.as_deref(), &args.set)?;
-    let bar = progress_bar(scenario.steps(), "steps");
-    let out = fairway::sim::run::run(&scenario, &mut |done, _| bar.set_position(done));
-    bar.finish_and_clear();
     let dir = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("output").join(&scenario.name));
+    check_target(&dir, OutputKind::Run, args.force)?;
+    let bar = progress_bar(scenario.steps(), "steps");
+    let out = fairway::sim::run::run(&scenario, &mut |done, _| bar.set_position(done));
+    bar.finish_and_clear();
     let manifest = Manifest::new(&scenario, &source, &args.set);
     let files = run_files(&scenario, &out, &manifest).map_err(|e| anyhow::anyhow!(e))?;
     write_folder(&dir, &files)?;

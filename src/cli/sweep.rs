@@ -6,8 +6,8 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
-use fairway::output::shard_files::write_shard;
-use fairway::output::store::write_files;
+use fairway::output::shard_files::{check_shard_target, write_shard};
+use fairway::output::store::{OutputKind, check_target, write_files, write_folder};
 use fairway::output::sweep_files::sweep_files;
 use fairway::report::sweep_table;
 use fairway::scenario;
@@ -75,6 +75,10 @@ struct SweepArgs {
     /// Run only the tasks with task_id % N == I and write a shard into DIR/shards.
     #[arg(long, value_name = "I/N")]
     shard: Option<ShardSpec>,
+    /// Replace --out even if it holds files that are not a sweep's output
+    /// (with --shard: add the shards beside them).
+    #[arg(long)]
+    force: bool,
     /// Test hook: abort the process after this many tasks, as a kill would.
     #[arg(long, hide = true)]
     abort_after_tasks: Option<u64>,
@@ -130,6 +134,10 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("output").join(format!("{}-sweep", sweep.base.name)));
+    match &args.shard {
+        Some(_) => check_shard_target(&dir, &sweep, args.force)?,
+        None => check_target(&dir, OutputKind::Sweep, args.force)?,
+    }
     let all = sweep.tasks();
     let tasks = match &args.shard {
         Some(spec) if shard::is_complete(&dir, spec, &sweep) => {
@@ -185,9 +193,7 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
         None => {
             let (files, summary) =
                 sweep_files(&sweep, &records, 1).map_err(|e| anyhow::anyhow!(e))?;
-            std::fs::create_dir_all(&dir)
-                .with_context(|| format!("cannot create {}", dir.display()))?;
-            write_files(&dir, &files)?;
+            write_folder(&dir, &files)?;
             print_table(&sweep, &summary);
             println!("written to {}/", dir.display());
         }

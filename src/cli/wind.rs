@@ -6,7 +6,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 use clap::Args;
 use fairway::model::wind::{Method, SeTerm, ShipType};
-use fairway::output::store::write_file;
+use fairway::output::store::write_own_file;
 use fairway::report::{wind_plot, wind_table};
 use fairway::study::wind::{all_methods, curve, parse_angles};
 
@@ -35,6 +35,9 @@ pub struct WindArgs {
     /// Also write an SVG plot of every method side by side.
     #[arg(long, value_name = "FILE.svg")]
     plot: Option<PathBuf>,
+    /// Replace --plot even if the file there was not written by fairway.
+    #[arg(long)]
+    force: bool,
 }
 
 /// The parsed `--angles` (a newtype, so that clap takes it as one value).
@@ -61,7 +64,7 @@ pub fn exec(args: &WindArgs) -> Result<ExitCode> {
         let title = format!("Wind-force coefficients: {}", args.ship_type.key());
         let svg = wind_plot::render(&title, &all_methods(args.ship_type, args.se))
             .map_err(|e| anyhow::anyhow!(e))?;
-        write_file(path, svg.as_bytes())?;
+        write_own_file(path, svg.as_bytes(), wind_plot::is_wind_plot, args.force)?;
     }
     if args.json {
         print_json(&values)?;

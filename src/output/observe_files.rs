@@ -1,14 +1,38 @@
-//! The files of `fairway observe --out DIR`: `density.csv` and the heatmap
-//! with the fitted half ellipse, as SVG and PNG.
+//! The files of `fairway observe --out DIR`: `density.csv`, the heatmap
+//! with the fitted half ellipse as SVG and PNG, and `manifest.json`.
 
-use super::store::NamedFile;
+use serde::Serialize;
+
+use super::store::{NamedFile, OutputKind};
+use crate::observe::Class;
 use crate::observe::analysis::Analysis;
 use crate::observe::density::density_map;
 use crate::report::heatmap::heatmap;
 
-/// The files of one analysis.
+/// What produced an observation folder: for `manifest.json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct ObserveManifest<'a> {
+    /// The command that wrote the folder: `observe`.
+    pub command: OutputKind,
+    /// Crate version.
+    pub crate_version: &'static str,
+    /// The input analysed.
+    pub input: &'a str,
+    /// The bootstrap seed.
+    pub seed: u64,
+    /// The length class, if any.
+    pub lpp_class: Option<Class>,
+    /// The speed class, if any.
+    pub speed_class: Option<Class>,
+    /// Pairs kept.
+    pub pairs: usize,
+}
+
+/// The files of one analysis of `input` with bootstrap seed `seed`.
 pub fn observe_files(
     a: &Analysis,
+    input: &str,
+    seed: u64,
 ) -> Result<Vec<NamedFile>, Box<dyn std::error::Error + Send + Sync>> {
     let cells = density_map(&a.pairs);
     let mut writer = csv::Writer::from_writer(Vec::new());
@@ -18,9 +42,19 @@ pub fn observe_files(
     let density = writer.into_inner().map_err(|e| e.to_string())?;
     let title = format!("{} follower–leader pairs", a.pairs.len());
     let (svg, png) = heatmap(&cells, a.ellipse_in_lengths(), &title)?;
+    let manifest = ObserveManifest {
+        command: OutputKind::Observe,
+        crate_version: env!("CARGO_PKG_VERSION"),
+        input,
+        seed,
+        lpp_class: a.lpp_class,
+        speed_class: a.speed_class,
+        pairs: a.pairs.len(),
+    };
     Ok(vec![
         ("density.csv", density),
         ("heatmap.svg", svg),
         ("heatmap.png", png),
+        ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
     ])
 }

@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use crate::output::store::NamedFile;
+use crate::output::store::{NamedFile, OutputKind};
 use crate::report::snapshot_svg::{render_snapshot, snapshot_window_m};
 use crate::scenario::Scenario;
 use crate::sim::run::RunOutput;
@@ -11,6 +11,8 @@ use crate::sim::run::RunOutput;
 /// What produced a run: for `manifest.json`.
 #[derive(Debug, Clone, Serialize)]
 pub struct Manifest<'a> {
+    /// The command that wrote the folder: `run` (see [`OutputKind`]).
+    pub command: OutputKind,
     /// Crate version.
     pub crate_version: &'static str,
     /// Git revision of the build, if known.
@@ -30,6 +32,7 @@ impl<'a> Manifest<'a> {
     pub fn new(scenario: &'a Scenario, source: &'a str, overrides: &'a [String]) -> Self {
         let revision = env!("FAIRWAY_GIT_REVISION");
         Self {
+            command: OutputKind::Run,
             crate_version: env!("CARGO_PKG_VERSION"),
             git_revision: (!revision.is_empty()).then_some(revision),
             source,

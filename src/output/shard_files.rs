@@ -7,6 +7,7 @@ use std::path::Path;
 use super::store::{StoreError, write_file};
 use crate::sweep::Sweep;
 use crate::sweep::record::{RunRecord, csv_bytes, header};
+use crate::sweep::shard::SweepDefinition;
 use crate::sweep::shard::{self, DoneMarker, ShardSpec};
 
 /// Why a shard could not be written.
@@ -18,6 +19,54 @@ pub enum ShardWriteError {
     /// The records could not be encoded.
     #[error("cannot encode the shard's records: {0}")]
     Encode(String),
+}
+
+/// Checks, before any work, that shards of `sweep` may be written into
+/// `dir`: it is missing or empty, or holds shards of this very sweep (its
+/// `sweep.json` has the same fingerprint). A folder of another sweep is
+/// refused, forced or not; a folder of other files is refused unless
+/// `force` is given (shards add files, they delete none).
+pub fn check_shard_target(dir: &Path, sweep: &Sweep, force: bool) -> Result<(), StoreError> {
+    let refused = |why: String| StoreError::Refused {
+        path: dir.to_path_buf(),
+        why,
+    };
+    match std::fs::symlink_metadata(dir) {
+        Err(_) => return Ok(()),
+        Ok(meta) if !meta.is_dir() => {
+            return Err(refused(
+                "exists and is not a folder (a file, a link or a device)".into(),
+            ));
+        }
+        Ok(_) => {}
+    }
+    let definition = shard::definition_path(dir);
+    if let Ok(bytes) = std::fs::read(&definition) {
+        let theirs: Option<SweepDefinition> = serde_json::from_slice(&bytes).ok();
+        return match theirs {
+            Some(d) if d.fingerprint == sweep.fingerprint() => Ok(()),
+            Some(d) => Err(refused(format!(
+                "holds the shards of another sweep ({}, fingerprint {}); give this sweep its own --out",
+                d.source_name, d.fingerprint
+            ))),
+            None => Err(refused(format!(
+                "{} is not a sweep definition; give this sweep its own --out",
+                definition.display()
+            ))),
+        };
+    }
+    let empty = std::fs::read_dir(dir)
+        .map(|mut e| e.next().is_none())
+        .unwrap_or(false);
+    if empty || force {
+        Ok(())
+    } else {
+        Err(refused(
+            "holds files that are not shards of this sweep; choose another --out, or pass --force \
+             to add the shards beside them"
+                .into(),
+        ))
+    }
 }
 
 /// Writes shard `spec` of `sweep` with its `records` into `dir`.

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::output::store::NamedFile;
+use crate::output::store::{NamedFile, OutputKind};
 use crate::report::plots::{Point, Series, capacity_vs_width, packing_vs_width};
 use crate::sweep::Sweep;
 use crate::sweep::grid::{Axis, replicate_seed};
@@ -18,6 +18,8 @@ pub const WIDTH_KEYS: [&str; 2] = ["fairway.width_m", "fairway.width_over_s"];
 /// `manifest.json` of a sweep.
 #[derive(Debug, Clone, Serialize)]
 pub struct SweepManifest<'a> {
+    /// The command that wrote the folder: `sweep` (see [`OutputKind`]).
+    pub command: OutputKind,
     /// Crate version.
     pub crate_version: &'static str,
     /// Git revision of the build, if known.
@@ -116,6 +118,7 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
     let axis_keys: Vec<String> = sweep.axes.iter().map(|a| a.key.clone()).collect();
     let summary = summarize(records);
     let manifest = SweepManifest {
+        command: OutputKind::Sweep,
         crate_version: env!("CARGO_PKG_VERSION"),
         git_revision: Some(env!("FAIRWAY_GIT_REVISION")).filter(|r| !r.is_empty()),
         source: &sweep.source_name,

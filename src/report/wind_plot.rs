@@ -64,5 +64,14 @@ pub fn render(
         }
         root.present()?;
     }
-    Ok(svg)
+    Ok(format!("{MARKER}\n{svg}"))
+}
+
+/// The first line of every wind plot, so that a later `--plot` to the same
+/// path knows the file is fairway's to replace.
+pub const MARKER: &str = "<!-- fairway wind plot -->";
+
+/// Whether `bytes` are a wind plot this command wrote.
+pub fn is_wind_plot(bytes: &[u8]) -> bool {
+    bytes.starts_with(MARKER.as_bytes())
 }

@@ -13,6 +13,7 @@ mod flow_vs_theory;
 mod layers;
 mod nomoto_dynamics;
 mod observe_closed_loop;
+mod output_safety;
 mod scenario_errors;
 mod scenario_resolve;
 mod strip_properties;
