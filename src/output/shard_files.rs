@@ -87,6 +87,7 @@ pub fn write_shard(
         shard: spec.index,
         shards: spec.count,
         records: records.len() as u64,
+        records_sha256: shard::sha256_hex(&bytes),
     };
     let marker = serde_json::to_vec_pretty(&marker).map_err(|e| encode(&e))?;
     write_file(&spec.marker_path(dir), &marker)?;

@@ -56,10 +56,21 @@ pub fn render_status(dir: &str, status: &Status) -> String {
     for (index, why) in &status.mismatched {
         let _ = writeln!(out, "  mismatched: {index}: {why}");
     }
+    if let Some(problem) = &status.tasks_problem {
+        let _ = writeln!(out, "  tasks:      {problem}");
+    }
     if status.is_complete() {
         let _ = writeln!(out, "all shards complete: run `fairway sweep merge {dir}`");
     } else {
-        let _ = writeln!(out, "resubmit with --array={}", status.resubmit_list());
+        let list = status.resubmit_list();
+        if list.is_empty() {
+            let _ = writeln!(
+                out,
+                "not mergeable: rerun every shard into a fresh --out folder"
+            );
+        } else {
+            let _ = writeln!(out, "resubmit with --array={list}");
+        }
     }
     out
 }

@@ -93,6 +93,8 @@ pub struct DoneMarker {
     pub shards: u64,
     /// Records written.
     pub records: u64,
+    /// SHA-256 of the records file, hex.
+    pub records_sha256: String,
 }
 
 /// Path of the sweep definition in `dir`.
@@ -120,7 +122,7 @@ pub fn is_complete(dir: &Path, spec: &ShardSpec, sweep: &Sweep) -> bool {
         m.fingerprint == sweep.fingerprint()
             && m.shard == spec.index
             && m.shards == spec.count
-            && spec.records_path(dir).is_file()
+            && check_records(dir, spec, &m, sweep).is_ok()
     })
 }
 
@@ -215,6 +217,9 @@ pub struct Status {
     pub missing: Vec<u64>,
     /// Shards whose marker or records do not match this sweep, with why.
     pub mismatched: Vec<(u64, String)>,
+    /// When every shard checks out alone but together they do not hold
+    /// each task exactly once: why.
+    pub tasks_problem: Option<String>,
 }
 
 impl Status {
@@ -229,19 +234,48 @@ impl Status {
 
     /// Whether every shard is complete and matches.
     pub fn is_complete(&self) -> bool {
-        self.shards > 0 && self.missing.is_empty() && self.mismatched.is_empty()
+        self.shards > 0
+            && self.missing.is_empty()
+            && self.mismatched.is_empty()
+            && self.tasks_problem.is_none()
     }
 }
 
-/// Checks one shard's records against its marker and the sweep's columns.
+/// SHA-256 of `bytes`, as lowercase hex: the checksum a done-marker holds
+/// of its shard's records.
+///
+/// ```
+/// use fairway::sweep::shard::sha256_hex;
+/// assert_eq!(
+///     sha256_hex(b"abc"),
+///     "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+/// );
+/// ```
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::Digest;
+    sha2::Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+/// Checks one shard's records against its marker (checksum, count) and the
+/// sweep (columns, the type of every field, tasks of this shard only, none
+/// twice), and returns them.
 fn check_records(
     dir: &Path,
     spec: &ShardSpec,
     marker: &DoneMarker,
     sweep: &Sweep,
-) -> Result<(), String> {
+) -> Result<Vec<RunRecord>, String> {
     let path = spec.records_path(dir);
     let bytes = fs::read(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    if sha256_hex(&bytes) != marker.records_sha256 {
+        return Err(format!(
+            "{}: its checksum differs from its done-marker's (changed or truncated since it was written)",
+            path.display()
+        ));
+    }
     let rows = parse_csv(&bytes, &header(sweep)).map_err(|e| format!("{}: {e}", path.display()))?;
     if rows.len() as u64 != marker.records {
         return Err(format!(
@@ -254,15 +288,25 @@ fn check_records(
     if rows.iter().any(|r| r.task_id % spec.count != spec.index) {
         return Err(format!("{}: holds tasks of another shard", path.display()));
     }
-    Ok(())
+    let mut ids: Vec<u64> = rows.iter().map(|r| r.task_id).collect();
+    ids.sort_unstable();
+    if let Some(w) = ids.windows(2).find(|w| w[0] == w[1]) {
+        return Err(format!("{}: holds task {} twice", path.display(), w[0]));
+    }
+    Ok(rows)
 }
 
-/// The status of every shard in `dir`.
-pub fn status(dir: &Path) -> Result<Status, MergeError> {
-    let (def, sweep) = load_definition(dir)?;
-    let shard_dir = dir.join("shards");
+/// A folder of shards inspected: its status, and the records of the
+/// complete shards in task order.
+struct Inspection {
+    status: Status,
+    records: Vec<RunRecord>,
+    sweep: Sweep,
+}
+
+fn read_markers(shard_dir: &Path) -> Vec<(PathBuf, Option<DoneMarker>)> {
     let mut markers = Vec::new();
-    if let Ok(entries) = fs::read_dir(&shard_dir) {
+    if let Ok(entries) = fs::read_dir(shard_dir) {
         for entry in entries.flatten() {
             let path = entry.path();
             if path.extension().is_some_and(|e| e == "done") {
@@ -270,34 +314,47 @@ pub fn status(dir: &Path) -> Result<Status, MergeError> {
             }
         }
     }
+    markers.sort_by(|a, b| a.0.cmp(&b.0));
+    markers
+}
+
+/// The one set of checks behind both `status` and `merge`.
+fn inspect(dir: &Path) -> Result<Inspection, MergeError> {
+    let (def, sweep) = load_definition(dir)?;
+    let markers = read_markers(&dir.join("shards"));
     let count = markers
         .iter()
         .filter_map(|(_, m)| m.as_ref().map(|m| m.shards))
         .max()
         .unwrap_or(0);
-    let mut report = Status {
+    let mut status = Status {
         shards: count,
         complete: Vec::new(),
         missing: Vec::new(),
         mismatched: Vec::new(),
+        tasks_problem: None,
     };
+    let mut records = Vec::new();
     for index in 0..count {
         let spec = ShardSpec { index, count };
         let marker = markers
             .iter()
             .find_map(|(p, m)| (p == &spec.marker_path(dir)).then_some(m.clone()));
         match marker {
-            None => report.missing.push(index),
-            Some(None) => report
+            None => status.missing.push(index),
+            Some(None) => status
                 .mismatched
                 .push((index, "unreadable done-marker".into())),
-            Some(Some(m)) if m.fingerprint != def.fingerprint => report.mismatched.push((
+            Some(Some(m)) if m.fingerprint != def.fingerprint => status.mismatched.push((
                 index,
                 format!("belongs to another sweep (fingerprint {})", m.fingerprint),
             )),
             Some(Some(m)) => match check_records(dir, &spec, &m, &sweep) {
-                Ok(()) => report.complete.push(index),
-                Err(why) => report.mismatched.push((index, why)),
+                Ok(rows) => {
+                    status.complete.push(index);
+                    records.extend(rows);
+                }
+                Err(why) => status.mismatched.push((index, why)),
             },
         }
     }
@@ -305,7 +362,7 @@ pub fn status(dir: &Path) -> Result<Status, MergeError> {
         if let Some(m) = marker
             && m.shards != count
         {
-            report.mismatched.push((
+            status.mismatched.push((
                 m.shard,
                 format!(
                     "{} is one of {} shards, not {count}",
@@ -315,7 +372,30 @@ pub fn status(dir: &Path) -> Result<Status, MergeError> {
             ));
         }
     }
-    Ok(report)
+    records.sort_by_key(|r| r.task_id);
+    let every_task_once = records.len() as u64 == def.tasks
+        && records
+            .iter()
+            .enumerate()
+            .all(|(i, r)| r.task_id == i as u64);
+    if status.missing.is_empty() && status.mismatched.is_empty() && count > 0 && !every_task_once {
+        status.tasks_problem = Some(format!(
+            "the shards hold {} records, not tasks 0..{} once each",
+            records.len(),
+            def.tasks
+        ));
+    }
+    Ok(Inspection {
+        status,
+        records,
+        sweep,
+    })
+}
+
+/// The status of every shard in `dir` (`fairway sweep status`): the same
+/// checks as [`merge`], so that a complete status always merges.
+pub fn status(dir: &Path) -> Result<Status, MergeError> {
+    Ok(inspect(dir)?.status)
 }
 
 /// The records of every shard of a sweep, checked and in task order.
@@ -329,85 +409,36 @@ pub struct Merged {
     pub shards: u64,
 }
 
-/// Reads and checks every shard in `dir`.
+/// Reads and checks every shard in `dir`, refusing unless every one is
+/// complete and matches.
 pub fn merge(dir: &Path) -> Result<Merged, MergeError> {
-    let (def, sweep) = load_definition(dir)?;
-    let shard_dir = dir.join("shards");
-    let mut markers = Vec::new();
-    for entry in fs::read_dir(&shard_dir).map_err(|e| unreadable(&shard_dir, e))? {
-        let path = entry.map_err(|e| unreadable(&shard_dir, e))?.path();
-        if path.extension().is_some_and(|e| e == "done") {
-            let marker =
-                read_marker(&path).ok_or_else(|| unreadable(&path, "not a done-marker"))?;
-            markers.push(marker);
-        }
+    let Inspection {
+        status,
+        records,
+        sweep,
+    } = inspect(dir)?;
+    if !status.mismatched.is_empty() {
+        let reasons: Vec<String> = status
+            .mismatched
+            .iter()
+            .map(|(i, why)| format!("shard {i}: {why}"))
+            .collect();
+        return Err(MergeError::Mismatched(reasons.join("; ")));
     }
-    let counts: std::collections::BTreeSet<u64> = markers.iter().map(|m| m.shards).collect();
-    let count = match counts.len() {
-        0 => {
-            return Err(MergeError::Missing {
-                count: 0,
-                missing: vec![],
-                list: String::new(),
-            });
-        }
-        1 => *counts.iter().next().expect("one count"),
-        _ => {
-            return Err(MergeError::Mismatched(format!(
-                "shards of different counts {counts:?} in {}",
-                shard_dir.display()
-            )));
-        }
-    };
-    if let Some(m) = markers.iter().find(|m| m.fingerprint != def.fingerprint) {
-        return Err(MergeError::Mismatched(format!(
-            "shard {}/{} belongs to another sweep (fingerprint {} vs {})",
-            m.shard, m.shards, m.fingerprint, def.fingerprint
-        )));
-    }
-    let missing: Vec<u64> = (0..count)
-        .filter(|i| !markers.iter().any(|m| m.shard == *i))
-        .collect();
-    if !missing.is_empty() {
+    if !status.missing.is_empty() || status.shards == 0 {
         return Err(MergeError::Missing {
-            count,
-            list: array_list(&missing),
-            missing,
+            count: status.shards,
+            list: array_list(&status.missing),
+            missing: status.missing,
         });
     }
-    let expected_header = header(&sweep);
-    let mut records = Vec::new();
-    for index in 0..count {
-        let spec = ShardSpec { index, count };
-        let path = spec.records_path(dir);
-        let bytes = fs::read(&path).map_err(|e| unreadable(&path, e))?;
-        let rows = parse_csv(&bytes, &expected_header).map_err(|e| unreadable(&path, e))?;
-        let marker = markers.iter().find(|m| m.shard == index).expect("present");
-        if rows.len() as u64 != marker.records {
-            return Err(MergeError::Mismatched(format!(
-                "{} does not match its marker",
-                path.display()
-            )));
-        }
-        records.extend(rows);
-    }
-    records.sort_by_key(|r| r.task_id);
-    let complete = records.len() as u64 == def.tasks
-        && records
-            .iter()
-            .enumerate()
-            .all(|(i, r)| r.task_id == i as u64);
-    if !complete {
-        return Err(MergeError::Mismatched(format!(
-            "the shards hold {} records, not tasks 0..{} once each",
-            records.len(),
-            def.tasks
-        )));
+    if let Some(problem) = status.tasks_problem {
+        return Err(MergeError::Mismatched(problem));
     }
     Ok(Merged {
         sweep,
         records,
-        shards: count,
+        shards: status.shards,
     })
 }
 

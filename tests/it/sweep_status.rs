@@ -106,3 +106,73 @@ fn slurm_script_validates_and_prints_the_contract() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("HH:MM:SS"));
 }
+
+/// Rewrites shard `stem`'s records with `edit` and, when `reseal`, its
+/// done-marker's count and checksum to match, as a hand edit would.
+fn tamper(out: &std::path::Path, stem: &str, reseal: bool, edit: impl Fn(&str) -> String) {
+    let records = out.join(format!("shards/{stem}.csv"));
+    let text = edit(&std::fs::read_to_string(&records).unwrap());
+    std::fs::write(&records, &text).unwrap();
+    if reseal {
+        let marker = out.join(format!("shards/{stem}.done"));
+        let mut m: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(&marker).unwrap()).unwrap();
+        m["records"] = (text.lines().count() as u64 - 1).into();
+        m["records_sha256"] = fairway::sweep::shard::sha256_hex(text.as_bytes()).into();
+        std::fs::write(&marker, serde_json::to_vec(&m).unwrap()).unwrap();
+    }
+}
+
+#[test]
+fn status_and_merge_refuse_the_same_tampered_shards() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.toml"), SWEEP).unwrap();
+    let fresh = |name: &str| {
+        for shard in ["0/2", "1/2"] {
+            let out = fairway_in(d, &["sweep", "s.toml", "--out", name, "--shard", shard]);
+            assert!(
+                out.status.success(),
+                "{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+        d.join(name)
+    };
+    let check = |name: &str, needle: &str| {
+        let status = fairway_in(d, &["sweep", "status", name]);
+        let stdout = String::from_utf8_lossy(&status.stdout).into_owned();
+        assert_eq!(status.status.code(), Some(1), "{name}: {stdout}");
+        assert!(stdout.contains(needle), "{name}: {stdout}");
+        let merge = fairway_in(d, &["sweep", "merge", name]);
+        assert_eq!(merge.status.code(), Some(2), "{name}");
+        assert!(!d.join(name).join("runs.csv").exists(), "{name} was merged");
+    };
+    // An edited number, marker left alone: the checksum tells.
+    let out = fresh("edited");
+    tamper(&out, "shard-1-of-2", false, |t| {
+        t.replacen(",true,", ",false,", 1)
+    });
+    check("edited", "checksum");
+    // A garbage boolean, resealed: the type check names the column.
+    let out = fresh("garbage");
+    tamper(&out, "shard-1-of-2", true, |t| {
+        t.replacen(",true,", ",maybe,", 1)
+    });
+    check("garbage", "saturated");
+    // A task twice in one shard, resealed.
+    let out = fresh("twice");
+    tamper(&out, "shard-1-of-2", true, |t| {
+        let second = t.lines().nth(1).unwrap();
+        format!("{t}{second}\n")
+    });
+    check("twice", "twice");
+    // A task gone, resealed: each shard checks out alone, the sweep does not.
+    let out = fresh("gone");
+    tamper(&out, "shard-1-of-2", true, |t| {
+        let mut lines: Vec<&str> = t.lines().collect();
+        lines.pop();
+        lines.join("\n") + "\n"
+    });
+    check("gone", "once each");
+}
