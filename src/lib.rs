@@ -11,7 +11,7 @@
 //!
 //! | layer | modules | what |
 //! |---|---|---|
-//! | model | [`model`] | the three papers as pure functions: [`model::traffic`] (Fujii), [`model::manoeuvring`] (Nomoto), [`model::wind`] (Isherwood, Ueda), with shared [`model::units`], [`model::regression`] and [`model::frame`] |
+//! | model | [`model`], [`columns`] | the three papers as pure functions: [`model::traffic`] (Fujii), [`model::manoeuvring`] (Nomoto), [`model::wind`] (Isherwood, Ueda), with shared [`model::units`], [`model::regression`] and [`model::frame`] |
 //! | rule | [`blocking`] | the blocking rule: the analytic half-ellipse test and its `parry2d` reference |
 //! | ships | [`fleet`] | lengths, speeds and particulars sampled from Table 2; the ship factory |
 //! | scenario | [`scenario`] | a TOML file validated, then resolved once with its reference ship and theory |
@@ -60,6 +60,7 @@
 #![deny(missing_docs)]
 
 pub mod blocking;
+pub mod columns;
 pub mod fleet;
 pub mod model;
 pub mod observe;

@@ -26,6 +26,7 @@ fn run() -> anyhow::Result<ExitCode> {
 fn main() -> ExitCode {
     match run() {
         Ok(code) => code,
+        Err(error) if error.is::<cli::ClosedPipe>() => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error:#}");
             ExitCode::from(2)

@@ -4,6 +4,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use fairway::model::domain;
 use fairway::model::traffic::blocking::BlockingParams;
 use fairway::model::traffic::theory::{CapacityCase, CapacityTheory};
 use fairway::report::capacity_table::{render_case, render_table};
@@ -37,6 +38,12 @@ pub fn exec(args: &CapacityArgs) -> Result<ExitCode> {
         speed_exponent: args.speed_exponent,
         ..BlockingParams::default()
     };
+    let cases = args.lpp_m.len() * args.width_m.len();
+    anyhow::ensure!(
+        cases <= domain::MAX_CASES,
+        "--lpp × --width: {cases} cases; at most {}",
+        domain::MAX_CASES
+    );
     let mut results = Vec::new();
     for &lpp_m in &args.lpp_m {
         for &width_m in &args.width_m {
@@ -55,8 +62,8 @@ pub fn exec(args: &CapacityArgs) -> Result<ExitCode> {
     match (args.json, &results[..]) {
         (true, [one]) => print_json(one)?,
         (true, many) => print_json(many)?,
-        (false, [one]) => print!("{}", render_case(one)),
-        (false, many) => print!("{}", render_table(many)),
+        (false, [one]) => say!("{}", render_case(one)),
+        (false, many) => say!("{}", render_table(many)),
     }
     Ok(ExitCode::SUCCESS)
 }

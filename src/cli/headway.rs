@@ -4,6 +4,7 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use clap::Args;
+use fairway::model::domain;
 use fairway::report::headway_table::render;
 use fairway::study::headway::headway_row;
 
@@ -26,7 +27,17 @@ pub struct HeadwayArgs {
 }
 
 pub fn exec(args: &HeadwayArgs) -> Result<ExitCode> {
-    anyhow::ensure!(args.samples > 0, "--samples must be at least 1");
+    anyhow::ensure!(
+        (1..=domain::MAX_HEADWAY_SAMPLES).contains(&args.samples),
+        "--samples must be from 1 to {}, got {}",
+        domain::MAX_HEADWAY_SAMPLES,
+        args.samples
+    );
+    for &lpp_m in &args.lpp_m {
+        domain::LPP_M
+            .check(lpp_m)
+            .map_err(|message| anyhow::anyhow!("--lpp {message}"))?;
+    }
     let rows: Vec<_> = args
         .lpp_m
         .iter()
@@ -35,7 +46,7 @@ pub fn exec(args: &HeadwayArgs) -> Result<ExitCode> {
     if args.json {
         print_json(&rows)?;
     } else {
-        print!("{}", render(&rows, args.samples));
+        say!("{}", render(&rows, args.samples));
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -37,7 +37,7 @@ pub fn exec(args: &ManoeuvreArgs) -> Result<ExitCode> {
     if args.json {
         print_json(&report)?;
     } else {
-        print!("{}", render_manoeuvre(&report));
+        say!("{}", render_manoeuvre(&report));
     }
     Ok(ExitCode::SUCCESS)
 }

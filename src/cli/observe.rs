@@ -51,7 +51,7 @@ pub fn exec(args: &ObserveArgs) -> Result<ExitCode> {
         // Through a JSON value, whose keys are sorted.
         print_json(&serde_json::to_value(&analysis)?)?;
     } else {
-        print!("{}", render(&analysis));
+        say!("{}", render(&analysis));
     }
     Ok(ExitCode::SUCCESS)
 }

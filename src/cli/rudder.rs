@@ -4,8 +4,9 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use clap::Args;
+use fairway::model::domain;
 use fairway::report::design_table::render_rudder;
-use fairway::study::design::{DEFAULT_GAMMA, RudderReport, hull, nk_inputs};
+use fairway::study::design::{DEFAULT_GAMMA, RudderReport, hull, nk_inputs, within};
 
 use super::{positive, print_json};
 
@@ -51,11 +52,16 @@ pub fn exec(args: &RudderArgs) -> Result<ExitCode> {
         args.rudder_height_m,
         args.aspect_ratio,
     )?;
-    let report = RudderReport::new(hull, args.gamma.unwrap_or(DEFAULT_GAMMA), nk);
+    let gamma = within(
+        "--gamma",
+        args.gamma.unwrap_or(DEFAULT_GAMMA),
+        domain::GAMMA,
+    )?;
+    let report = RudderReport::new(hull, gamma, nk);
     if args.json {
         print_json(&report)?;
     } else {
-        print!("{}", render_rudder(&report));
+        say!("{}", render_rudder(&report));
     }
     Ok(ExitCode::SUCCESS)
 }

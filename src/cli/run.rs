@@ -28,6 +28,9 @@ pub struct RunArgs {
     /// Replace --out even if it holds files that are not a run's output.
     #[arg(long)]
     force: bool,
+    /// Run even if the estimated work is above the limit (see the README).
+    #[arg(long)]
+    allow_long: bool,
 }
 
 pub fn exec(args: &RunArgs) -> Result<ExitCode> {
@@ -37,6 +40,11 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
         .clone()
         .unwrap_or_else(|| PathBuf::from("output").join(&scenario.name));
     check_target(&dir, OutputKind::Run, args.force)?;
+    scenario::check_work(
+        &format!("run {}", scenario.name),
+        scenario.ship_updates_estimate(),
+        args.allow_long,
+    )?;
     let bar = progress_bar(scenario.steps(), "steps");
     let out = fairway::sim::run::run(&scenario, &mut |done, _| bar.set_position(done));
     bar.finish_and_clear();
@@ -46,8 +54,15 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
     if args.json {
         print_json(&out.summary)?;
     } else {
-        print!("{}", render_run(&scenario, &out));
-        println!("  written to {}/", dir.display());
+        say!("{}", render_run(&scenario, &out));
+        sayln!("  written to {}/", dir.display());
+    }
+    if out.summary.measured_nothing {
+        eprintln!(
+            "error: the run measured nothing (no ship crossed the gate in the window); see {}/summary.json",
+            dir.display()
+        );
+        return Ok(ExitCode::from(3));
     }
     Ok(ExitCode::SUCCESS)
 }

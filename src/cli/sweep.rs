@@ -79,6 +79,9 @@ struct SweepArgs {
     /// (with --shard: add the shards beside them).
     #[arg(long)]
     force: bool,
+    /// Run even if the estimated work is above the limit (see the README).
+    #[arg(long)]
+    allow_long: bool,
     /// Test hook: abort the process after this many tasks, as a kill would.
     #[arg(long, hide = true)]
     abort_after_tasks: Option<u64>,
@@ -110,7 +113,7 @@ pub fn exec(cmd: &SweepCmd) -> Result<ExitCode> {
             // Validate the sweep now, so that a cluster job never starts on a bad one.
             let (source, text) = scenario::read(scenario)?;
             let sweep = Sweep::load(&source, &text)?;
-            print!(
+            say!(
                 "{}",
                 slurm_script(&SlurmJob {
                     name: sweep.base.name.clone(),
@@ -139,6 +142,12 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
         None => check_target(&dir, OutputKind::Sweep, args.force)?,
     }
     let all = sweep.tasks();
+    let share = args.shard.map_or(1.0, |s| 1.0 / s.count as f64);
+    scenario::check_work(
+        &format!("sweep {}", sweep.base.name),
+        sweep.ship_updates_estimate() * share,
+        args.allow_long,
+    )?;
     let tasks = match &args.shard {
         Some(spec) if shard::is_complete(&dir, spec, &sweep) => {
             eprintln!(
@@ -182,7 +191,7 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
     match &args.shard {
         Some(spec) => {
             write_shard(&dir, spec, &sweep, &records)?;
-            println!(
+            sayln!(
                 "shard {}/{} complete: {} runs in {}",
                 spec.index,
                 spec.count,
@@ -194,16 +203,17 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
             let (files, summary) =
                 sweep_files(&sweep, &records, 1).map_err(|e| anyhow::anyhow!(e))?;
             write_folder(&dir, &files)?;
-            print_table(&sweep, &summary);
-            println!("written to {}/", dir.display());
+            print_table(&sweep, &summary)?;
+            sayln!("written to {}/", dir.display());
         }
     }
     Ok(ExitCode::SUCCESS)
 }
 
-fn print_table(sweep: &Sweep, summary: &[GridSummary]) {
+fn print_table(sweep: &Sweep, summary: &[GridSummary]) -> Result<()> {
     let keys: Vec<String> = sweep.axes.iter().map(|a| a.key.clone()).collect();
-    print!("{}", sweep_table::render(&keys, summary));
+    say!("{}", sweep_table::render(&keys, summary));
+    Ok(())
 }
 
 fn merge(dir: &Path) -> Result<ExitCode> {
@@ -211,8 +221,8 @@ fn merge(dir: &Path) -> Result<ExitCode> {
     let (files, summary) = sweep_files(&merged.sweep, &merged.records, merged.shards)
         .map_err(|e| anyhow::anyhow!(e))?;
     write_files(dir, &files)?;
-    print_table(&merged.sweep, &summary);
-    println!(
+    print_table(&merged.sweep, &summary)?;
+    sayln!(
         "merged {} shards ({} runs) into {}/",
         merged.shards,
         merged.records.len(),
@@ -223,7 +233,7 @@ fn merge(dir: &Path) -> Result<ExitCode> {
 
 fn status(dir: &Path) -> Result<ExitCode> {
     let status = shard::status(dir)?;
-    print!(
+    say!(
         "{}",
         sweep_table::render_status(&dir.display().to_string(), &status)
     );

@@ -69,9 +69,9 @@ pub fn exec(args: &WindArgs) -> Result<ExitCode> {
     if args.json {
         print_json(&values)?;
     } else if args.csv {
-        print!("{}", wind_table::csv_text(&values)?);
+        say!("{}", wind_table::csv_text(&values)?);
     } else {
-        print!(
+        say!(
             "{}",
             wind_table::render(args.ship_type, args.method, &values)
         );

@@ -3,6 +3,7 @@
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, StandardNormal};
 
+use crate::model::domain;
 use crate::model::units::{lambda_from_lpp, lpp_from_lambda};
 
 /// Why a length distribution cannot be built.
@@ -35,6 +36,17 @@ pub enum LengthError {
         high_key: &'static str,
         /// The upper end.
         high: f64,
+    },
+    /// Some lengths it can draw lie outside the domain of the model.
+    #[error(
+        "lengths from {min_lpp_m} to {max_lpp_m} m: every length must be {}",
+        domain::LPP_M
+    )]
+    OutOfRange {
+        /// Smallest length it can draw, m.
+        min_lpp_m: f64,
+        /// Largest, m.
+        max_lpp_m: f64,
     },
     /// Histogram bins are malformed.
     #[error("histogram: {reason}")]
@@ -145,8 +157,21 @@ fn histogram(edges: &[f64], weights: &[f64]) -> Result<(), LengthError> {
 }
 
 impl LengthDistribution {
-    /// Checks the parameters, naming the first bad key.
+    /// Checks the parameters, naming the first bad key, and that every
+    /// length it can draw lies in [`domain::LPP_M`].
     pub fn validate(&self) -> Result<(), LengthError> {
+        self.validate_shape()?;
+        let (lo, hi) = (self.min_lpp_m(), self.max_lpp_m());
+        if !(domain::LPP_M.contains(lo) && domain::LPP_M.contains(hi)) {
+            return Err(LengthError::OutOfRange {
+                min_lpp_m: lo,
+                max_lpp_m: hi,
+            });
+        }
+        Ok(())
+    }
+
+    fn validate_shape(&self) -> Result<(), LengthError> {
         match self {
             Self::Fixed { lpp_m } => positive("lpp_m", *lpp_m),
             Self::LambdaUniform {

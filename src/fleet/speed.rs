@@ -3,6 +3,7 @@
 use rand::Rng;
 
 use super::residual::{DEFAULT_TRUNCATION_SD, ResidualError, TruncatedNormal};
+use crate::model::domain;
 use crate::model::traffic::speed::regression_speed_kn;
 
 /// How each ship's desired speed `V0` is set.
@@ -28,12 +29,12 @@ pub enum SpeedError {
     /// The residual is malformed.
     #[error(transparent)]
     Residual(#[from] ResidualError),
-    /// The fixed speed is not a positive number.
-    #[error("speed_kn must be a finite number > 0, got {speed_kn}")]
-    BadSpeed {
-        /// The value given.
-        speed_kn: f64,
-    },
+    /// The fixed speed lies outside the domain.
+    #[error("speed_kn {0}")]
+    BadSpeed(String),
+    /// The residual SD lies outside the domain.
+    #[error("residual_sd {0}")]
+    BadResidualSd(String),
 }
 
 impl SpeedModel {
@@ -41,11 +42,16 @@ impl SpeedModel {
     pub fn validate(&self) -> Result<(), SpeedError> {
         match *self {
             Self::Regression { residual_sd } => {
+                domain::SPEED_RESIDUAL_SD
+                    .check(residual_sd)
+                    .map_err(SpeedError::BadResidualSd)?;
                 TruncatedNormal::new(residual_sd, DEFAULT_TRUNCATION_SD)?;
                 Ok(())
             }
-            Self::Fixed { speed_kn } if speed_kn.is_finite() && speed_kn > 0.0 => Ok(()),
-            Self::Fixed { speed_kn } => Err(SpeedError::BadSpeed { speed_kn }),
+            Self::Fixed { speed_kn } => domain::SPEED_KN
+                .check(speed_kn)
+                .map(|_| ())
+                .map_err(SpeedError::BadSpeed),
         }
     }
 

@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use crate::columns::csv_bytes;
 use crate::output::store::{NamedFile, OutputKind};
 use crate::report::snapshot_svg::{render_snapshot, snapshot_window_m};
 use crate::scenario::Scenario;
@@ -41,16 +42,6 @@ impl<'a> Manifest<'a> {
             scenario,
         }
     }
-}
-
-fn csv_bytes<T: Serialize>(rows: &[T]) -> Result<Vec<u8>, csv::Error> {
-    let mut writer = csv::Writer::from_writer(Vec::new());
-    for row in rows {
-        writer.serialize(row)?;
-    }
-    writer
-        .into_inner()
-        .map_err(|e| csv::Error::from(e.into_error()))
 }
 
 /// Every file of the output folder, in memory.

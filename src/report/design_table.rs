@@ -30,10 +30,17 @@ pub fn render_rudder(r: &RudderReport) -> String {
         "1 + 25 (B/L)², over 100".into(),
     );
     let my = &r.murahashi_yamada;
+    let stability_note = match my.stability {
+        Some(_) => format!("γ = {} (assumed unless --gamma)", my.gamma),
+        None => format!(
+            "none: eq. 2 gives no positive area, the hull is course-stable (γ = {})",
+            my.gamma
+        ),
+    };
     row(
         "Murahashi–Yamada stability (eq. 2)",
-        Some(my.stability),
-        format!("γ = {} (assumed unless --gamma)", my.gamma),
+        my.stability,
+        stability_note,
     );
     row(
         "Murahashi–Yamada turning (eq. 3)",

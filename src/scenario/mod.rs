@@ -176,6 +176,27 @@ impl Scenario {
         }
     }
 
+    /// Ships the fairway holds at close packing, `W L ρ_max` of the
+    /// reference ship (eq. 7): the most a run can hold at once.
+    pub fn ships_at_close_packing(&self) -> f64 {
+        self.fairway.width_m
+            * self.fairway.length_m
+            * crate::model::traffic::packing::rho_max_per_m2(&self.reference.area)
+    }
+
+    /// The ship-updates (ships × steps) a run costs at most, to refuse an
+    /// accidental hours-long run before it starts.
+    pub fn ship_updates_estimate(&self) -> f64 {
+        self.ships_at_close_packing().max(1.0) * self.steps() as f64
+    }
+
+    /// When the first ship entering an empty fairway can reach the gate, s:
+    /// at the fleet's fastest desired speed.
+    pub fn first_reach_s(&self) -> f64 {
+        let (_, _, max_speed_mps) = self.factory().extremes();
+        self.measure.gate_x_m / max_speed_mps
+    }
+
     /// Steps in the whole run (warm-up and window).
     pub fn steps(&self) -> u64 {
         ((self.measure.window_end_s / self.time.dt_s) - 1e-9).ceil() as u64
@@ -211,9 +232,11 @@ pub fn read(path: &std::path::Path) -> Result<(String, String), LoadError> {
     Ok((path.display().to_string(), text))
 }
 
-/// Reads and validates the scenario at `path` (the built-in default when
-/// `None`): the file alone first, so that its errors point at its own
-/// lines, then with the `--set` overrides. Returns it with its source name.
+/// Reads the scenario at `path` (the built-in default when `None`), applies
+/// the `--set` overrides to its text, and only then validates it, so that
+/// an override can repair a bad value in the file. Errors point at the
+/// file's lines (named "… with --set …" when there are overrides). Returns
+/// the scenario with its source name.
 pub fn load(
     path: Option<&std::path::Path>,
     sets: &[String],
@@ -225,11 +248,58 @@ pub fn load(
             DEFAULT_SCENARIO_TOML.to_string(),
         ),
     };
-    let scenario = resolve::parse(&source, &text)?;
     if sets.is_empty() {
-        return Ok((scenario, source));
+        return Ok((resolve::parse(&source, &text)?, source));
     }
-    let edited = overrides::apply(&text, sets)?;
+    let edited = match overrides::apply(&text, sets) {
+        Ok(edited) => edited,
+        // A file that is not TOML at all: report it against the file.
+        Err(e) => {
+            return Err(resolve::parse(&source, &text)
+                .err()
+                .map_or(e.into(), Into::into));
+        }
+    };
     let with_sets = format!("{source} with --set {}", sets.join(" --set "));
     Ok((resolve::parse(&with_sets, &edited)?, source))
+}
+
+/// A run (or a sweep) estimated to take longer than a laptop user would
+/// expect, refused unless asked to go on.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "{what} would take about {ship_updates:.1e} ship-updates (about {minutes:.0} min on one core \
+     at 10 M/s), more than the limit of {limit:.0e}; pass --allow-long to run it anyway"
+)]
+pub struct TooLong {
+    /// What would run.
+    pub what: String,
+    /// Its estimated ship-updates.
+    pub ship_updates: f64,
+    /// The same in minutes at 10 M ship-updates/s.
+    pub minutes: f64,
+    /// The limit.
+    pub limit: f64,
+}
+
+/// Refuses `ship_updates` of work above
+/// [`crate::model::domain::MAX_SHIP_UPDATES`] unless `allow_long`.
+///
+/// ```
+/// use fairway::scenario::check_work;
+/// assert!(check_work("run", 1e9, false).is_ok());
+/// assert!(check_work("run", 1e12, false).is_err());
+/// assert!(check_work("run", 1e12, true).is_ok());
+/// ```
+pub fn check_work(what: &str, ship_updates: f64, allow_long: bool) -> Result<(), TooLong> {
+    let limit = crate::model::domain::MAX_SHIP_UPDATES;
+    if allow_long || ship_updates <= limit {
+        return Ok(());
+    }
+    Err(TooLong {
+        what: what.to_string(),
+        ship_updates,
+        minutes: ship_updates / 1e7 / 60.0,
+        limit,
+    })
 }

@@ -7,11 +7,12 @@ use toml::Spanned;
 
 use super::file::{DemandFile, LengthFile, ScenarioFile, SpeedFile};
 use super::{
-    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, MeasureSpec,
-    ParticularsMode, ReferenceShip, Scenario, ScenarioError, TimeSpec,
+    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
+    MeasureSpec, ParticularsMode, ReferenceShip, Scenario, ScenarioError, TimeSpec,
 };
 use crate::fleet::length::LengthDistribution;
 use crate::fleet::speed::SpeedModel;
+use crate::model::domain::{self, Bounds};
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams, S_OVER_R};
 use crate::model::traffic::speed::SPEED_RESIDUAL_SD_LOG10;
 use crate::model::units::SECONDS_PER_HOUR;
@@ -34,22 +35,16 @@ impl Ctx<'_> {
         ScenarioError::at(self.source_name, self.text, span, Some(key), message)
     }
 
-    fn positive(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
-        let v = *value.get_ref();
-        if v.is_finite() && v > 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(value.span(), key, format!("must be a number > 0, got {v}")))
-        }
-    }
-
-    fn non_negative(&self, value: &Spanned<f64>, key: &str) -> Result<f64, ScenarioError> {
-        let v = *value.get_ref();
-        if v.is_finite() && v >= 0.0 {
-            Ok(v)
-        } else {
-            Err(self.err(value.span(), key, format!("must be a number ≥ 0, got {v}")))
-        }
+    /// The value of `key` if it lies in `bounds` ([`crate::model::domain`]).
+    fn within(
+        &self,
+        value: &Spanned<f64>,
+        key: &str,
+        bounds: Bounds,
+    ) -> Result<f64, ScenarioError> {
+        bounds
+            .check(*value.get_ref())
+            .map_err(|message| self.err(value.span(), key, message))
     }
 }
 
@@ -89,14 +84,14 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
             .entry
             .lane_spacing_m
             .as_ref()
-            .map(|v| ctx.positive(v, "entry.lane_spacing_m"))
+            .map(|v| ctx.within(v, "entry.lane_spacing_m", domain::LANE_SPACING_M))
             .transpose()?,
     };
     let lateral_speed_mps = file
         .behaviour
         .lateral_speed_mps
         .as_ref()
-        .map(|v| ctx.non_negative(v, "behaviour.lateral_speed_mps"))
+        .map(|v| ctx.within(v, "behaviour.lateral_speed_mps", domain::LATERAL_SPEED_MPS))
         .transpose()?
         .unwrap_or(0.0);
     let dynamics = file.behaviour.dynamics.unwrap_or(Dynamics::Kinematic);
@@ -131,8 +126,103 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         theory,
         possible_theory,
     };
+    check_size(&scenario, file, ctx)?;
     check_fit(&scenario, file, ctx)?;
     Ok(scenario)
+}
+
+/// Cross-field checks of size, after every key has passed alone: the
+/// fastest ship, the ships the fairway holds, the lanes, the arrivals.
+fn check_size(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
+    let (_, _, max_speed_mps) = scenario.factory().extremes();
+    let max_speed_kn = crate::model::units::mps_to_kn(max_speed_mps);
+    if max_speed_kn > domain::SPEED_KN.max {
+        let span = file
+            .fleet
+            .speed
+            .as_ref()
+            .map_or_else(|| file.fleet.length.span(), Spanned::span);
+        return Err(ctx.err(
+            span,
+            "fleet.speed",
+            format!(
+                "the fastest ship would sail at {max_speed_kn:.0} kn (its residual at +3 SD); \
+                 at most {} kn: use a smaller residual_sd or shorter ships",
+                domain::SPEED_KN.max
+            ),
+        ));
+    }
+    let ships = scenario.ships_at_close_packing();
+    if ships > domain::MAX_SHIPS_PRESENT {
+        let (key, span) = match &file.fairway.length_m {
+            Some(v) => ("fairway.length_m", v.span()),
+            None => ("fairway.width_m", width_span(file)),
+        };
+        return Err(ctx.err(
+            span,
+            key,
+            format!(
+                "the fairway holds about {ships:.2e} ships at close packing (W L ρ_max); \
+                 at most {:.0e}: use a shorter or narrower fairway",
+                domain::MAX_SHIPS_PRESENT
+            ),
+        ));
+    }
+    if scenario.entry.policy == EntryPolicy::Lanes {
+        let spacing_m = scenario
+            .entry
+            .lane_spacing_m
+            .unwrap_or(scenario.reference.area.s_m);
+        let lanes = scenario.fairway.width_m / spacing_m;
+        if lanes > domain::MAX_LANES {
+            let span = file
+                .entry
+                .lane_spacing_m
+                .as_ref()
+                .map_or_else(|| width_span(file), Spanned::span);
+            return Err(ctx.err(
+                span,
+                "entry.lane_spacing_m",
+                format!(
+                    "{lanes:.0} lanes of {spacing_m} m across {} m; at most {:.0}",
+                    scenario.fairway.width_m,
+                    domain::MAX_LANES
+                ),
+            ));
+        }
+    }
+    if scenario.time.initial == InitialState::Empty {
+        let reach_s = scenario.first_reach_s();
+        if scenario.measure.window_end_s <= reach_s {
+            return Err(ctx.err(
+                file.time.measure_h.span(),
+                "time.measure_h",
+                format!(
+                    "the window closes at {:.0} s, before the first ship can reach the gate at \
+                     {:.0} m (about {reach_s:.0} s at the fastest desired speed): nothing would \
+                     be measured; lengthen time.warmup_h or time.measure_h, or move \
+                     measure.gate_x_m",
+                    scenario.measure.window_end_s, scenario.measure.gate_x_m
+                ),
+            ));
+        }
+    }
+    if let DemandModel::Poisson { ships_per_h } = scenario.demand {
+        let arrivals = ships_per_h * scenario.measure.window_end_s / SECONDS_PER_HOUR;
+        if arrivals > domain::MAX_ARRIVALS {
+            let span = file.demand.as_ref().map_or(0..0, Spanned::span);
+            return Err(ctx.err(
+                span,
+                "demand.ships_per_h",
+                format!(
+                    "{arrivals:.2e} arrivals over the run; at most {:.0e}: lower the demand or \
+                     shorten the run",
+                    domain::MAX_ARRIVALS
+                ),
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Default fairway length, in largest blocking areas `r`.
@@ -162,8 +252,10 @@ fn fairway(
         .unwrap_or_else(|| crate::model::traffic::speed::regression_speed_kn(lpp_m));
     let reference = BlockingArea::new(lpp_m, speed_kn, blocking);
     let width_m = match (&f.width_m, &f.width_over_s) {
-        (Some(w), None) => ctx.positive(w, "fairway.width_m")?,
-        (None, Some(ratio)) => ctx.positive(ratio, "fairway.width_over_s")? * reference.s_m,
+        (Some(w), None) => ctx.within(w, "fairway.width_m", domain::WIDTH_M)?,
+        (None, Some(ratio)) => {
+            ctx.within(ratio, "fairway.width_over_s", domain::WIDTH_OVER_S)? * reference.s_m
+        }
         (Some(w), Some(_)) => {
             return Err(ctx.err(
                 w.span(),
@@ -186,14 +278,14 @@ fn fairway(
     Ok(FairwaySpec {
         width_m,
         length_m: match &f.length_m {
-            Some(v) => ctx.positive(v, "fairway.length_m")?,
+            Some(v) => ctx.within(v, "fairway.length_m", domain::FAIRWAY_LENGTH_M)?,
             None => DEFAULT_LENGTH_IN_R * largest_r_m,
         },
         bank_clearance_m: file
             .fairway
             .bank_clearance_m
             .as_ref()
-            .map(|v| ctx.non_negative(v, "fairway.bank_clearance_m"))
+            .map(|v| ctx.within(v, "fairway.bank_clearance_m", domain::BANK_CLEARANCE_M))
             .transpose()?,
     })
 }
@@ -258,14 +350,7 @@ fn fleet(file: &ScenarioFile, ctx: &Ctx) -> Result<FleetSpec, ScenarioError> {
 
 fn blocking(file: &ScenarioFile, ctx: &Ctx) -> Result<BlockingParams, ScenarioError> {
     let speed_exponent = match &file.blocking.speed_exponent {
-        Some(v) if !v.get_ref().is_finite() => {
-            return Err(ctx.err(
-                v.span(),
-                "blocking.speed_exponent",
-                format!("must be a finite number, got {}", v.get_ref()),
-            ));
-        }
-        Some(v) => *v.get_ref(),
+        Some(v) => ctx.within(v, "blocking.speed_exponent", domain::SPEED_EXPONENT)?,
         None => 0.0,
     };
     Ok(BlockingParams {
@@ -274,7 +359,7 @@ fn blocking(file: &ScenarioFile, ctx: &Ctx) -> Result<BlockingParams, ScenarioEr
             .blocking
             .s_over_r
             .as_ref()
-            .map(|v| ctx.positive(v, "blocking.s_over_r"))
+            .map(|v| ctx.within(v, "blocking.s_over_r", domain::S_OVER_R))
             .transpose()?
             .unwrap_or(S_OVER_R),
         r_log10_offset: 0.0,
@@ -282,7 +367,7 @@ fn blocking(file: &ScenarioFile, ctx: &Ctx) -> Result<BlockingParams, ScenarioEr
             .blocking
             .r_scale
             .as_ref()
-            .map(|v| ctx.positive(v, "blocking.r_scale"))
+            .map(|v| ctx.within(v, "blocking.r_scale", domain::R_SCALE))
             .transpose()?
             .unwrap_or(1.0),
     })
@@ -292,14 +377,7 @@ fn wind(file: &ScenarioFile, ctx: &Ctx) -> Result<Option<SteadyWind>, ScenarioEr
     let Some(w) = &file.wind else {
         return Ok(None);
     };
-    let from = *w.from_deg.get_ref();
-    if !from.is_finite() {
-        return Err(ctx.err(
-            w.from_deg.span(),
-            "wind.from_deg",
-            format!("must be a finite angle, got {from}"),
-        ));
-    }
+    let from = ctx.within(&w.from_deg, "wind.from_deg", domain::ANGLE_DEG)?;
     let ship_type = match &w.ship_type {
         None => crate::model::wind::ShipType::CargoMidshipLoaded,
         Some(key) => crate::model::wind::ShipType::from_key(key.get_ref()).ok_or_else(|| {
@@ -319,7 +397,7 @@ fn wind(file: &ScenarioFile, ctx: &Ctx) -> Result<Option<SteadyWind>, ScenarioEr
         })?,
     };
     Ok(Some(SteadyWind {
-        speed_mps: ctx.non_negative(&w.speed_mps, "wind.speed_mps")?,
+        speed_mps: ctx.within(&w.speed_mps, "wind.speed_mps", domain::WIND_SPEED_MPS)?,
         from_deg: from,
         ship_type,
         method: w.method.unwrap_or(crate::model::wind::Method::UedaAbsmax),
@@ -331,18 +409,10 @@ fn demand(file: &ScenarioFile, ctx: &Ctx) -> Result<DemandModel, ScenarioError> 
         None => Ok(DemandModel::Saturated),
         Some(spanned) => match spanned.get_ref() {
             DemandFile::Saturated => Ok(DemandModel::Saturated),
-            DemandFile::Poisson { ships_per_h }
-                if ships_per_h.is_finite() && *ships_per_h > 0.0 =>
-            {
-                Ok(DemandModel::Poisson {
-                    ships_per_h: *ships_per_h,
-                })
-            }
-            DemandFile::Poisson { ships_per_h } => Err(ctx.err(
-                spanned.span(),
-                "demand.ships_per_h",
-                format!("must be a number > 0, got {ships_per_h}"),
-            )),
+            DemandFile::Poisson { ships_per_h } => domain::DEMAND_SHIPS_PER_H
+                .check(*ships_per_h)
+                .map(|ships_per_h| DemandModel::Poisson { ships_per_h })
+                .map_err(|message| ctx.err(spanned.span(), "demand.ships_per_h", message)),
         },
     }
 }
@@ -350,9 +420,9 @@ fn demand(file: &ScenarioFile, ctx: &Ctx) -> Result<DemandModel, ScenarioError> 
 fn time(file: &ScenarioFile, ctx: &Ctx) -> Result<TimeSpec, ScenarioError> {
     let t = &file.time;
     let spec = TimeSpec {
-        dt_s: ctx.positive(&t.dt_s, "time.dt_s")?,
-        warmup_h: ctx.non_negative(&t.warmup_h, "time.warmup_h")?,
-        measure_h: ctx.positive(&t.measure_h, "time.measure_h")?,
+        dt_s: ctx.within(&t.dt_s, "time.dt_s", domain::DT_S)?,
+        warmup_h: ctx.within(&t.warmup_h, "time.warmup_h", domain::WARMUP_H)?,
+        measure_h: ctx.within(&t.measure_h, "time.measure_h", domain::MEASURE_H)?,
         initial: t.initial.unwrap_or(super::InitialState::Empty),
     };
     let steps = (spec.warmup_h + spec.measure_h) * SECONDS_PER_HOUR / spec.dt_s;
@@ -412,7 +482,7 @@ fn measure(
         relative_sample_s: m
             .relative_sample_s
             .as_ref()
-            .map(|v| ctx.positive(v, "measure.relative_sample_s"))
+            .map(|v| ctx.within(v, "measure.relative_sample_s", domain::RELATIVE_SAMPLE_S))
             .transpose()?
             .unwrap_or(DEFAULT_RELATIVE_SAMPLE_S),
     })

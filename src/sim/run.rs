@@ -128,6 +128,9 @@ pub struct RunSummary {
     pub relative_samples: u64,
     /// Notes on how to read this run; empty when none apply.
     pub warnings: Vec<String>,
+    /// No ship crossed the gate in the window: the run measured nothing
+    /// (the command then exits with code 3).
+    pub measured_nothing: bool,
     /// Steps simulated.
     pub steps: u64,
     /// Ship-updates (ship-steps) simulated.
@@ -181,8 +184,46 @@ fn wind_summary(scenario: &Scenario, flow: f64) -> Option<WindSummary> {
     })
 }
 
-fn run_warnings(scenario: &Scenario, relative_samples: usize) -> Vec<String> {
+/// The notes that say how to read a run, and whether it measured nothing.
+fn run_warnings(
+    scenario: &Scenario,
+    relative_samples: usize,
+    gate: &crate::sim::measure::gate::GateFlow,
+    speed_kn: f64,
+    saturated: bool,
+) -> Vec<String> {
     let mut warnings = Vec::new();
+    let window = &scenario.measure;
+    if gate.crossings == 0 {
+        warnings.push(format!(
+            "no ship crossed the gate at {:.0} m between {:.0} s and {:.0} s: nothing was measured",
+            window.gate_x_m, window.window_start_s, window.window_end_s
+        ));
+    }
+    if scenario.time.initial == crate::scenario::InitialState::Empty {
+        let reach_s = scenario.first_reach_s();
+        if window.window_start_s < reach_s {
+            warnings.push(format!(
+                "the window opens at {:.0} s, before the first ship can reach the gate (about \
+                 {reach_s:.0} s): part of it measures the fairway filling up, not its capacity; \
+                 lengthen time.warmup_h",
+                window.window_start_s
+            ));
+        }
+    }
+    if !speed_kn.is_finite() {
+        warnings.push(
+            "no ship was in the density region during the window: density and speed are undefined"
+                .into(),
+        );
+    }
+    if !saturated {
+        warnings.push(
+            "the entrance queue emptied during the window: the flow follows the demand and is \
+             not a capacity"
+                .into(),
+        );
+    }
     if relative_samples >= crate::sim::measure::relative::MAX_SAMPLES {
         warnings.push(format!(
             "relative positions stopped at {relative_samples} samples; raise measure.relative_sample_s"
@@ -212,6 +253,7 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
     let counters = *sim.counters();
     let alongside = TheoryAlongside::from(&theory);
     let flow = gate.flow_ships_per_h;
+    let saturated = counters.empty_queue_steps_in_window == 0;
     let kv_ships_per_h = region.density_per_km2 / 1e6
         * scenario.fairway.width_m
         * crate::model::units::kn_to_mps(region.space_mean_speed_kn)
@@ -227,7 +269,7 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
         packing_rs: region.packing_rs,
         space_mean_speed_kn: region.space_mean_speed_kn,
         flow_over_kv: flow / kv_ships_per_h,
-        saturated: counters.empty_queue_steps_in_window == 0,
+        saturated,
         ships_entered: counters.entered,
         ships_exited: counters.exited,
         ships_present: sim.ships().len() as u64,
@@ -241,7 +283,14 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
         packing_over_strip: region.packing_rs / alongside.strip_packing_rs,
         wind: wind_summary(scenario, flow),
         relative_samples: sim.relative_positions().len() as u64,
-        warnings: run_warnings(scenario, sim.relative_positions().len()),
+        warnings: run_warnings(
+            scenario,
+            sim.relative_positions().len(),
+            &gate,
+            region.space_mean_speed_kn,
+            saturated,
+        ),
+        measured_nothing: gate.crossings == 0,
         steps,
         ship_updates: counters.ship_updates,
         wall_s,

@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 
+use crate::model::domain::{self, Bounds};
 use crate::model::manoeuvring::manoeuvre::{
     ManoeuvreShip, TurningCircle, ZigZag, default_indices, turning_circle, zigzag,
 };
@@ -23,8 +24,9 @@ pub const DEFAULT_GAMMA: f64 = 0.5;
 /// Murahashi–Yamada results.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MurahashiYamada {
-    /// Course-stability requirement, eq. 2.
-    pub stability: f64,
+    /// Course-stability requirement, eq. 2; `None` when eq. 2 gives no
+    /// positive area (the hull is course-stable with any rudder).
+    pub stability: Option<f64>,
     /// Turning requirement, eq. 3.
     pub turning: f64,
     /// The larger of the two.
@@ -56,7 +58,7 @@ pub struct RudderReport {
 impl RudderReport {
     /// Evaluates every rule.
     pub fn new(hull: Hull, gamma: f64, nk_inputs: Option<NkInputs>) -> Self {
-        let stability = murahashi_yamada_stability(&hull, gamma);
+        let stability = Some(murahashi_yamada_stability(&hull, gamma)).filter(|a| *a > 0.0);
         let turning = murahashi_yamada_turning(&hull);
         Self {
             p: hull.p(),
@@ -65,7 +67,7 @@ impl RudderReport {
             murahashi_yamada: MurahashiYamada {
                 stability,
                 turning,
-                required: stability.max(turning),
+                required: stability.unwrap_or(0.0).max(turning),
                 gamma,
             },
             nk: nk_inputs.as_ref().and_then(|i| nk(&hull, i, RULE_TIME_S)),
@@ -121,23 +123,21 @@ pub struct ManoeuvreReport {
 /// Why a manoeuvre cannot be simulated.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DesignError {
-    /// A number that must be positive is not.
-    #[error("{name} must be a finite number > 0, got {value}")]
-    NotPositive {
+    /// An input lies outside its range.
+    #[error("{name} {message}")]
+    OutOfRange {
         /// Which input.
         name: &'static str,
-        /// The value.
-        value: f64,
+        /// The range and the value.
+        message: String,
     },
+    /// The model gives a result that is not a positive length for these
+    /// inputs: they lie outside the range where it means something.
+    #[error("{0}")]
+    OutsideModel(String),
     /// Only one of K′ and T′ was given.
     #[error("give both --k-prime and --t-prime, or neither (for the Table 2 fit)")]
     HalfIndices,
-    /// The rudder angle is outside (0°, 45°].
-    #[error("--rudder-deg must be in (0, 45], got {0}")]
-    BadRudder(f64),
-    /// C_B outside (0, 1].
-    #[error("--cb must be in (0, 1], got {0}")]
-    BadCb(f64),
     /// Some but not all of the NK proposal's inputs were given.
     #[error(
         "the NK rule needs all of --speed-kn, --propeller-diameter, --rudder-height and --aspect-ratio"
@@ -166,10 +166,10 @@ pub fn nk_inputs(
         aspect_ratio,
     ) {
         (Some(speed_kn), Some(d), Some(h), Some(aspect)) => Ok(Some(NkInputs {
-            speed_kn,
-            propeller_diameter_m: d,
-            rudder_height_m: h,
-            aspect_ratio: aspect,
+            speed_kn: within("--speed-kn", speed_kn, domain::SPEED_KN)?,
+            propeller_diameter_m: within("--propeller-diameter", d, domain::PROPELLER_DIAMETER_M)?,
+            rudder_height_m: within("--rudder-height", h, domain::RUDDER_HEIGHT_M)?,
+            aspect_ratio: within("--aspect-ratio", aspect, domain::ASPECT_RATIO)?,
         })),
         (None, None, None, None) => Ok(None),
         _ => Err(DesignError::PartialNk),
@@ -188,13 +188,11 @@ pub fn indices(
     }
 }
 
-/// Checks that `value` is a positive finite number.
-pub fn positive(name: &'static str, value: f64) -> Result<f64, DesignError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(DesignError::NotPositive { name, value })
-    }
+/// `value` if it lies in `bounds`, else an error naming the flag.
+pub fn within(name: &'static str, value: f64, bounds: Bounds) -> Result<f64, DesignError> {
+    bounds
+        .check(value)
+        .map_err(|message| DesignError::OutOfRange { name, message })
 }
 
 impl ManoeuvreReport {
@@ -205,17 +203,19 @@ impl ManoeuvreReport {
         speed_kn: Option<f64>,
         rudder_deg: f64,
     ) -> Result<Self, DesignError> {
-        positive("--lpp", lpp_m)?;
-        if !(rudder_deg > 0.0 && rudder_deg <= 45.0) {
-            return Err(DesignError::BadRudder(rudder_deg));
-        }
-        let speed_kn = positive(
+        within("--lpp", lpp_m, domain::LPP_M)?;
+        within("--rudder-deg", rudder_deg, domain::RUDDER_DEG)?;
+        let speed_kn = within(
             "--speed-kn",
             speed_kn.unwrap_or_else(|| regression_speed_kn(lpp_m)),
+            domain::SPEED_KN,
         )?;
         let ((k_prime, t_prime), indices_source) = match indices {
             Some((k, t)) => (
-                (positive("--k-prime", k)?, positive("--t-prime", t)?),
+                (
+                    within("--k-prime", k, domain::K_PRIME)?,
+                    within("--t-prime", t, domain::T_PRIME)?,
+                ),
                 "given",
             ),
             None => (
@@ -232,6 +232,27 @@ impl ManoeuvreReport {
         };
         let model = ship.model();
         let lambda = lambda_from_lpp(lpp_m);
+        let turning = turning_circle(&ship, rudder_deg);
+        let zigzag = zigzag(&ship, 10.0, 10.0);
+        for (what, value) in [
+            ("advance", turning.advance_m),
+            ("transfer", turning.transfer_m),
+            ("tactical diameter", turning.tactical_diameter_m),
+            ("steady radius", turning.steady_radius_m),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(DesignError::OutsideModel(format!(
+                    "the K–T model gives a {what} of {value} m for K′ {k_prime}, T′ {t_prime} at \
+                     {speed_kn} kn: these inputs lie outside the range where it is meaningful"
+                )));
+            }
+        }
+        let overshoots = [zigzag.first_overshoot_deg, zigzag.second_overshoot_deg];
+        if overshoots.iter().any(|o| !o.is_finite()) {
+            return Err(DesignError::OutsideModel(format!(
+                "the 10°/10° zig-zag does not complete for K′ {k_prime}, T′ {t_prime} at {speed_kn} kn"
+            )));
+        }
         Ok(Self {
             lpp_m,
             speed_kn,
@@ -242,8 +263,8 @@ impl ManoeuvreReport {
             t_s: model.t_s,
             norrbin_p: norrbin_p(k_prime, t_prime),
             rudder_rate_deg_per_s: ship.rudder_rate_deg_per_s,
-            turning: turning_circle(&ship, rudder_deg),
-            zigzag: zigzag(&ship, 10.0, 10.0),
+            turning,
+            zigzag,
             table2: Table2Turning {
                 advance_m: ADVANCE.median(lambda),
                 transfer_m: TRANSFER.median(lambda),
@@ -254,15 +275,12 @@ impl ManoeuvreReport {
     }
 }
 
-/// Checks a hull's inputs.
+/// Checks a hull's inputs against their ranges ([`crate::model::domain`]).
 pub fn hull(lpp_m: f64, beam_m: f64, draught_m: f64, cb: f64) -> Result<Hull, DesignError> {
-    if !(cb > 0.0 && cb <= 1.0) {
-        return Err(DesignError::BadCb(cb));
-    }
     Ok(Hull {
-        lpp_m: positive("--lpp", lpp_m)?,
-        beam_m: positive("--beam", beam_m)?,
-        draught_m: positive("--draught", draught_m)?,
-        cb,
+        lpp_m: within("--lpp", lpp_m, domain::LPP_M)?,
+        beam_m: within("--beam", beam_m, domain::BEAM_M)?,
+        draught_m: within("--draught", draught_m, domain::DRAUGHT_M)?,
+        cb: within("--cb", cb, domain::BLOCK_COEFFICIENT)?,
     })
 }

@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use crate::model::domain;
 use crate::scenario::file::ScenarioFile;
 use crate::scenario::{Scenario, ScenarioError, overrides, resolve};
 
@@ -130,13 +131,16 @@ impl Sweep {
             source_name: source_name.to_string(),
         })?;
         let replicates = *table.replicates.get_ref();
-        if replicates == 0 {
+        if !(1..=domain::MAX_REPLICATES).contains(&replicates) {
             return Err(table_error(
                 source_name,
                 text,
                 table.replicates.span(),
                 "sweep.replicates",
-                "must be at least 1".into(),
+                format!(
+                    "must be from 1 to {}, got {replicates}",
+                    domain::MAX_REPLICATES
+                ),
             ));
         }
         let mut axes = Vec::new();
@@ -175,6 +179,20 @@ impl Sweep {
             master_seed: base.seed,
             base,
         };
+        let tasks = sweep.grid_points().saturating_mul(u64::from(replicates));
+        if tasks > domain::MAX_TASKS {
+            return Err(table_error(
+                source_name,
+                text,
+                table.axes.span(),
+                "sweep.axes",
+                format!(
+                    "{} grid points × {replicates} replicates = {tasks} tasks; at most {}",
+                    sweep.grid_points(),
+                    domain::MAX_TASKS
+                ),
+            ));
+        }
         for point in 0..sweep.grid_points() {
             sweep.point_scenario(point)?;
         }
@@ -183,7 +201,18 @@ impl Sweep {
 
     /// Number of grid points: the product of the axis lengths.
     pub fn grid_points(&self) -> u64 {
-        self.axes.iter().map(|a| a.values.len() as u64).product()
+        self.axes
+            .iter()
+            .fold(1u64, |n, a| n.saturating_mul(a.values.len() as u64))
+    }
+
+    /// The ship-updates of the whole sweep at most, summed over its tasks
+    /// ([`Scenario::ship_updates_estimate`]).
+    pub fn ship_updates_estimate(&self) -> f64 {
+        (0..self.grid_points())
+            .filter_map(|point| self.point_scenario(point).ok())
+            .map(|s| s.ship_updates_estimate() * f64::from(self.replicates))
+            .sum()
     }
 
     /// The axis values of grid point `point`, one per axis; the first axis

@@ -8,7 +8,6 @@
 //! Numbers are written in Rust's shortest round-trip decimal form (never an
 //! exponent), and every field is type-checked when a file is read back.
 
-use serde::de::{self, Visitor};
 use serde::{Deserialize, Serialize};
 
 use super::grid::{Sweep, Task};
@@ -182,37 +181,7 @@ impl RunMetrics {
     /// assert_eq!((columns[0], columns[37]), ("replicate", "dt_s"));
     /// ```
     pub fn columns() -> &'static [&'static str] {
-        let mut fields: &'static [&'static str] = &[];
-        let _ = Self::deserialize(FieldNames(&mut fields));
-        fields
-    }
-}
-
-/// A deserializer that only records the field names of the struct asked
-/// for, so that the columns are read off the type itself.
-struct FieldNames<'a>(&'a mut &'static [&'static str]);
-
-impl<'de> serde::Deserializer<'de> for FieldNames<'_> {
-    type Error = de::value::Error;
-
-    fn deserialize_any<V: Visitor<'de>>(self, _: V) -> Result<V::Value, Self::Error> {
-        Err(de::Error::custom("not a struct"))
-    }
-
-    fn deserialize_struct<V: Visitor<'de>>(
-        self,
-        _name: &'static str,
-        fields: &'static [&'static str],
-        _visitor: V,
-    ) -> Result<V::Value, Self::Error> {
-        *self.0 = fields;
-        Err(de::Error::custom("field names recorded"))
-    }
-
-    serde::forward_to_deserialize_any! {
-        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string
-        bytes byte_buf option unit unit_struct newtype_struct seq tuple
-        tuple_struct map enum identifier ignored_any
+        crate::columns::of::<Self>()
     }
 }
 

@@ -104,7 +104,7 @@ fn bad_designer_input_is_a_clear_error() {
                 "--cb",
                 "1.5",
             ],
-            "--cb must be in (0, 1]",
+            "--cb must be from 0.3 to 1, got 1.5",
         ),
         (
             &[
@@ -128,7 +128,7 @@ fn bad_designer_input_is_a_clear_error() {
         ),
         (
             &["manoeuvre", "--lpp", "100", "--rudder-deg", "60"],
-            "--rudder-deg must be in (0, 45]",
+            "--rudder-deg must be from 1 to 45 °, got 60",
         ),
         (&["manoeuvre", "--lpp", "abc"], "is not a number"),
     ];

@@ -43,13 +43,13 @@ fn bad_values_name_their_key() {
             "width_m = 250.0",
             "width_m = -250.0",
             "fairway.width_m",
-            "must be a number > 0",
+            "must be above 0 and at most 100000 m, got -250",
         ),
         (
             "dt_s = 1.0",
             "dt_s = 0.0",
             "time.dt_s",
-            "must be a number > 0",
+            "must be above 0 and at most 3600 s, got 0",
         ),
         (
             "dt_s = 1.0",
@@ -76,10 +76,16 @@ fn bad_values_name_their_key() {
             "lpp_m must be a finite number > 0",
         ),
         (
+            "lpp_m = 25.0 }",
+            "lpp_m = 600.0 }",
+            "fleet.length",
+            "every length must be from 1 to 500 m",
+        ),
+        (
             "lateral_speed_mps = 0.0",
             "lateral_speed_mps = -1.0",
             "behaviour.lateral_speed_mps",
-            "≥ 0",
+            "must be from 0 to 20 m/s, got -1",
         ),
         ("seed = 20261213", "seed = -4", "seed", "u64"),
     ];

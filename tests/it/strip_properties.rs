@@ -86,7 +86,10 @@ proptest! {
         width_over_s in 50.0f64..5000.0,
     ) {
         let s_m = BlockingArea::fujii(lpp_m).s_m;
-        let t = theory(lpp_m, width_over_s * s_m, None);
+        // Within the domain of widths (at most 100 km).
+        let width_m = (width_over_s * s_m).min(fairway::model::domain::WIDTH_M.max);
+        let width_over_s = width_m / s_m;
+        let t = theory(lpp_m, width_m, None);
         let rounding = -0.000_253 - 0.002 * lambda_from_lpp(lpp_m);
         let gap = (t.strip.ships_per_h / t.eq10.ships_per_h).log10() - rounding;
         let allowed = -(1.0 - 1.0 / width_over_s).log10() + 1e-6;

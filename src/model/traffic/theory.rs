@@ -13,6 +13,7 @@
 
 use serde::Serialize;
 
+use crate::model::domain::{self, Bounds};
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams, r_co_band_m};
 use crate::model::traffic::capacity::{
     eq2_ships_per_s, eq10_ships_per_h, eq11_log10_correction, ships_per_h,
@@ -60,25 +61,13 @@ impl CapacityCase {
 /// what to change.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TheoryError {
-    /// A quantity that must be a positive number is not.
-    #[error("{quantity} must be a finite number > 0, got {value}")]
-    NotPositive {
+    /// A quantity lies outside its range.
+    #[error("{quantity} {message}")]
+    OutOfRange {
         /// Which quantity.
         quantity: &'static str,
-        /// The value given.
-        value: f64,
-    },
-    /// The bank clearance is negative or not finite.
-    #[error("bank_clearance_m must be a finite number ≥ 0, got {value}")]
-    BadBankClearance {
-        /// The value given.
-        value: f64,
-    },
-    /// The speed exponent is not finite.
-    #[error("speed_exponent must be a finite number, got {value}")]
-    BadSpeedExponent {
-        /// The value given.
-        value: f64,
+        /// The range and the value given.
+        message: String,
     },
     /// The fairway is narrower than one lane: bows cannot keep the bank
     /// clearance on both sides.
@@ -205,32 +194,30 @@ pub struct CapacityTheory {
     pub warnings: Vec<String>,
 }
 
-fn positive(quantity: &'static str, value: f64) -> Result<f64, TheoryError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(TheoryError::NotPositive { quantity, value })
-    }
+fn within(quantity: &'static str, value: f64, bounds: Bounds) -> Result<f64, TheoryError> {
+    bounds
+        .check(value)
+        .map_err(|message| TheoryError::OutOfRange { quantity, message })
 }
 
 impl CapacityCase {
-    /// Checks every input, naming the first bad one.
+    /// Checks every input against its range ([`crate::model::domain`]),
+    /// naming the first bad one.
     fn validate(&self) -> Result<(), TheoryError> {
-        positive("lpp_m", self.lpp_m)?;
-        positive("width_m", self.width_m)?;
-        positive("s_over_r", self.blocking.s_over_r)?;
+        within("lpp_m", self.lpp_m, domain::LPP_M)?;
+        within("width_m", self.width_m, domain::WIDTH_M)?;
+        within("s_over_r", self.blocking.s_over_r, domain::S_OVER_R)?;
         if let Some(speed_kn) = self.speed_kn {
-            positive("speed_kn", speed_kn)?;
+            within("speed_kn", speed_kn, domain::SPEED_KN)?;
         }
-        if let Some(value) = self.bank_clearance_m
-            && !(value.is_finite() && value >= 0.0)
-        {
-            return Err(TheoryError::BadBankClearance { value });
+        if let Some(value) = self.bank_clearance_m {
+            within("bank_clearance_m", value, domain::BANK_CLEARANCE_M)?;
         }
-        let exponent = self.blocking.speed_exponent;
-        if !exponent.is_finite() {
-            return Err(TheoryError::BadSpeedExponent { value: exponent });
-        }
+        within(
+            "speed_exponent",
+            self.blocking.speed_exponent,
+            domain::SPEED_EXPONENT,
+        )?;
         Ok(())
     }
 }
@@ -369,30 +356,30 @@ mod tests {
     }
 
     #[test]
-    fn bad_numbers_are_named() {
+    fn bad_numbers_are_named_with_their_range() {
         let err = CapacityTheory::evaluate(&CapacityCase::new(-5.0, 250.0)).unwrap_err();
-        assert_eq!(
-            err,
-            TheoryError::NotPositive {
-                quantity: "lpp_m",
-                value: -5.0
-            }
-        );
+        assert_eq!(err.to_string(), "lpp_m must be from 1 to 500 m, got -5");
         let err = CapacityTheory::evaluate(&CapacityCase::new(25.0, f64::NAN)).unwrap_err();
         assert!(matches!(
             err,
-            TheoryError::NotPositive {
+            TheoryError::OutOfRange {
                 quantity: "width_m",
                 ..
             }
         ));
+        // The width that used to run for ever is refused at once.
+        let err = CapacityTheory::evaluate(&CapacityCase::new(25.0, 1e300)).unwrap_err();
+        assert!(
+            err.to_string()
+                .starts_with("width_m must be above 0 and at most 100000 m")
+        );
         let case = CapacityCase {
             bank_clearance_m: Some(-1.0),
             ..CapacityCase::new(25.0, 250.0)
         };
         assert_eq!(
-            CapacityTheory::evaluate(&case).unwrap_err(),
-            TheoryError::BadBankClearance { value: -1.0 }
+            CapacityTheory::evaluate(&case).unwrap_err().to_string(),
+            "bank_clearance_m must be from 0 to 50000 m, got -1"
         );
     }
 

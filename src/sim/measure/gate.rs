@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 /// One bow crossing a gate.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Crossing {
     /// Crossing time, s, interpolated within the step.
     pub t_s: f64,

@@ -17,7 +17,7 @@ pub const WINDOW_SIDE_LPP: f64 = 10.0;
 pub const MAX_SAMPLES: usize = 250_000;
 
 /// One follower–leader sample.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct RelativePosition {
     /// Sample time, s.
     pub t_s: f64,

@@ -1,0 +1,198 @@
+//! The domain of every input: the range of each quantity a user can give
+//! (a scenario key or a command-line flag), and the limits on the work of
+//! one run, so that memory and time stay within what a laptop holds and
+//! the formulas are used where they mean something. Outside a range, the
+//! caller's error names the key and the range; nothing is allocated first.
+//!
+//! The ranges are wide on purpose: they exclude typos (`1e12` metres) and
+//! values where a regression or a formula breaks down (a 1 mm ship, a
+//! rudder of 0.001°), not unusual but real cases. The README lists them.
+
+use std::fmt;
+
+/// A closed range `[min, max]` (or half-open `(min, max]`) of one quantity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// Lower end.
+    pub min: f64,
+    /// Whether the lower end itself is excluded.
+    pub min_open: bool,
+    /// Upper end (included).
+    pub max: f64,
+    /// Unit, for messages (empty when none).
+    pub unit: &'static str,
+}
+
+impl Bounds {
+    /// `[min, max]`.
+    pub const fn closed(min: f64, max: f64, unit: &'static str) -> Self {
+        Self {
+            min,
+            min_open: false,
+            max,
+            unit,
+        }
+    }
+
+    /// `(min, max]`.
+    pub const fn above(min: f64, max: f64, unit: &'static str) -> Self {
+        Self {
+            min,
+            min_open: true,
+            max,
+            unit,
+        }
+    }
+
+    /// Whether `value` is a finite number in range.
+    pub fn contains(&self, value: f64) -> bool {
+        let low_ok = if self.min_open {
+            value > self.min
+        } else {
+            value >= self.min
+        };
+        value.is_finite() && low_ok && value <= self.max
+    }
+
+    /// `value` if in range, else a message that names the range.
+    ///
+    /// ```
+    /// use fairway::model::domain::LPP_M;
+    /// assert_eq!(LPP_M.check(25.0), Ok(25.0));
+    /// assert_eq!(
+    ///     LPP_M.check(1e-300).unwrap_err(),
+    ///     "must be from 1 to 500 m, got 1e-300"
+    /// );
+    /// ```
+    pub fn check(&self, value: f64) -> Result<f64, String> {
+        if self.contains(value) {
+            Ok(value)
+        } else {
+            Err(format!("must be {self}, got {}", readable(value)))
+        }
+    }
+}
+
+/// A number as a person writes it: plain for ordinary magnitudes, with an
+/// exponent for tiny and huge ones (`1e-300`, not 300 zeros).
+pub fn readable(value: f64) -> String {
+    let magnitude = value.abs();
+    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+        value.to_string()
+    } else {
+        format!("{value:e}")
+    }
+}
+
+impl fmt::Display for Bounds {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        if self.min_open {
+            write!(f, "above {} and at most {}{unit}", self.min, self.max)
+        } else {
+            write!(f, "from {} to {}{unit}", self.min, self.max)
+        }
+    }
+}
+
+/// Ship length between perpendiculars (a 1 m model to the largest ships).
+pub const LPP_M: Bounds = Bounds::closed(1.0, 500.0, "m");
+/// `λ = log10 Lpp` of a length distribution: the same range as [`LPP_M`].
+pub const LAMBDA: Bounds = Bounds::closed(0.0, 2.698_970_004_336_019, "");
+/// Navigable fairway width (up to a wide strait).
+pub const WIDTH_M: Bounds = Bounds::above(0.0, 100_000.0, "m");
+/// Fairway width in units of the reference `s`.
+pub const WIDTH_OVER_S: Bounds = Bounds::above(0.0, 10_000.0, "");
+/// Fairway length.
+pub const FAIRWAY_LENGTH_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
+/// Bow clearance from each bank.
+pub const BANK_CLEARANCE_M: Bounds = Bounds::closed(0.0, 50_000.0, "m");
+/// A ship's speed through the water.
+pub const SPEED_KN: Bounds = Bounds::closed(0.5, 60.0, "kn");
+/// SD of the log10 speed residual (Fujii's is 0.063).
+pub const SPEED_RESIDUAL_SD: Bounds = Bounds::closed(0.0, 0.2, "");
+/// Speed exponent `k = ∂log r/∂σ`.
+pub const SPEED_EXPONENT: Bounds = Bounds::closed(-5.0, 5.0, "");
+/// `s/r` of the blocking area.
+pub const S_OVER_R: Bounds = Bounds::closed(0.05, 5.0, "");
+/// Factor on the blocking area.
+pub const R_SCALE: Bounds = Bounds::closed(0.05, 20.0, "");
+/// Lane spacing of the `lanes` entry policy.
+pub const LANE_SPACING_M: Bounds = Bounds::closed(1.0, 100_000.0, "m");
+/// Largest lateral speed.
+pub const LATERAL_SPEED_MPS: Bounds = Bounds::closed(0.0, 20.0, "m/s");
+/// Time step.
+pub const DT_S: Bounds = Bounds::above(0.0, 3_600.0, "s");
+/// Warm-up.
+pub const WARMUP_H: Bounds = Bounds::closed(0.0, 10_000.0, "h");
+/// Measurement window.
+pub const MEASURE_H: Bounds = Bounds::above(0.0, 10_000.0, "h");
+/// Interval between relative-position samples.
+pub const RELATIVE_SAMPLE_S: Bounds = Bounds::closed(0.1, 1_000_000.0, "s");
+/// Poisson demand.
+pub const DEMAND_SHIPS_PER_H: Bounds = Bounds::above(0.0, 10_000.0, "ships/h");
+/// True wind speed (a hurricane is 33 m/s).
+pub const WIND_SPEED_MPS: Bounds = Bounds::closed(0.0, 100.0, "m/s");
+/// An angle in degrees.
+pub const ANGLE_DEG: Bounds = Bounds::closed(-360.0, 360.0, "°");
+/// Turning-circle rudder angle.
+pub const RUDDER_DEG: Bounds = Bounds::closed(1.0, 45.0, "°");
+/// Non-dimensional K–T gain `K′`.
+pub const K_PRIME: Bounds = Bounds::closed(0.05, 10.0, "");
+/// Non-dimensional K–T lag `T′`.
+pub const T_PRIME: Bounds = Bounds::closed(0.05, 20.0, "");
+/// Moulded breadth.
+pub const BEAM_M: Bounds = Bounds::closed(0.2, 100.0, "m");
+/// Draught.
+pub const DRAUGHT_M: Bounds = Bounds::closed(0.1, 50.0, "m");
+/// Block coefficient `C_B`.
+pub const BLOCK_COEFFICIENT: Bounds = Bounds::closed(0.3, 1.0, "");
+/// Flow-straightening coefficient `γ` of Murahashi–Yamada eq. 2.
+pub const GAMMA: Bounds = Bounds::closed(0.05, 2.0, "");
+/// Propeller diameter.
+pub const PROPELLER_DIAMETER_M: Bounds = Bounds::closed(0.05, 20.0, "m");
+/// Mean height of the movable rudder.
+pub const RUDDER_HEIGHT_M: Bounds = Bounds::closed(0.05, 30.0, "m");
+/// Rudder aspect ratio `Λ`.
+pub const ASPECT_RATIO: Bounds = Bounds::closed(0.2, 10.0, "");
+
+/// Most ships one run may hold at once (at close packing `W L ρ_max`):
+/// about 300 MB.
+pub const MAX_SHIPS_PRESENT: f64 = 1e6;
+/// Most ship-updates (ships present × steps) a run may take without being
+/// asked to go on: about half an hour on one core.
+pub const MAX_SHIP_UPDATES: f64 = 2e10;
+/// Most Poisson arrivals one run may draw (its queue can hold them all).
+pub const MAX_ARRIVALS: f64 = 2e6;
+/// Most lanes of the `lanes` entry policy.
+pub const MAX_LANES: f64 = 10_000.0;
+/// Most replicates of a sweep.
+pub const MAX_REPLICATES: u32 = 10_000;
+/// Most tasks (grid points × replicates) of a sweep.
+pub const MAX_TASKS: u64 = 1_000_000;
+/// Most leader–follower pairs per length of `fairway headway`.
+pub const MAX_HEADWAY_SAMPLES: usize = 1_000_000;
+/// Most cases (lengths × widths) of one `fairway capacity`.
+pub const MAX_CASES: usize = 100_000;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ends_are_kept_or_excluded_as_declared() {
+        assert!(LPP_M.contains(1.0) && LPP_M.contains(500.0));
+        assert!(!LPP_M.contains(0.999) && !LPP_M.contains(500.001));
+        assert!(!WIDTH_M.contains(0.0) && WIDTH_M.contains(1e-9));
+        assert!(!WIDTH_M.contains(f64::NAN) && !WIDTH_M.contains(f64::INFINITY));
+        assert_eq!(
+            WIDTH_M.check(1e12).unwrap_err(),
+            "must be above 0 and at most 100000 m, got 1e12"
+        );
+        assert!((10f64.powf(LAMBDA.max) - LPP_M.max).abs() < 1e-9);
+    }
+}
