@@ -45,6 +45,26 @@ pub fn half_ellipse_polygon(r_m: f64, s_m: f64, edges: usize) -> ConvexPolygon {
     ConvexPolygon::from_convex_polyline(points).expect("a half-ellipse polygon is convex")
 }
 
+/// A convex polygon inscribed in the same half ellipse: its vertices lie on
+/// the ellipse, so every point inside it is inside the area. The reference
+/// for the dangerous direction (an analytic area too small lets bows in).
+pub fn inscribed_half_ellipse_polygon(r_m: f64, s_m: f64, edges: usize) -> ConvexPolygon {
+    let step = std::f64::consts::PI / edges as f64;
+    let points = (0..=edges)
+        .map(|k| {
+            let theta = std::f64::consts::FRAC_PI_2 + k as f64 * step;
+            Vector::new((r_m * theta.cos()) as f32, (s_m * theta.sin()) as f32)
+        })
+        .collect();
+    ConvexPolygon::from_convex_polyline(points).expect("an inscribed polygon is convex")
+}
+
+/// How far inside the ellipse the inscribed polygon may fall, as a factor on
+/// both semi-axes: `cos(π / (2n))` for `n` chords.
+pub fn inscribed_polygon_shortfall(edges: usize) -> f64 {
+    (std::f64::consts::PI / (2.0 * edges as f64)).cos()
+}
+
 /// The hull rectangle `LOA × B`, as a cuboid centred `LOA/2` behind the bow.
 /// Returns the shape and its centre's offset from the bow along ξ.
 pub fn hull_cuboid(loa_m: f64, breadth_m: f64) -> (Cuboid, f64) {
@@ -57,9 +77,20 @@ pub fn hull_cuboid(loa_m: f64, breadth_m: f64) -> (Cuboid, f64) {
 /// The pose of a bow at `(x_m, y_m)`, heading along +x, relative to an
 /// origin `(origin_x_m, origin_y_m)` near the query (f32 precision).
 pub fn bow_pose(x_m: f64, y_m: f64, origin_x_m: f64, origin_y_m: f64) -> Pose {
+    turned_bow_pose(x_m, y_m, 0.0, origin_x_m, origin_y_m)
+}
+
+/// The same with the ship heading `heading_rad` from `+x` towards `+y`.
+pub fn turned_bow_pose(
+    x_m: f64,
+    y_m: f64,
+    heading_rad: f64,
+    origin_x_m: f64,
+    origin_y_m: f64,
+) -> Pose {
     Pose::new(
         Vector::new((x_m - origin_x_m) as f32, (y_m - origin_y_m) as f32),
-        0.0,
+        heading_rad as f32,
     )
 }
 

@@ -78,3 +78,33 @@ fn bad_wind_input_is_a_clear_error() {
         assert!(stderr.contains(needle), "{args:?}: {stderr}");
     }
 }
+
+#[test]
+fn the_se_flag_adds_or_subtracts_isherwoods_band() {
+    // At 0° the SE of C_X is 0.086 (Table 3): ± 1.96 SE = ± 0.16856.
+    let cx = |se: &str| {
+        let v = json(&[
+            "wind",
+            "--ship-type",
+            "tug",
+            "--method",
+            "isherwood",
+            "--se",
+            se,
+            "--angles",
+            "0",
+            "--json",
+        ]);
+        number(&v, "/0/cx")
+    };
+    let zero = cx("zero");
+    assert!(
+        (cx("plus") - zero - 0.168_56).abs() < 1e-12,
+        "{}",
+        cx("plus")
+    );
+    assert!((zero - cx("minus") - 0.168_56).abs() < 1e-12);
+    let absmax = cx("absmax");
+    assert!(absmax == cx("plus") || absmax == cx("minus"));
+    assert!(absmax.abs() >= cx("plus").abs().max(cx("minus").abs()) - 1e-12);
+}

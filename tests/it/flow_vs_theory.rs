@@ -36,20 +36,38 @@ fn lanes_on_a_wide_fairway_give_the_lanes_capacity() {
     assert_eq!(s.intrusions, 0);
 }
 
+/// The densest staggered packing worked out apart from the code: 25 m ships,
+/// r = 201.402 m, s = 110.771 m, V = 4.30472 m/s, bows kept s/2 from each
+/// bank. Stretched by r/s, the bows lie in a band h = (W − s) r/s wide, as
+/// discs of diameter d = r; k rows g = h/(k − 1) apart need a pitch
+/// p = max(d, 2 √(d² − g²)) and rows two apart 2g ≥ d. The best k:
+/// - W 250 m: h = 253.14 m, k = 2, p = d: 2/d · V · 3600 = 153.891 ships/h;
+/// - W 400 m: h = 525.87 m, k = 4 (g = 175.29 m, p = d): 307.783 ships/h;
+/// - W 1000 m: h = 1616.78 m, k = 10 (g = 179.64 m, p = d): 769.457 ships/h.
+const STRIP_BY_HAND: [(f64, u32, f64); 3] = [
+    (250.0, 2, 153.891),
+    (400.0, 4, 307.783),
+    (1000.0, 10, 769.457),
+];
+
 #[test]
-fn lattice_reproduces_the_strip_packing() {
-    for width_m in [250.0, 400.0, 1000.0] {
+fn lattice_reproduces_the_strip_packing_worked_out_by_hand() {
+    for (width_m, rows, ships_per_h) in STRIP_BY_HAND {
         let case = Case {
             length_m: 8000.0,
             ..Case::fixed(width_m, "lattice")
         };
         let s = summary(&case);
-        let tol = counting_tolerance(s.theory.strip_rows, &case);
+        assert_eq!(s.theory.strip_rows, rows, "W = {width_m}");
         assert!(
-            (s.flow_ships_per_h - s.theory.strip_ships_per_h).abs() <= tol,
-            "W = {width_m}: lattice {} vs strip {} ± {tol}",
-            s.flow_ships_per_h,
-            s.theory.strip_ships_per_h
+            (s.theory.strip_ships_per_h - ships_per_h).abs() < 1e-3,
+            "W = {width_m}"
+        );
+        let tol = counting_tolerance(rows, &case);
+        assert!(
+            (s.flow_ships_per_h - ships_per_h).abs() <= tol,
+            "W = {width_m}: lattice {} vs {ships_per_h} by hand ± {tol}",
+            s.flow_ships_per_h
         );
         assert!(s.flow_ships_per_h <= s.theory.strip_upper_bound_ships_per_h);
     }

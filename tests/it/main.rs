@@ -10,6 +10,7 @@ mod cli_wind;
 mod common;
 mod engine_invariants;
 mod flow_vs_theory;
+mod golden_keihin;
 mod layers;
 mod nomoto_dynamics;
 mod observe_closed_loop;

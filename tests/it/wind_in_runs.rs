@@ -34,11 +34,15 @@ fn drift_is_zero_without_wind_and_grows_with_it() {
 
 #[test]
 fn ships_areas_widen_by_their_swept_width() {
-    let case = Case::fixed(400.0, "earliest");
-    let calm = case.scenario();
-    let windy = with_wind(
-        &case,
-        "speed_mps = 30\nfrom_deg = 90\nship_type = \"ferry\"",
+    // Median particulars, so that each ship's depth is Table 2's for its
+    // length and the drift can be worked out again below.
+    let text = Case::fixed(400.0, "earliest")
+        .toml()
+        .replace("[fleet]\n", "[fleet]\nparticulars = \"median\"\n");
+    let calm = resolve::parse("calm.toml", &text).unwrap();
+    let windy = resolve::parse(
+        "wind.toml",
+        &format!("{text}\n[wind]\nspeed_mps = 30\nfrom_deg = 90\nship_type = \"ferry\"\n"),
     )
     .unwrap();
     let (mut a, mut b) = (Simulation::new(&calm), Simulation::new(&windy));
@@ -46,12 +50,33 @@ fn ships_areas_widen_by_their_swept_width() {
         a.step();
         b.step();
     }
-    // Same seed, same particulars: each ship's s grows in the wind, r does not.
+    // Same seed, same particulars: each ship's s grows in the wind by its
+    // own extra swept width, exactly, and its bank clearance (s/2 by
+    // default) by half of it; r does not change.
+    let wind = windy.wind.unwrap();
     for (x, y) in a.ships().iter().zip(b.ships()) {
         assert_eq!(x.id, y.id);
         assert_eq!(x.r_m, y.r_m);
-        assert!(y.s_m > x.s_m, "ship {}: {} vs {}", x.id, y.s_m, x.s_m);
-        assert!(y.y_min_m > x.y_min_m, "bank clearance widens too");
+        let hull = fairway::model::wind::drift::HullDimensions {
+            lpp_m: x.lpp_m,
+            loa_m: x.loa_m,
+            breadth_m: x.breadth_m,
+            depth_m: fairway::fleet::particulars::ShipParticulars::median(x.lpp_m).depth_m,
+        };
+        let extra = fairway::model::wind::drift::wind_effect(&wind, &hull, x.desired_speed_mps)
+            .extra_width_m;
+        assert!(extra > 1.0, "ship {}: extra {extra}", x.id);
+        assert!(
+            (y.s_m - x.s_m - extra).abs() < 1e-9,
+            "ship {}: {} vs {} + {extra}",
+            x.id,
+            y.s_m,
+            x.s_m
+        );
+        assert!(
+            (y.y_min_m - x.y_min_m - extra / 2.0).abs() < 1e-9,
+            "bank clearance widens by half"
+        );
     }
     assert_eq!(b.counters().intrusions, 0);
 }

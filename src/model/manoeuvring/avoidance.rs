@@ -128,6 +128,32 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_leader_lying_across_the_lane_needs_the_stopping_distance_and_half_a_beam() {
+        // The leader has swung to 90° at once and lies still across the
+        // follower's lane, its bow 5 m to port of the lane's centre line:
+        // its hull spans x ∈ [h − B/2, h + B/2] on the line. The follower
+        // stops within D_stop = 80 m, so the smallest safe headway is
+        // D_stop + B/2 = 83 m (eq. 12's geometry, without the advance).
+        let track = vec![(0.0, 5.0, std::f64::consts::FRAC_PI_2); 1000];
+        let leader = EncounterShip {
+            loa_m: 27.5,
+            breadth_m: 6.0,
+            stopping_distance_m: 50.0,
+        };
+        let follower = EncounterShip {
+            stopping_distance_m: 80.0,
+            ..leader
+        };
+        let h = turn_headway_m(&track, &leader, &follower, 5.0);
+        assert!((h - 83.0).abs() < 1e-6, "{h}");
+        let wide = EncounterShip {
+            breadth_m: 20.0,
+            ..leader
+        };
+        assert!((turn_headway_m(&track, &wide, &follower, 5.0) - 90.0).abs() < 1e-6);
+    }
+
+    #[test]
     fn stop_headway_is_at_least_one_length() {
         let strong = EncounterShip {
             loa_m: 30.0,

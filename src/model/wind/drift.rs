@@ -158,6 +158,42 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_beam_wind_widens_a_cargo_ship_by_hand_worked_numbers() {
+        // Wind 15 m/s from the beam on a ship at 5 m/s: relative wind
+        // √(15² + 5²) = 15.8114 m/s at atan2(15, 5) = 71.565° off the bow,
+        // where Ueda's absolute-max C_Y of a loaded cargo ship (engine
+        // amidships) is 0.879847. A_L = 0.111 · 105²/2 = 611.89 m²; side
+        // force ½ · 1.206 · 15.8114² · 611.89 · 0.879847 = 81 158.9 N.
+        // Hull 100 m (LOA 105 m), B 16 m, d = 0.75 · 8 = 6 m, C_B 0.7:
+        // |Y′_v| = π (6/100)² (1 + 0.40 · 0.7 · 16/6) = 0.0197543; drift
+        // β = 81 158.9 / (½ · 1025 · 100² · 5² · 0.0197543) = 0.0320656 rad
+        // = 1.83722°; swept 105 sin β + 16 cos β = 19.3581 m, 3.3581 m more
+        // than the breadth.
+        let wind = SteadyWind {
+            speed_mps: 15.0,
+            from_deg: 90.0,
+            ship_type: crate::model::wind::ShipType::CargoMidshipLoaded,
+            method: crate::model::wind::Method::UedaAbsmax,
+        };
+        let hull = HullDimensions {
+            lpp_m: 100.0,
+            loa_m: 105.0,
+            breadth_m: 16.0,
+            depth_m: 8.0,
+        };
+        let e = wind_effect(&wind, &hull, 5.0);
+        assert!((e.relative_speed_mps - 15.811_388).abs() < 1e-6);
+        assert!((e.relative_angle_deg - 71.565_051).abs() < 1e-6);
+        assert!((e.drift_deg - 1.837_225).abs() < 1e-5, "{}", e.drift_deg);
+        assert!(
+            (e.swept_width_m - 19.358_09).abs() < 1e-4,
+            "{}",
+            e.swept_width_m
+        );
+        assert!((e.extra_width_m - 3.358_09).abs() < 1e-4);
+    }
+
+    #[test]
     fn no_wind_no_drift_and_more_wind_more_drift() {
         let yv = sway_derivative(100.0, 15.0, 6.0, 0.7);
         assert_eq!(drift_angle_rad(0.0, 100.0, 6.0, yv), 0.0);

@@ -263,3 +263,99 @@ pub fn steered_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -
         },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fleet::ship::Steering;
+
+    fn ship(id: u64, x_m: f64, speed_mps: f64) -> Ship {
+        Ship {
+            id,
+            x_m,
+            y_m: 100.0,
+            speed_mps,
+            desired_speed_mps: 5.0,
+            lpp_m: 25.0,
+            loa_m: 26.0,
+            breadth_m: 5.0,
+            r_m: 200.0,
+            s_m: 100.0,
+            y_min_m: 50.0,
+            y_max_m: 150.0,
+            entered_s: 0.0,
+            steering: Steering {
+                k_per_s: 0.1,
+                t_s: 10.0,
+                decel_mps2: 0.5,
+                ..Steering::default()
+            },
+        }
+    }
+
+    fn params(lateral_speed_mps: f64) -> MotionParams {
+        MotionParams {
+            dt_s: 1.0,
+            lateral_speed_mps,
+            max_r_m: 200.0,
+            max_s_m: 100.0,
+            max_speed_mps: 5.0,
+        }
+    }
+
+    fn grid(ships: &[Ship]) -> Grid {
+        let mut g = Grid::new(2000.0, 200.0, 200.0, 100.0);
+        g.rebuild(ships);
+        g
+    }
+
+    #[test]
+    fn a_follower_brakes_to_gipps_safe_speed_behind_a_stopped_leader() {
+        // Leader stopped with its bow at 1000 m: its area ends at 800 m on its
+        // centre line. The follower's bow at 790 m, 10 m short, at 3.5 m/s,
+        // braking at 0.5 m/s²: Gipps (reaction time 0) gives
+        // u = √(2 a gap) = √10 = 3.1623 m/s, within the ±0.5 m/s a step
+        // allows, so the ship sails 3.1623 m (less the rule's 1e-6 m margin
+        // on the gap).
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 3.5)];
+        let m = steered_move(&ships, &grid(&ships), &params(0.0), 1);
+        assert!((m.speed_mps - 10f64.sqrt()).abs() < 1e-6, "{}", m.speed_mps);
+        assert!((m.advance_m - m.speed_mps).abs() < 1e-15);
+        assert_eq!(m.y_m, 100.0);
+        // Faster, it may shed only a dt of deceleration: 4.5 → 4.0 m/s.
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 4.5)];
+        let m = steered_move(&ships, &grid(&ships), &params(0.0), 1);
+        assert!((m.speed_mps - 4.0).abs() < 1e-12, "{}", m.speed_mps);
+    }
+
+    #[test]
+    fn a_free_ship_accelerates_by_its_bounded_rate_only() {
+        // Alone at 2 m/s below its desired 5 m/s: +0.5 m/s in one step.
+        let ships = [ship(0, 500.0, 2.0)];
+        let m = steered_move(&ships, &grid(&ships), &params(0.0), 0);
+        assert!((m.speed_mps - 2.5).abs() < 1e-12);
+        assert_eq!(m.steering.rudder_rad, 0.0);
+        assert_eq!(m.steering.heading_rad, 0.0);
+    }
+
+    #[test]
+    fn a_held_ship_steers_through_the_k_t_response() {
+        // Held behind the stopped leader with lateral moves allowed, the
+        // ship orders a heading of asin(0.5/5) = 0.1002 rad towards the free
+        // side; the autopilot asks 2 × 0.1002 rad of rudder, more than the
+        // gear's 2.3214°/s (0.040517 rad) allows in 1 s, so δ = 0.040517 rad
+        // and its mid-step value is 0.020258 rad. Over the step,
+        // T ṙ + r = K δ from rest gives r = K δ (1 − e^{−0.1}) = 1.92783e-4
+        // rad/s and a heading of K δ (dt − T (1 − e^{−0.1})) = 9.7998e-5 rad.
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 3.5)];
+        let m = steered_move(&ships, &grid(&ships), &params(0.5), 1);
+        let gear_rad = crate::model::manoeuvring::steering::rule_rate_deg_per_s().to_radians();
+        assert!((gear_rad - 0.040_517).abs() < 1e-6, "{gear_rad}");
+        assert!((m.steering.rudder_rad.abs() - gear_rad).abs() < 1e-12);
+        let mid = 0.5 * gear_rad;
+        let decay = (-0.1f64).exp();
+        assert!((m.steering.yaw_rate_per_s.abs() - 0.1 * mid * (1.0 - decay)).abs() < 1e-15);
+        assert!((m.steering.yaw_rate_per_s.abs() - 1.927_83e-4).abs() < 1e-9);
+        assert!((m.steering.heading_rad.abs() - 9.799_8e-5).abs() < 1e-9);
+    }
+}

@@ -123,3 +123,48 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn samples_are_in_the_leaders_bow_frame_when_it_is_turned() {
+        // The leader heads 90° (towards +y) with its bow at (1000, 100); the
+        // follower's bow at (980, 40) is 60 m behind it along that heading
+        // and 20 m to its port side (−x, for a ship heading +y): ξ = −60,
+        // η = +20. In the fairway frame it would have read Δx = −20,
+        // Δy = −60.
+        let base = Ship {
+            id: 0,
+            x_m: 1000.0,
+            y_m: 100.0,
+            speed_mps: 4.0,
+            desired_speed_mps: 4.0,
+            lpp_m: 25.0,
+            loa_m: 26.0,
+            breadth_m: 5.0,
+            r_m: 200.0,
+            s_m: 100.0,
+            y_min_m: 0.0,
+            y_max_m: 500.0,
+            entered_s: 0.0,
+            steering: Default::default(),
+        };
+        let mut leader = base;
+        leader.steering.heading_rad = std::f64::consts::FRAC_PI_2;
+        let follower = Ship {
+            id: 1,
+            x_m: 980.0,
+            y_m: 40.0,
+            ..base
+        };
+        let mut out = Vec::new();
+        sample(&[leader, follower], 5.0, &mut out);
+        assert_eq!(out.len(), 1);
+        let p = out[0];
+        assert_eq!((p.follower_id, p.leader_id), (1, 0));
+        assert!((p.xi_m + 60.0).abs() < 1e-9, "{p:?}");
+        assert!((p.eta_m - 20.0).abs() < 1e-9, "{p:?}");
+    }
+}
