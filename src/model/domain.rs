@@ -77,7 +77,7 @@ impl Bounds {
 /// exponent for tiny and huge ones (`1e-300`, not 300 zeros).
 pub fn readable(value: f64) -> String {
     let magnitude = value.abs();
-    if value == 0.0 || !value.is_finite() || (1e-4..1e7).contains(&magnitude) {
+    if value == 0.0 || !value.is_finite() || (1e-4..1e6).contains(&magnitude) {
         value.to_string()
     } else {
         format!("{value:e}")

@@ -1,6 +1,7 @@
 //! The integration tests, one binary; each module is named for the
 //! behaviour it checks.
 
+mod bad_inputs;
 mod blocking_vs_parry;
 mod cli_capacity;
 mod cli_design;

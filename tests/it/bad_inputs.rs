@@ -1,0 +1,370 @@
+//! Careless and hostile inputs, each class run through the binary under a
+//! time limit and (where `prlimit` exists) a 2 GB address-space limit: the
+//! exit code is 2, the message is one line naming the key, flag or path,
+//! and nothing is written.
+
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+/// Runs the binary in `dir`, killed after 30 s, memory-capped when it can be.
+fn bounded(dir: &Path, args: &[&str]) -> Output {
+    let bin = env!("CARGO_BIN_EXE_fairway");
+    let capped = Path::new("/usr/bin/prlimit").exists();
+    let mut command = if capped {
+        let mut c = Command::new("/usr/bin/prlimit");
+        c.args(["--as=2000000000", "--", bin]);
+        c
+    } else {
+        Command::new(bin)
+    };
+    let mut child = command
+        .args(args)
+        .current_dir(dir)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary starts");
+    let started = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if started.elapsed() > Duration::from_secs(30) {
+            let _ = child.kill();
+            panic!("{args:?} ran for more than 30 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn listing(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+/// `args` fail with exit 2 and one line on stderr containing every needle,
+/// and leave their folder as it was.
+fn refused(args: &[&str], needles: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("input.txt"), "a user's file").unwrap();
+    let before = listing(dir.path());
+    let out = bounded(dir.path(), args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    // One line of message (clap adds only its pointer to --help).
+    let message: Vec<&str> = stderr
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with("For more information"))
+        .collect();
+    assert_eq!(message.len(), 1, "{args:?}: {stderr}");
+    assert!(message[0].starts_with("error: "), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    for needle in needles {
+        assert!(
+            stderr.contains(needle),
+            "{args:?}: no `{needle}` in {stderr}"
+        );
+    }
+    assert_eq!(listing(dir.path()), before, "{args:?} wrote something");
+}
+
+fn run_with(set: &str, needles: &[&str]) {
+    refused(&["run", "--set", set, "--out", "out"], needles);
+}
+
+#[test]
+fn huge_or_tiny_scenario_values_are_refused_with_their_key() {
+    run_with(
+        "fairway.length_m=1e12",
+        &["fairway.length_m", "1000000 m", "1e12"],
+    );
+    run_with("fairway.width_m=1e12", &["fairway.width_m", "100000 m"]);
+    run_with(
+        "entry.lane_spacing_m=1e-6",
+        &["entry.lane_spacing_m", "1e-6"],
+    );
+    run_with(
+        r#"demand={kind="poisson",ships_per_h=1e12}"#,
+        &["demand.ships_per_h", "10000 ships/h"],
+    );
+    run_with("time.dt_s=1e-9", &["time.dt_s", "steps"]);
+}
+
+#[test]
+fn absurd_fleet_values_are_blamed_on_themselves_not_on_the_step() {
+    for (set, key) in [
+        (
+            r#"fleet.speed={kind="regression",residual_sd=10}"#,
+            "residual_sd",
+        ),
+        (r#"fleet.speed={kind="fixed",speed_kn=1e6}"#, "speed_kn"),
+        ("blocking.r_scale=1e-6", "blocking.r_scale"),
+        (r#"fleet.length={kind="fixed",lpp_m=1e-3}"#, "fleet.length"),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = bounded(dir.path(), &["run", "--set", set, "--out", "out"]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{set}: {stderr}");
+        assert!(stderr.contains(key), "{set}: {stderr}");
+        assert!(
+            !stderr.contains("dt_s"),
+            "{set}: blamed on the step: {stderr}"
+        );
+    }
+}
+
+#[test]
+fn runs_too_large_for_a_laptop_are_refused_before_they_start() {
+    // About 5e6 ships at close packing: more than a run may hold.
+    run_with_all(
+        &["fairway.width_m=100000", "fairway.length_m=1000000"],
+        &["fairway.length_m", "ships at close packing"],
+    );
+    // 5e4 ships for 1000 h of 1 s steps: about 2e11 ship-updates.
+    run_with_all(
+        &[
+            "fairway.width_m=50000",
+            "fairway.length_m=20000",
+            "time.measure_h=1000",
+        ],
+        &["ship-updates", "--allow-long"],
+    );
+    // A window that closes before the first ship can reach the gate.
+    run_with_all(
+        &[
+            "fairway.length_m=900000",
+            "time.warmup_h=0.1",
+            "time.measure_h=0.1",
+        ],
+        &["time.measure_h", "before the first ship can reach the gate"],
+    );
+}
+
+fn run_with_all(sets: &[&str], needles: &[&str]) {
+    let mut args = vec!["run", "--out", "out"];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    refused(&args, needles);
+}
+
+#[test]
+fn design_tools_refuse_what_would_print_nan_inf_or_negative_geometry() {
+    refused(
+        &["manoeuvre", "--lpp", "100", "--speed-kn", "0.01"],
+        &["--speed-kn", "0.5 to 60 kn"],
+    );
+    refused(
+        &["manoeuvre", "--lpp", "100", "--rudder-deg", "0.001"],
+        &["--rudder-deg"],
+    );
+    refused(
+        &[
+            "manoeuvre",
+            "--lpp",
+            "100",
+            "--k-prime",
+            "1e6",
+            "--t-prime",
+            "1",
+        ],
+        &["--k-prime", "1e6"],
+    );
+    refused(
+        &[
+            "rudder",
+            "--lpp",
+            "1e-300",
+            "--beam",
+            "16",
+            "--draught",
+            "6",
+            "--cb",
+            "0.7",
+        ],
+        &["--lpp", "1e-300"],
+    );
+    refused(
+        &["capacity", "--lpp", "25", "--width", "1e300"],
+        &["width_m"],
+    );
+    refused(
+        &["wind", "--ship-type", "tug", "--angles", "0:180:1e-9"],
+        &["--angles", "at most 100000"],
+    );
+    refused(&["headway", "--samples", "100000000"], &["--samples"]);
+}
+
+#[test]
+fn design_tools_print_only_finite_positive_geometry_across_their_domain() {
+    for lpp in ["1", "12.5", "100", "500"] {
+        for (speed, rudder) in [("0.5", "1"), ("60", "45"), ("12", "35")] {
+            let out = bounded(
+                Path::new("."),
+                &[
+                    "manoeuvre",
+                    "--lpp",
+                    lpp,
+                    "--speed-kn",
+                    speed,
+                    "--rudder-deg",
+                    rudder,
+                    "--json",
+                ],
+            );
+            let text = String::from_utf8_lossy(&out.stdout);
+            if out.status.success() {
+                let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+                for key in ["/advance_m", "/transfer_m", "/tactical_diameter_m"] {
+                    let x = v.pointer(key).and_then(serde_json::Value::as_f64);
+                    assert!(
+                        x.is_some_and(|x| x.is_finite() && x > 0.0),
+                        "{lpp} {speed}: {key} {x:?}"
+                    );
+                }
+            } else {
+                // Out of the model's range: a clear error, never NaN.
+                let stderr = String::from_utf8_lossy(&out.stderr);
+                assert_eq!(out.status.code(), Some(2), "{stderr}");
+                assert!(stderr.contains("outside the range"), "{stderr}");
+            }
+        }
+    }
+    // A box barge (C_B 1) is course-stable by eq. 2: no negative area.
+    let out = bounded(
+        Path::new("."),
+        &[
+            "rudder",
+            "--lpp",
+            "100",
+            "--beam",
+            "16",
+            "--draught",
+            "6",
+            "--cb",
+            "1",
+            "--json",
+        ],
+    );
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        v.pointer("/murahashi_yamada/stability").unwrap().is_null(),
+        "{v}"
+    );
+    assert!(
+        v.pointer("/murahashi_yamada/required")
+            .unwrap()
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+}
+
+#[test]
+fn set_repairs_a_bad_value_in_the_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let text =
+        fairway::scenario::DEFAULT_SCENARIO_TOML.replace("width_m = 250.0", "width_m = -5.0");
+    std::fs::write(dir.path().join("bad.toml"), text).unwrap();
+    let alone = bounded(dir.path(), &["run", "bad.toml", "--out", "a"]);
+    assert_eq!(alone.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&alone.stderr).contains("bad.toml:"));
+    let repaired = bounded(
+        dir.path(),
+        &[
+            "run",
+            "bad.toml",
+            "--set",
+            "fairway.width_m=250",
+            "--set",
+            "time.measure_h=0.2",
+            "--out",
+            "b",
+        ],
+    );
+    assert!(
+        repaired.status.success(),
+        "{}",
+        String::from_utf8_lossy(&repaired.stderr)
+    );
+}
+
+#[test]
+fn an_os_error_is_printed_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = bounded(dir.path(), &["run", "missing.toml"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(stderr.matches("No such file").count(), 1, "{stderr}");
+    assert!(stderr.contains("missing.toml"));
+}
+
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_fairway"))
+        .args(["wind", "--ship-type", "tug", "--angles", "0:180:0.01"])
+        .current_dir(dir.path())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut first)
+        .unwrap();
+    // The reader is gone: the rest of the table meets a closed pipe.
+    let out = child.wait_with_output().unwrap();
+    assert!(first.starts_with("tug"), "{first}");
+    assert!(out.status.success(), "{:?}", out.status);
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn a_run_that_measures_nothing_says_so_and_exits_3() {
+    // One ship every 100 h on average: this seed brings none in the window.
+    let dir = tempfile::tempdir().unwrap();
+    let out = bounded(
+        dir.path(),
+        &[
+            "run",
+            "--set",
+            r#"demand={kind="poisson",ships_per_h=0.01}"#,
+            "--set",
+            "time.measure_h=0.5",
+            "--out",
+            "out",
+        ],
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("measured nothing"), "{stderr}");
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("out/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["measured_nothing"], true);
+    assert!(
+        summary["warnings"]
+            .to_string()
+            .contains("nothing was measured")
+    );
+    // Its CSV files still have their headers.
+    let gates = std::fs::read_to_string(dir.path().join("out/gates.csv")).unwrap();
+    assert_eq!(gates, "t_s,ship_id,y_m,lpp_m,speed_kn\n");
+    let relative = std::fs::read_to_string(dir.path().join("out/relative_positions.csv")).unwrap();
+    assert!(
+        relative.starts_with("t_s,follower_id,leader_id,xi_m,eta_m"),
+        "{relative}"
+    );
+}
