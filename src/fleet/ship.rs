@@ -65,9 +65,9 @@ impl Ship {
         }
     }
 
-    /// The blocking area turned with the ship's heading.
-    pub fn heading(&self) -> f64 {
-        self.steering.heading_rad
+    /// The ship's heading, for its bow frame.
+    pub fn heading(&self) -> crate::model::frame::Heading {
+        crate::model::frame::Heading::from_rad(self.steering.heading_rad)
     }
 
     /// `y` clamped into the ship's allowed band.

@@ -33,10 +33,7 @@ pub fn count_intrusions(grid: &Grid, ships: &[Ship]) -> u64 {
     if ships.iter().all(|s| s.steering.heading_rad == 0.0) {
         grid.for_each_neighbour_pair(|a, b| count += pair_intrudes(a, b));
     } else {
-        let headings: Vec<Heading> = ships
-            .iter()
-            .map(|s| Heading::from_rad(s.steering.heading_rad))
-            .collect();
+        let headings: Vec<Heading> = ships.iter().map(Ship::heading).collect();
         grid.for_each_neighbour_pair(|a, b| count += pair_intrudes_turned(a, b, &headings));
     }
     count

@@ -23,7 +23,6 @@ use self::motion::{MotionParams, choose_move, sort_front_to_back, steered_move};
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
-use crate::model::traffic::strip::strip_packing;
 use crate::model::units::{kn_to_mps, mps_to_kn};
 use crate::scenario::{Dynamics, EntryPolicy, InitialState, Scenario};
 use crate::sim::measure::gate::{Crossing, crossing_time_s};
@@ -92,12 +91,13 @@ fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
 fn lattice_rows(scenario: &Scenario) -> (Vec<f64>, f64) {
     let width_m = scenario.fairway.width_m;
     let b_m = scenario.reference.bank_clearance_m;
-    let packing = strip_packing(width_m, b_m, &scenario.reference.area).expect("validated width");
+    // The strip packing of the resolved theory: computed once, at resolve.
+    let packing = &scenario.theory.strip;
     let rows_y_m = if packing.rows == 1 {
         vec![width_m / 2.0]
     } else {
         (0..packing.rows)
-            .map(|m| b_m + f64::from(m) * packing.row_spacing_m)
+            .map(|m| b_m + f64::from(m) * packing.spacing_m)
             .collect()
     };
     (rows_y_m, packing.pitch_m * (1.0 + 1e-9) + 1e-5)

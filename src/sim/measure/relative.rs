@@ -90,7 +90,7 @@ fn pose(ship: &Ship) -> BowPose {
     BowPose {
         x_m: ship.x_m,
         y_m: ship.y_m,
-        heading: Heading::from_rad(ship.steering.heading_rad),
+        heading: ship.heading(),
         lpp_m: ship.lpp_m,
     }
 }
