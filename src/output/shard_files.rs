@@ -6,6 +6,7 @@ use std::path::Path;
 
 use super::store::{StoreError, write_file};
 use crate::sweep::Sweep;
+use crate::sweep::cluster;
 use crate::sweep::record::{RunRecord, csv_bytes, header};
 use crate::sweep::shard::SweepDefinition;
 use crate::sweep::shard::{self, DoneMarker, ShardSpec};
@@ -22,7 +23,8 @@ pub enum ShardWriteError {
 }
 
 /// Checks, before any work, that shards of `sweep` may be written into
-/// `dir`: it is missing or empty, or holds shards of this very sweep (its
+/// `dir`: it is missing, empty but for fairway's own `shards/` and `slurm/`
+/// folders, or holds shards of this very sweep (its
 /// `sweep.json` has the same fingerprint). A folder of another sweep is
 /// refused, forced or not; a folder of other files is refused unless
 /// `force` is given (shards add files, they delete none).
@@ -55,10 +57,17 @@ pub fn check_shard_target(dir: &Path, sweep: &Sweep, force: bool) -> Result<(), 
             ))),
         };
     }
-    let empty = std::fs::read_dir(dir)
-        .map(|mut e| e.next().is_none())
+    // Only what fairway itself puts there: the shard folder, and the Slurm
+    // driver's log folder (made before the first shard starts).
+    let ours = [shard::SHARDS_DIR, cluster::LOG_DIR];
+    let only_ours = std::fs::read_dir(dir)
+        .map(|entries| {
+            entries
+                .flatten()
+                .all(|e| e.path().is_dir() && ours.iter().any(|o| e.file_name() == *o))
+        })
         .unwrap_or(false);
-    if empty || force {
+    if only_ours || force {
         Ok(())
     } else {
         Err(refused(

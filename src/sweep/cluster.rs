@@ -5,6 +5,9 @@
 
 use std::fmt::Write;
 
+/// The folder inside `--out` where the Slurm jobs write their logs.
+pub const LOG_DIR: &str = "slurm";
+
 /// What the script needs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SlurmJob {
@@ -106,15 +109,15 @@ if [[ "${{FAIRWAY_SLURM_STEP:-}}" == merge ]]; then
   exec "$FAIRWAY" sweep merge "$OUT"
 fi
 
-mkdir -p "$OUT/slurm"
+mkdir -p "$OUT/{LOG_DIR}"
 wait_flag=()
 if [[ "${{1:-}}" == --wait ]]; then wait_flag=(--wait); fi
 array_job=$(sbatch --parsable --job-name={name} --array=0-$((SHARDS - 1)) \
-  --cpus-per-task={cpus}{limits} --output="$OUT/slurm/shard_%a.out" --export=ALL "$0")
+  --cpus-per-task={cpus}{limits} --output="$OUT/{LOG_DIR}/shard_%a.out" --export=ALL "$0")
 array_job="${{array_job%%;*}}"
 echo "submitted shard array $array_job"
 merge_job=$(sbatch --parsable "${{wait_flag[@]}}" --job-name={name}-merge \
-  --dependency=afterok:"$array_job"{limits} --output="$OUT/slurm/merge.out" \
+  --dependency=afterok:"$array_job"{limits} --output="$OUT/{LOG_DIR}/merge.out" \
   --export=ALL,FAIRWAY_SLURM_STEP=merge "$0")
 echo "submitted merge ${{merge_job%%;*}} (afterok:$array_job)"
 "#,

@@ -13,6 +13,9 @@ use serde::{Deserialize, Serialize};
 use super::grid::{Sweep, SweepError, Task};
 use super::record::{RunRecord, header, parse_csv};
 
+/// The folder inside `--out` that holds the shards.
+pub const SHARDS_DIR: &str = "shards";
+
 /// `--shard I/N`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ShardSpec {
@@ -60,12 +63,12 @@ impl ShardSpec {
 
     /// The shard's records file.
     pub fn records_path(&self, dir: &Path) -> PathBuf {
-        dir.join("shards").join(format!("{}.csv", self.stem()))
+        dir.join(SHARDS_DIR).join(format!("{}.csv", self.stem()))
     }
 
     /// The shard's done-marker.
     pub fn marker_path(&self, dir: &Path) -> PathBuf {
-        dir.join("shards").join(format!("{}.done", self.stem()))
+        dir.join(SHARDS_DIR).join(format!("{}.done", self.stem()))
     }
 }
 
@@ -321,7 +324,7 @@ fn read_markers(shard_dir: &Path) -> Vec<(PathBuf, Option<DoneMarker>)> {
 /// The one set of checks behind both `status` and `merge`.
 fn inspect(dir: &Path) -> Result<Inspection, MergeError> {
     let (def, sweep) = load_definition(dir)?;
-    let markers = read_markers(&dir.join("shards"));
+    let markers = read_markers(&dir.join(SHARDS_DIR));
     let count = markers
         .iter()
         .filter_map(|(_, m)| m.as_ref().map(|m| m.shards))

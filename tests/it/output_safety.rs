@@ -142,3 +142,27 @@ fn sweep_and_observe_refuse_folders_that_are_not_theirs() {
         assert!(own.status.success(), "{}", stderr(&own));
     }
 }
+
+#[test]
+fn shards_go_into_a_folder_holding_only_fairways_own_slurm_logs() {
+    // The Slurm driver makes OUT/slurm/ for its logs before the first shard.
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    fs::write(
+        d.join("s.toml"),
+        include_str!("../fixtures/tiny-sweep.toml"),
+    )
+    .unwrap();
+    fs::create_dir_all(d.join("out/slurm")).unwrap();
+    let shard = fairway_in(d, &["sweep", "s.toml", "--out", "out", "--shard", "0/2"]);
+    assert!(shard.status.success(), "{}", stderr(&shard));
+    // A user's file beside them is another matter.
+    fs::create_dir_all(d.join("other/slurm")).unwrap();
+    fs::write(d.join("other/notes.txt"), "keep").unwrap();
+    let refused = fairway_in(d, &["sweep", "s.toml", "--out", "other", "--shard", "0/2"]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert_eq!(
+        fs::read_to_string(d.join("other/notes.txt")).unwrap(),
+        "keep"
+    );
+}
