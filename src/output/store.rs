@@ -80,11 +80,23 @@ fn refused(path: &Path, why: impl Into<String>) -> StoreError {
     }
 }
 
-/// The `command` of the `manifest.json` in `dir`, if it has one.
+/// The `command` of the `manifest.json` in `dir`, if it has one. Manifests
+/// of earlier fairway versions, which named no command, are recognised by
+/// their fields: a sweep's lists its replicate seeds, a run's its overrides.
 pub fn manifest_command(dir: &Path) -> Option<String> {
     let bytes = fs::read(dir.join("manifest.json")).ok()?;
     let value: serde_json::Value = serde_json::from_slice(&bytes).ok()?;
-    value.get("command")?.as_str().map(str::to_string)
+    if let Some(command) = value.get("command") {
+        return command.as_str().map(str::to_string);
+    }
+    value.get("crate_version")?;
+    if value.get("replicate_seeds").is_some() {
+        Some("sweep".into())
+    } else if value.get("overrides").is_some() {
+        Some("run".into())
+    } else {
+        None
+    }
 }
 
 /// Refuses a path that is a link, a file, a device, or the current folder
@@ -328,6 +340,22 @@ mod tests {
         fs::write(dir.join("manifest.json"), r#"{"command": "sweep"}"#).unwrap();
         assert!(check_target(&dir, OutputKind::Run, false).is_err());
         assert!(check_target(&dir, OutputKind::Sweep, false).is_ok());
+    }
+
+    #[test]
+    fn outputs_of_earlier_versions_are_recognised_by_their_fields() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("old");
+        fs::create_dir(&dir).unwrap();
+        fs::write(dir.join("runs.csv"), "task_id\n").unwrap();
+        fs::write(
+            dir.join("manifest.json"),
+            r#"{"crate_version": "0.1.0", "fingerprint": "x", "replicate_seeds": [1]}"#,
+        )
+        .unwrap();
+        assert_eq!(manifest_command(&dir).as_deref(), Some("sweep"));
+        assert!(check_target(&dir, OutputKind::Sweep, false).is_ok());
+        assert!(check_target(&dir, OutputKind::Run, false).is_err());
     }
 
     #[test]
