@@ -15,18 +15,23 @@
 //! 4–18, Tables 3–6 and 11–16; R. M. Isherwood, RINA 1972 (`docs/models.md`
 //! §3, References).
 //!
-//! This module holds the three coefficient methods (Isherwood's regression,
-//! Ueda's Fourier sets, the technical standard) and the loads; [`tables`]
-//! holds their coefficient tables and [`drift`] the steady drift a crosswind
-//! causes and the wider path the hull then sweeps.
+//! This module holds the ship types, the choice of method and the loads;
+//! one module per method: [`isherwood`] (the regression with its SE term),
+//! [`ueda`] (the Fourier sets), [`standard`] (the technical standard);
+//! [`tables`] holds their coefficient tables and [`drift`] the steady drift
+//! a crosswind causes and the wider path the hull then sweeps.
 
 pub mod drift;
+pub mod isherwood;
+pub mod standard;
 pub mod tables;
+pub mod ueda;
 
-use crate::model::wind::tables::{
-    ISHERWOOD_CN, ISHERWOOD_CX, ISHERWOOD_CY, TABLE_6, UEDA_ABSMAX_CN, UEDA_ABSMAX_CX,
-    UEDA_ABSMAX_CY, UEDA_SE0_CN, UEDA_SE0_CX, UEDA_SE0_CY,
-};
+pub use isherwood::{SeTerm, isherwood};
+pub use standard::{StandardClass, standard, standard_cw, standard_phi_deg};
+pub use ueda::{UedaSet, ueda};
+
+use crate::model::wind::tables::TABLE_6;
 
 /// Air density `ρ_a`, kg/m³ (0.123 kgf·s²/m⁴).
 pub const AIR_DENSITY_KG_M3: f64 = 1.206;
@@ -157,21 +162,6 @@ impl ShipParameters {
     }
 }
 
-/// Which of `± 1.96 SE` to add to Isherwood's regression.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, clap::ValueEnum)]
-#[serde(rename_all = "snake_case")]
-pub enum SeTerm {
-    /// `+ 1.96 SE`.
-    Plus,
-    /// `− 1.96 SE`.
-    Minus,
-    /// No SE term.
-    Zero,
-    /// Whichever of `± 1.96 SE` gives the larger `|C|` (recommended).
-    #[value(name = "absmax")]
-    AbsMax,
-}
-
 /// Wind-force coefficients at one angle.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Coefficients {
@@ -185,182 +175,13 @@ pub struct Coefficients {
     pub cn: f64,
 }
 
-fn with_se(value: f64, se: f64, term: SeTerm) -> f64 {
-    let band = 1.96 * se;
-    match term {
-        SeTerm::Plus => value + band,
-        SeTerm::Minus => value - band,
-        SeTerm::Zero => value,
-        SeTerm::AbsMax => {
-            if (value + band).abs() >= (value - band).abs() {
-                value + band
-            } else {
-                value - band
-            }
-        }
-    }
-}
-
-/// Isherwood's regression at a tabulated angle row `k` (`θ = 10k°`).
-fn isherwood_row(p: &ShipParameters, k: usize, term: SeTerm) -> (f64, f64, f64) {
-    let x = [
-        1.0,
-        p.lateral_area_ratio,
-        p.transverse_area_ratio,
-        p.loa_over_b,
-        p.perimeter_over_loa,
-        p.centroid_over_loa,
-    ];
-    let dot = |c: &[f64]| x.iter().zip(c).map(|(a, b)| a * b).sum::<f64>();
-    let a = &ISHERWOOD_CX[k];
-    let cx = dot(&a[1..7]) + a[7] * p.masts;
-    let cx = with_se(cx, a[8], term);
-    // C_Y and C_N have no 0° or 180° rows: they are 0 there.
-    let (cy, cn) = if k == 0 || k == 18 {
-        (0.0, 0.0)
-    } else {
-        let b = &ISHERWOOD_CY[k - 1];
-        let cy = with_se(dot(&b[1..7]) + b[7] * p.superstructure_ratio, b[8], term);
-        let c = &ISHERWOOD_CN[k - 1];
-        let cn = with_se(dot(&c[1..7]), c[7], term);
-        (cy, cn)
-    };
-    (cx, cy, cn)
-}
-
 /// Folds any angle to `[0, 180]` and returns the sign for `C_Y`, `C_N`.
-fn fold(angle_deg: f64) -> (f64, f64) {
+pub(super) fn fold(angle_deg: f64) -> (f64, f64) {
     let a = angle_deg.rem_euclid(360.0);
     if a <= 180.0 {
         (a, 1.0)
     } else {
         (360.0 - a, -1.0)
-    }
-}
-
-/// Isherwood's coefficients (eq. 20–22) for parameters `p` at any angle:
-/// evaluated at the tabulated 10° steps and interpolated linearly.
-///
-/// ```
-/// use fairway::model::wind::{ShipType, SeTerm, isherwood};
-/// // Ferry, head wind, SE = 0: 2.152 − 5.000·0.192 + 0.243·1.950 − 0.164·7.660 = 0.40961.
-/// let c = isherwood(&ShipType::Ferry.parameters(), 0.0, SeTerm::Zero);
-/// assert!((c.cx - 0.409_61).abs() < 1e-5);
-/// ```
-pub fn isherwood(p: &ShipParameters, angle_deg: f64, term: SeTerm) -> Coefficients {
-    let (a, sign) = fold(angle_deg);
-    let k = ((a / 10.0).floor() as usize).min(17);
-    let f = (a - 10.0 * k as f64) / 10.0;
-    let (x0, y0, n0) = isherwood_row(p, k, term);
-    let (x1, y1, n1) = isherwood_row(p, k + 1, term);
-    Coefficients {
-        angle_deg,
-        cx: x0 + f * (x1 - x0),
-        cy: sign * (y0 + f * (y1 - y0)),
-        cn: sign * (n0 + f * (n1 - n0)),
-    }
-}
-
-/// Which of Ueda's two Fourier sets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum UedaSet {
-    /// "Absolute-max" (Tables 11–13), recommended.
-    AbsMax,
-    /// "SE = 0" (Tables 14–16), the mean.
-    Se0,
-}
-
-/// Ueda's Fourier formulas (eq. 24–26) for Table 6 type `ship`:
-/// `C_X = β0 + Σ βn cos nθ`, `C_Y = Σ βn sin nθ`, `C_N = Σ βn sin nθ`.
-///
-/// ```
-/// use fairway::model::wind::{ShipType, UedaSet, ueda};
-/// // Tug, absolute-max, beam wind: C_Y = 1.019 − 0.076 − 0.021 = 0.922 (sin nθ at 90°: 1, 0, −1, 0, 1, 0).
-/// let c = ueda(ShipType::Tug, UedaSet::AbsMax, 90.0);
-/// assert!((c.cy - 0.922).abs() < 1e-9);
-/// ```
-pub fn ueda(ship: ShipType, set: UedaSet, angle_deg: f64) -> Coefficients {
-    let (x, y, n) = match set {
-        UedaSet::AbsMax => (&UEDA_ABSMAX_CX, &UEDA_ABSMAX_CY, &UEDA_ABSMAX_CN),
-        UedaSet::Se0 => (&UEDA_SE0_CX, &UEDA_SE0_CY, &UEDA_SE0_CN),
-    };
-    let row = ship.row();
-    let t = angle_deg.to_radians();
-    let series =
-        |b: &[f64; 7], f: fn(f64) -> f64| (1..7).map(|k| b[k] * f(k as f64 * t)).sum::<f64>();
-    Coefficients {
-        angle_deg,
-        cx: x[row][0] + series(&x[row], f64::cos),
-        cy: series(&y[row], f64::sin),
-        cn: series(&n[row], f64::sin),
-    }
-}
-
-/// Ship classes of the technical-standard formula.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StandardClass {
-    /// Eq. 5.
-    Cargo,
-    /// Eq. 6.
-    Passenger,
-    /// Eq. 7.
-    Tanker,
-}
-
-/// `C_w(θ)`, eq. 5–7.
-pub fn standard_cw(class: StandardClass, angle_deg: f64) -> f64 {
-    let t = angle_deg.to_radians();
-    let [c0, c2, c4, c6] = match class {
-        StandardClass::Cargo => [1.325, 0.050, 0.350, 0.175],
-        StandardClass::Passenger => [1.142, 0.142, 0.367, 0.133],
-        StandardClass::Tanker => [1.200, 0.083, 0.250, 0.177],
-    };
-    c0 - c2 * (2.0 * t).cos() - c4 * (4.0 * t).cos() - c6 * (6.0 * t).cos()
-}
-
-/// Direction `φ` (degrees) of the resultant, Iwai's eq. 11 for
-/// `0 ≤ θ ≤ 90°` and mirrored about 90° (`φ(θ) = 180° − φ(180° − θ)`).
-pub fn standard_phi_deg(angle_deg: f64) -> f64 {
-    let iwai = |a: f64| {
-        let u = 1.0 - a / 90.0;
-        (1.0 - 0.15 * u - 0.80 * u * u) * 90.0
-    };
-    if angle_deg <= 90.0 {
-        iwai(angle_deg)
-    } else {
-        180.0 - iwai(180.0 - angle_deg)
-    }
-}
-
-/// The technical-standard coefficients (eq. 4–7, 11, 14–18) for a ship of
-/// class `class` with `A_L / A_T = lateral_over_transverse`.
-///
-/// ```
-/// use fairway::model::wind::{StandardClass, standard};
-/// // Cargo, beam wind: C_w = 1.325 + 0.050 − 0.350 + 0.175 = 1.2, φ = 90°:
-/// // C_Y = 1.2, C_X = 0, C_N = 1.2 (0.5 − 0.291 − 0.207) = 0.0024.
-/// let c = standard(StandardClass::Cargo, 4.0, 90.0);
-/// assert!((c.cy - 1.2).abs() < 1e-12 && c.cx.abs() < 1e-12);
-/// assert!((c.cn - 0.0024).abs() < 1e-12);
-/// ```
-pub fn standard(
-    class: StandardClass,
-    lateral_over_transverse: f64,
-    angle_deg: f64,
-) -> Coefficients {
-    let (a, sign) = fold(angle_deg);
-    let t = a.to_radians();
-    let phi = standard_phi_deg(a).to_radians();
-    let (at, al) = (1.0, lateral_over_transverse);
-    let projected = standard_cw(class, a) * (at * t.cos().powi(2) + al * t.sin().powi(2));
-    let point = 0.291 + 0.0023 * a;
-    Coefficients {
-        angle_deg,
-        cx: projected * phi.cos() / at,
-        cy: sign * projected * phi.sin() / al,
-        cn: sign * projected * phi.sin() * (0.5 - point) / al,
     }
 }
 

@@ -1,0 +1,74 @@
+//! The Japanese technical-standard formula for wind forces (`docs/models.md`
+//! §3.4, Hughes / Iwai, eq. 4–18).
+//!
+//! # References
+//! Ueda et al. (`docs/models.md` References 3), §3.4.
+
+use super::{Coefficients, fold};
+
+/// Ship classes of the technical-standard formula.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StandardClass {
+    /// Eq. 5.
+    Cargo,
+    /// Eq. 6.
+    Passenger,
+    /// Eq. 7.
+    Tanker,
+}
+
+/// `C_w(θ)`, eq. 5–7.
+pub fn standard_cw(class: StandardClass, angle_deg: f64) -> f64 {
+    let t = angle_deg.to_radians();
+    let [c0, c2, c4, c6] = match class {
+        StandardClass::Cargo => [1.325, 0.050, 0.350, 0.175],
+        StandardClass::Passenger => [1.142, 0.142, 0.367, 0.133],
+        StandardClass::Tanker => [1.200, 0.083, 0.250, 0.177],
+    };
+    c0 - c2 * (2.0 * t).cos() - c4 * (4.0 * t).cos() - c6 * (6.0 * t).cos()
+}
+
+/// Direction `φ` (degrees) of the resultant, Iwai's eq. 11 for
+/// `0 ≤ θ ≤ 90°` and mirrored about 90° (`φ(θ) = 180° − φ(180° − θ)`).
+pub fn standard_phi_deg(angle_deg: f64) -> f64 {
+    let iwai = |a: f64| {
+        let u = 1.0 - a / 90.0;
+        (1.0 - 0.15 * u - 0.80 * u * u) * 90.0
+    };
+    if angle_deg <= 90.0 {
+        iwai(angle_deg)
+    } else {
+        180.0 - iwai(180.0 - angle_deg)
+    }
+}
+
+/// The technical-standard coefficients (eq. 4–7, 11, 14–18) for a ship of
+/// class `class` with `A_L / A_T = lateral_over_transverse`.
+///
+/// ```
+/// use fairway::model::wind::{StandardClass, standard};
+/// // Cargo, beam wind: C_w = 1.325 + 0.050 − 0.350 + 0.175 = 1.2, φ = 90°:
+/// // C_Y = 1.2, C_X = 0, C_N = 1.2 (0.5 − 0.291 − 0.207) = 0.0024.
+/// let c = standard(StandardClass::Cargo, 4.0, 90.0);
+/// assert!((c.cy - 1.2).abs() < 1e-12 && c.cx.abs() < 1e-12);
+/// assert!((c.cn - 0.0024).abs() < 1e-12);
+/// ```
+pub fn standard(
+    class: StandardClass,
+    lateral_over_transverse: f64,
+    angle_deg: f64,
+) -> Coefficients {
+    let (a, sign) = fold(angle_deg);
+    let t = a.to_radians();
+    let phi = standard_phi_deg(a).to_radians();
+    let (at, al) = (1.0, lateral_over_transverse);
+    let projected = standard_cw(class, a) * (at * t.cos().powi(2) + al * t.sin().powi(2));
+    let point = 0.291 + 0.0023 * a;
+    Coefficients {
+        angle_deg,
+        cx: projected * phi.cos() / at,
+        cy: sign * projected * phi.sin() / al,
+        cn: sign * projected * phi.sin() * (0.5 - point) / al,
+    }
+}
