@@ -110,6 +110,25 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_ellipse_itself_is_outside_the_area() {
+        // The area is the open half ellipse: a bow exactly r behind, or
+        // exactly s abreast, keeps the rule (the closest packing touches).
+        let a = PlacedArea {
+            x_m: 100.0,
+            y_m: 50.0,
+            r_m: 8.0,
+            s_m: 4.0,
+        };
+        for heading in [Heading::ALONG_X, Heading::from_rad(0.0)] {
+            assert!(!a.contains_turned(92.0, 50.0, heading));
+            assert!(!a.contains_turned(100.0, 54.0, heading));
+            assert!(a.contains_turned(92.5, 50.0, heading));
+        }
+        assert!(!a.contains(92.0, 50.0) && !a.contains(100.0, 46.0));
+        assert!(a.contains(100.0, 46.5));
+    }
+
+    #[test]
     fn the_line_through_the_bow_belongs_to_the_area() {
         // ξ = 0, |η| < s is inside: two ships abreast must be s apart (§1.5).
         let a = PlacedArea {
