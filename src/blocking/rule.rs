@@ -129,6 +129,23 @@ mod tests {
     }
 
     #[test]
+    fn a_follower_exactly_its_own_s_abreast_may_draw_level() {
+        // The leader's bow would lie on the follower's own ellipse, not in
+        // it: no constraint. A hair closer, the follower must stay behind.
+        let leader = PlacedArea {
+            x_m: 500.0,
+            y_m: 0.0,
+            r_m: 200.0,
+            s_m: 100.0,
+        };
+        assert_eq!(leader.max_follower_bow_x_m(110.0, 110.0), f64::INFINITY);
+        assert_eq!(
+            leader.max_follower_bow_x_m(109.0, 110.0),
+            500.0 - BOUNDARY_MARGIN_M
+        );
+    }
+
+    #[test]
     fn the_line_through_the_bow_belongs_to_the_area() {
         // ξ = 0, |η| < s is inside: two ships abreast must be s apart (§1.5).
         let a = PlacedArea {
