@@ -2,9 +2,11 @@
 # Mutation testing of the core modules with cargo-mutants (not part of CI:
 # it takes hours). Each surviving mutant is a line the tests do not check.
 #   tools/mutants.sh                 # every core file
-#   tools/mutants.sh --shard 0/8     # one eighth, for a quicker look
+#   tools/mutants.sh --shard 0/8     # the first eighth (consecutive: slice sharding)
+#   tools/mutants.sh --shard 0/24 --sharding round-robin   # a sample across all files
 #   FILES="src/sim/engine/motion.rs" tools/mutants.sh
 # Results land in mutants.out/ (outcomes.json, missed.txt, caught.txt).
+# On a 2-core machine one mutant costs 35–60 s; the whole set runs for hours.
 # Needs `cargo install cargo-mutants`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
