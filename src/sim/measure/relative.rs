@@ -98,6 +98,8 @@ fn pose(ship: &Ship) -> BowPose {
 /// Samples every follower that has a leader ahead within the window, in the
 /// leader's bow frame. `ships` must be sorted front to back.
 pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
+    // Each ship's heading turned into its cosine and sine once per sample.
+    let poses: Vec<BowPose> = ships.iter().map(pose).collect();
     for (i, follower) in ships.iter().enumerate() {
         if out.len() >= MAX_SAMPLES {
             return;
@@ -107,10 +109,11 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
         let reach_m = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * follower.lpp_m;
         let candidates = ships[..i]
             .iter()
+            .zip(&poses[..i])
             .rev()
-            .take_while(|l| l.x_m - follower.x_m <= reach_m)
-            .map(|l| (l, pose(l)));
-        if let Some((leader, xi_m, eta_m)) = nearest_leader(&pose(follower), candidates) {
+            .take_while(|(l, _)| l.x_m - follower.x_m <= reach_m)
+            .map(|(l, p)| (l, *p));
+        if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], candidates) {
             out.push(RelativePosition {
                 t_s,
                 follower_id: follower.id,
