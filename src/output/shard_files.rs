@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use super::store::{StoreError, write_file};
+use super::store::{StoreError, check_path, write_file};
 use crate::sweep::Sweep;
 use crate::sweep::cluster;
 use crate::sweep::record::{RunRecord, csv_bytes, header};
@@ -33,14 +33,8 @@ pub fn check_shard_target(dir: &Path, sweep: &Sweep, force: bool) -> Result<(), 
         path: dir.to_path_buf(),
         why,
     };
-    match std::fs::symlink_metadata(dir) {
-        Err(_) => return Ok(()),
-        Ok(meta) if !meta.is_dir() => {
-            return Err(refused(
-                "exists and is not a folder (a file, a link or a device)".into(),
-            ));
-        }
-        Ok(_) => {}
+    if !check_path(dir)? {
+        return Ok(());
     }
     let definition = shard::definition_path(dir);
     if let Ok(bytes) = std::fs::read(&definition) {

@@ -101,7 +101,7 @@ pub fn manifest_command(dir: &Path) -> Option<String> {
 
 /// Refuses a path that is a link, a file, a device, or the current folder
 /// or one above it. `Ok(true)` when it is an existing folder.
-fn check_path(path: &Path) -> Result<bool, StoreError> {
+pub fn check_path(path: &Path) -> Result<bool, StoreError> {
     let meta = match fs::symlink_metadata(path) {
         Ok(meta) => meta,
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(false),

@@ -17,6 +17,17 @@ fn run_into(dir: &Path, out: &str, extra: &[&str]) -> std::process::Output {
     fairway_in(dir, &args)
 }
 
+/// A temporary folder holding the tiny sweep as `s.toml`.
+fn with_tiny_sweep() -> tempfile::TempDir {
+    let tmp = tempfile::tempdir().unwrap();
+    fs::write(
+        tmp.path().join("s.toml"),
+        include_str!("../fixtures/tiny-sweep.toml"),
+    )
+    .unwrap();
+    tmp
+}
+
 fn stderr(out: &std::process::Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
@@ -111,13 +122,8 @@ fn a_shard_of_another_sweep_is_refused_before_any_work() {
 
 #[test]
 fn sweep_and_observe_refuse_folders_that_are_not_theirs() {
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = with_tiny_sweep();
     let d = tmp.path();
-    fs::write(
-        d.join("s.toml"),
-        include_str!("../fixtures/tiny-sweep.toml"),
-    )
-    .unwrap();
     fs::create_dir(d.join("mine")).unwrap();
     fs::write(d.join("mine/keep.txt"), "keep").unwrap();
     let sweep = fairway_in(d, &["sweep", "s.toml", "--out", "mine"]);
@@ -146,13 +152,8 @@ fn sweep_and_observe_refuse_folders_that_are_not_theirs() {
 #[test]
 fn shards_go_into_a_folder_holding_only_fairways_own_slurm_logs() {
     // The Slurm driver makes OUT/slurm/ for its logs before the first shard.
-    let tmp = tempfile::tempdir().unwrap();
+    let tmp = with_tiny_sweep();
     let d = tmp.path();
-    fs::write(
-        d.join("s.toml"),
-        include_str!("../fixtures/tiny-sweep.toml"),
-    )
-    .unwrap();
     fs::create_dir_all(d.join("out/slurm")).unwrap();
     let shard = fairway_in(d, &["sweep", "s.toml", "--out", "out", "--shard", "0/2"]);
     assert!(shard.status.success(), "{}", stderr(&shard));
