@@ -62,6 +62,7 @@
 pub mod blocking;
 pub mod columns;
 pub mod fleet;
+pub mod geometry;
 pub mod model;
 pub mod observe;
 pub mod output;

@@ -23,7 +23,7 @@ pub struct ShipFactory {
     pub blocking: BlockingParams,
     /// Bow clearance from each bank, m; `None` for each ship's own `s/2`.
     pub bank_clearance_m: Option<f64>,
-    /// Fairway width, m.
+    /// Fairway width at the entrance, m.
     pub width_m: f64,
     /// Non-dimensional `(K′, T′)` given to every ship (Nomoto dynamics).
     pub nomoto: (f64, f64),
@@ -75,6 +75,8 @@ impl ShipFactory {
             s_m: area.s_m,
             y_min_m,
             y_max_m,
+            bank_clearance_m: clearance_m,
+            merge_y_m: None,
             entered_s: f64::NAN,
             steering: Steering {
                 k_per_s: self.nomoto.0 * desired_speed_mps / lpp_m,

@@ -31,6 +31,15 @@ pub struct Ship {
     pub y_min_m: f64,
     /// Highest such position, m.
     pub y_max_m: f64,
+    /// The bow's clearance from each bank (with at least half the breadth),
+    /// m: what the band keeps on a fairway that narrows or bends.
+    pub bank_clearance_m: f64,
+    /// Where a ship whose `y` lies outside the band ahead (a narrowing, or
+    /// the inner side of a bend) is heading to merge: the nearest `y` of
+    /// that band. Ships behind keep out of its area at every `y` on its way
+    /// there, so that the merge finds room (`docs/simulator.md` §7.4).
+    /// `None` otherwise.
+    pub merge_y_m: Option<f64>,
     /// When the bow crossed the entrance line, s.
     pub entered_s: f64,
     /// Steering state (used by the Nomoto dynamics; zero otherwise).

@@ -109,7 +109,9 @@ pub const WIDTH_M: Bounds = Bounds::above(0.0, 100_000.0, "m");
 pub const WIDTH_OVER_S: Bounds = Bounds::above(0.0, 10_000.0, "");
 /// Fairway length.
 pub const FAIRWAY_LENGTH_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
-/// Bow clearance from each bank.
+/// Radius of the arcs that round a centreline's corners.
+pub const BEND_RADIUS_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
+/// Bow clearance from a bank.
 pub const BANK_CLEARANCE_M: Bounds = Bounds::closed(0.0, 50_000.0, "m");
 /// A ship's speed through the water.
 pub const SPEED_KN: Bounds = Bounds::closed(0.5, 60.0, "kn");

@@ -79,6 +79,13 @@ pub struct FairwayFile {
     pub length_m: Option<Spanned<f64>>,
     /// Bow clearance from each bank, m; default each ship's `s/2`.
     pub bank_clearance_m: Option<Spanned<f64>>,
+    /// Centreline corners `[[x, y], …]`, m, in a local metric frame (x east,
+    /// y north); default a straight line `length_m` long.
+    pub centreline_m: Option<Spanned<Vec<[f64; 2]>>>,
+    /// Radius of the arcs that round the centreline's corners, m.
+    pub bend_radius_m: Option<Spanned<f64>>,
+    /// `[[chainage_m, width_m], …]`, linear between (instead of `width_m`).
+    pub width_profile: Option<Spanned<Vec<[f64; 2]>>>,
 }
 
 /// `[fleet]`.

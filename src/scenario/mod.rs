@@ -29,7 +29,7 @@ use crate::model::wind::drift::{SteadyWind, WindEffect, wind_effect};
 pub use error::ScenarioError;
 pub use spec::{
     DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
-    MeasureSpec, ParticularsMode, TimeSpec,
+    MeasureSpec, ParticularsMode, PathSpec, TimeSpec,
 };
 
 /// The built-in default scenario: the Keihin canal, 250 m wide, 25 m ships.
@@ -46,6 +46,12 @@ pub struct Scenario {
     pub seed: u64,
     /// The fairway.
     pub fairway: FairwaySpec,
+    /// The path keys as given, when the fairway bends or narrows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub path: Option<PathSpec>,
+    /// The fairway's shape: centreline, width and banks.
+    #[serde(skip)]
+    pub waterway: crate::geometry::waterway::Waterway,
     /// The fleet.
     pub fleet: FleetSpec,
     /// Blocking-area parameters.
@@ -166,7 +172,7 @@ impl Scenario {
             },
             blocking: self.blocking,
             bank_clearance_m: self.fairway.bank_clearance_m,
-            width_m: self.fairway.width_m,
+            width_m: self.entrance_width_m(),
             wind: self.wind,
             // Fitted once, at the reference length, to Fujii's Table 2.
             nomoto: match self.dynamics {
@@ -179,9 +185,17 @@ impl Scenario {
     /// Ships the fairway holds at close packing, `W L ρ_max` of the
     /// reference ship (eq. 7): the most a run can hold at once.
     pub fn ships_at_close_packing(&self) -> f64 {
-        self.fairway.width_m
-            * self.fairway.length_m
-            * crate::model::traffic::packing::rho_max_per_m2(&self.reference.area)
+        let area_m2 = if self.waterway.is_uniform_straight() {
+            self.fairway.width_m * self.fairway.length_m
+        } else {
+            self.waterway.area_m2(0.0, self.fairway.length_m)
+        };
+        area_m2 * crate::model::traffic::packing::rho_max_per_m2(&self.reference.area)
+    }
+
+    /// The fairway's width at the entrance, m, where ships enter.
+    pub fn entrance_width_m(&self) -> f64 {
+        self.waterway.width().at_m(0.0)
     }
 
     /// The ship-updates (ships × steps) a run costs at most, to refuse an

@@ -8,14 +8,17 @@ use toml::Spanned;
 use super::file::{DemandFile, LengthFile, ScenarioFile, SpeedFile};
 use super::{
     DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
-    MeasureSpec, ParticularsMode, ReferenceShip, Scenario, ScenarioError, TimeSpec,
+    MeasureSpec, ParticularsMode, PathSpec, ReferenceShip, Scenario, ScenarioError, TimeSpec,
 };
 use crate::fleet::length::LengthDistribution;
 use crate::fleet::speed::SpeedModel;
+use crate::geometry::centreline::{Centreline, CentrelineError};
+use crate::geometry::waterway::Waterway;
+use crate::geometry::width::WidthProfile;
 use crate::model::domain::{self, Bounds};
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams, S_OVER_R};
 use crate::model::traffic::speed::SPEED_RESIDUAL_SD_LOG10;
-use crate::model::units::SECONDS_PER_HOUR;
+use crate::model::units::{SECONDS_PER_HOUR, lambda_from_lpp};
 use crate::model::wind::drift::SteadyWind;
 
 /// Largest number of steps a run may take; more is almost surely a typo.
@@ -74,7 +77,11 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     }
     let fleet = fleet(file, ctx)?;
     let blocking = blocking(file, ctx)?;
-    let fairway = fairway(file, ctx, &fleet, &blocking)?;
+    let ResolvedFairway {
+        spec: fairway,
+        waterway,
+        path,
+    } = fairway(file, ctx, &fleet, &blocking)?;
     let time = time(file, ctx)?;
     let measure = measure(file, ctx, &fairway, &time)?;
     let demand = demand(file, ctx)?;
@@ -93,7 +100,11 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         .as_ref()
         .map(|v| ctx.within(v, "behaviour.lateral_speed_mps", domain::LATERAL_SPEED_MPS))
         .transpose()?
-        .unwrap_or(0.0);
+        .unwrap_or(if waterway.width().is_constant() {
+            0.0
+        } else {
+            DEFAULT_MERGE_LATERAL_SPEED_MPS
+        });
     let dynamics = file.behaviour.dynamics.unwrap_or(Dynamics::Kinematic);
     let wind = wind(file, ctx)?;
     // The reference ship must fit between the banks.
@@ -113,6 +124,8 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         name,
         seed: *file.seed.get_ref(),
         fairway,
+        path,
+        waterway,
         measure,
         fleet,
         blocking,
@@ -128,6 +141,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     };
     check_size(&scenario, file, ctx)?;
     check_fit(&scenario, file, ctx)?;
+    check_path(&scenario, file, ctx)?;
     Ok(scenario)
 }
 
@@ -225,6 +239,105 @@ fn check_size(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(),
     Ok(())
 }
 
+/// Lateral speed on a fairway that narrows when `behaviour.lateral_speed_mps`
+/// is not given, m/s: without one, a ship outside the narrow band could
+/// never merge into it.
+pub const DEFAULT_MERGE_LATERAL_SPEED_MPS: f64 = 0.5;
+
+/// Straight entrance leg a bending fairway needs, in the fleet's largest
+/// `r` (times the engine's reach factor): entering ships are placed by the
+/// curvilinear rule, exact only on a straight leg.
+pub const STRAIGHT_ENTRANCE_IN_R: f64 = 2.0;
+
+/// What the engine does not do on a fairway that narrows or bends: the
+/// Nomoto dynamics (they steer along the x axis) and the strip lattice
+/// (laid out for one width); and every ship must fit the narrowest band.
+fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
+    let waterway = &scenario.waterway;
+    if waterway.is_uniform_straight() {
+        return Ok(());
+    }
+    let path_span = || {
+        let f = &file.fairway;
+        f.centreline_m
+            .as_ref()
+            .map(Spanned::span)
+            .or_else(|| f.width_profile.as_ref().map(Spanned::span))
+            .unwrap_or(0..0)
+    };
+    if scenario.dynamics == Dynamics::Nomoto {
+        return Err(ctx.err(
+            path_span(),
+            "behaviour.dynamics",
+            "the Nomoto dynamics run on straight fairways of one width only; use \"kinematic\" \
+             on a fairway that bends or narrows",
+        ));
+    }
+    if scenario.time.initial == InitialState::Lattice
+        || scenario.entry.policy == EntryPolicy::Lattice
+    {
+        return Err(ctx.err(
+            path_span(),
+            if scenario.time.initial == InitialState::Lattice {
+                "time.initial"
+            } else {
+                "entry.policy"
+            },
+            "the strip lattice is laid out for a straight fairway of one width; use another \
+             entry policy and an empty start on a fairway that bends or narrows",
+        ));
+    }
+    let (max_r_m, max_s_m, _) = scenario.factory().extremes();
+    if let Some(first) = waterway.centreline().corners().first() {
+        let r_m = waterway
+            .centreline()
+            .bend_radius_m()
+            .expect("a corner has a radius");
+        let needed_m =
+            STRAIGHT_ENTRANCE_IN_R * max_r_m * r_m / (r_m - 0.5 * waterway.width().max_m());
+        if first.start_m < needed_m {
+            return Err(ctx.err(
+                path_span(),
+                "fairway.centreline_m",
+                format!(
+                    "the first bend (corner {}) starts {:.1} m from the entrance; ships enter on \
+                     a straight leg of at least {needed_m:.1} m ({STRAIGHT_ENTRANCE_IN_R} times \
+                     the largest blocking area r = {max_r_m:.1} m, widened for the bend)",
+                    first.point, first.start_m
+                ),
+            ));
+        }
+    }
+    // The widest clearance a ship of the fleet keeps: its s/2 (or the given
+    // clearance), with the wind's widening, at least half its breadth.
+    let clearance_m = scenario
+        .fairway
+        .bank_clearance_m
+        .map_or(max_s_m / 2.0, |b| {
+            b + (max_s_m - scenario.reference.area.s_m).max(0.0) / 2.0
+        });
+    let (narrow_at_m, narrow_m) = waterway.width().narrowest();
+    let loa_m = crate::model::traffic::loa::loa_from_lpp(scenario.fleet.length.max_lpp_m());
+    let sag_m = if waterway.has_bends() {
+        waterway.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY)
+    } else {
+        0.0
+    };
+    if 2.0 * clearance_m + sag_m >= narrow_m {
+        return Err(ctx.err(
+            path_span(),
+            "fairway.width_profile",
+            format!(
+                "the fleet's largest ship needs {:.1} m of width (a bank clearance of {clearance_m:.1} m \
+                 each side{}), more than the {narrow_m} m at chainage {narrow_at_m} m",
+                2.0 * clearance_m + sag_m,
+                if sag_m > 0.0 { format!(" and {sag_m:.2} m swept in the bends") } else { String::new() }
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Default fairway length, in largest blocking areas `r`.
 pub const DEFAULT_LENGTH_IN_R: f64 = 25.0;
 
@@ -238,12 +351,19 @@ fn width_span(file: &ScenarioFile) -> Range<usize> {
         .unwrap_or(0..0)
 }
 
+/// The fairway's numbers, its shape, and the path keys as given.
+struct ResolvedFairway {
+    spec: FairwaySpec,
+    waterway: Waterway,
+    path: Option<PathSpec>,
+}
+
 fn fairway(
     file: &ScenarioFile,
     ctx: &Ctx,
     fleet: &FleetSpec,
     blocking: &BlockingParams,
-) -> Result<FairwaySpec, ScenarioError> {
+) -> Result<ResolvedFairway, ScenarioError> {
     let f = &file.fairway;
     let lpp_m = fleet.length.reference_lpp_m();
     let speed_kn = fleet
@@ -251,23 +371,25 @@ fn fairway(
         .group_speed_kn()
         .unwrap_or_else(|| crate::model::traffic::speed::regression_speed_kn(lpp_m));
     let reference = BlockingArea::new(lpp_m, speed_kn, blocking);
-    let width_m = match (&f.width_m, &f.width_over_s) {
-        (Some(w), None) => ctx.within(w, "fairway.width_m", domain::WIDTH_M)?,
-        (None, Some(ratio)) => {
-            ctx.within(ratio, "fairway.width_over_s", domain::WIDTH_OVER_S)? * reference.s_m
+    let width_m = match (&f.width_m, &f.width_over_s, &f.width_profile) {
+        (Some(w), None, None) => Some(ctx.within(w, "fairway.width_m", domain::WIDTH_M)?),
+        (None, Some(ratio), None) => {
+            Some(ctx.within(ratio, "fairway.width_over_s", domain::WIDTH_OVER_S)? * reference.s_m)
         }
-        (Some(w), Some(_)) => {
-            return Err(ctx.err(
-                w.span(),
-                "fairway.width_m",
-                "give either width_m or width_over_s, not both",
-            ));
-        }
-        (None, None) => {
+        (None, None, Some(_)) => None,
+        (None, None, None) => {
             return Err(ctx.err(
                 0..0,
                 "fairway",
-                "missing the width: give width_m (m) or width_over_s (in units of s)",
+                "missing the width: give width_m (m), width_over_s (in units of s) or \
+                 width_profile ([[chainage_m, width_m], …])",
+            ));
+        }
+        _ => {
+            return Err(ctx.err(
+                width_span(file),
+                "fairway.width_m",
+                "give one of width_m, width_over_s and width_profile",
             ));
         }
     };
@@ -275,19 +397,156 @@ fn fairway(
     let largest_r_m = BlockingArea::new(longest, fleet.speed.min_kn(longest), blocking)
         .r_m
         .max(BlockingArea::new(longest, fleet.speed.max_kn(longest), blocking).r_m);
-    Ok(FairwaySpec {
-        width_m,
-        length_m: match &f.length_m {
-            Some(v) => ctx.within(v, "fairway.length_m", domain::FAIRWAY_LENGTH_M)?,
-            None => DEFAULT_LENGTH_IN_R * largest_r_m,
+    let bend_radius_m = f
+        .bend_radius_m
+        .as_ref()
+        .map(|v| ctx.within(v, "fairway.bend_radius_m", domain::BEND_RADIUS_M))
+        .transpose()?;
+    let centreline = match (&f.centreline_m, &f.length_m) {
+        (Some(points), None) => Centreline::new(points.get_ref(), bend_radius_m).map_err(|e| {
+            let key = match e {
+                CentrelineError::NoRadius(..) | CentrelineError::ArcDoesNotFit { .. } => {
+                    "fairway.bend_radius_m"
+                }
+                _ => "fairway.centreline_m",
+            };
+            let span = match (key, &f.bend_radius_m) {
+                ("fairway.bend_radius_m", Some(r)) => r.span(),
+                _ => points.span(),
+            };
+            ctx.err(span, key, format!("the centreline {e}"))
+        })?,
+        (Some(_), Some(v)) => {
+            return Err(ctx.err(
+                v.span(),
+                "fairway.length_m",
+                "give length_m or centreline_m, not both (the length is the centreline's)",
+            ));
+        }
+        (None, length) => {
+            if let Some(r) = &f.bend_radius_m {
+                return Err(ctx.err(
+                    r.span(),
+                    "fairway.bend_radius_m",
+                    "rounds the corners of centreline_m, which is not given",
+                ));
+            }
+            Centreline::straight(match length {
+                Some(v) => ctx.within(v, "fairway.length_m", domain::FAIRWAY_LENGTH_M)?,
+                None => DEFAULT_LENGTH_IN_R * largest_r_m,
+            })
+        }
+    };
+    if !domain::FAIRWAY_LENGTH_M.contains(centreline.length_m()) {
+        let span = f.centreline_m.as_ref().map_or(0..0, Spanned::span);
+        return Err(ctx.err(
+            span,
+            "fairway.centreline_m",
+            format!(
+                "is {} m long; {}",
+                centreline.length_m(),
+                domain::FAIRWAY_LENGTH_M
+                    .check(centreline.length_m())
+                    .unwrap_err()
+            ),
+        ));
+    }
+    let width = match (&f.width_profile, width_m) {
+        (Some(points), _) => {
+            WidthProfile::new(points.get_ref(), centreline.length_m()).map_err(|e| {
+                ctx.err(
+                    points.span(),
+                    "fairway.width_profile",
+                    format!("the width profile {e}"),
+                )
+            })?
+        }
+        (None, Some(w)) => WidthProfile::constant(w),
+        (None, None) => unreachable!("a width is given"),
+    };
+    let waterway = Waterway::new(centreline, width);
+    check_bends(&waterway, file, ctx, fleet)?;
+    let path = (f.centreline_m.is_some() || f.width_profile.is_some()).then(|| PathSpec {
+        centreline_m: f.centreline_m.as_ref().map(|v| v.get_ref().clone()),
+        bend_radius_m,
+        width_profile: f.width_profile.as_ref().map(|v| v.get_ref().clone()),
+    });
+    let width_m = match width_m {
+        Some(w) if waterway.is_uniform_straight() => w,
+        _ => bottleneck_width_m(&waterway, lpp_m),
+    };
+    Ok(ResolvedFairway {
+        spec: FairwaySpec {
+            width_m,
+            length_m: waterway.length_m(),
+            bank_clearance_m: file
+                .fairway
+                .bank_clearance_m
+                .as_ref()
+                .map(|v| ctx.within(v, "fairway.bank_clearance_m", domain::BANK_CLEARANCE_M))
+                .transpose()?,
         },
-        bank_clearance_m: file
-            .fairway
-            .bank_clearance_m
-            .as_ref()
-            .map(|v| ctx.within(v, "fairway.bank_clearance_m", domain::BANK_CLEARANCE_M))
-            .transpose()?,
+        waterway,
+        path,
     })
+}
+
+/// The width left at the narrowest section: its width, less the reference
+/// hull's sagitta where the section bends (Table 3 LOA of `lpp_m`).
+pub fn bottleneck_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
+    let loa_m = crate::model::traffic::loa::loa_from_lpp(lpp_m);
+    waterway
+        .sections()
+        .iter()
+        .map(|s| match s.bend_radius_m {
+            Some(_) => s.width_m - waterway.bend_sagitta_m(loa_m).unwrap_or(s.width_m),
+            None => s.width_m,
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Every bend must be one the fleet can steer: the inner bank's radius at
+/// least the steady turning radius `D_p` of Table 2 for the longest ship.
+fn check_bends(
+    waterway: &Waterway,
+    file: &ScenarioFile,
+    ctx: &Ctx,
+    fleet: &FleetSpec,
+) -> Result<(), ScenarioError> {
+    let Some(r_m) = waterway.centreline().bend_radius_m() else {
+        return Ok(());
+    };
+    let inner_m = r_m - 0.5 * waterway.width().max_m();
+    let longest = fleet.length.max_lpp_m();
+    let turning_m = crate::model::regression::TURNING_RADIUS.median(lambda_from_lpp(longest));
+    if inner_m < turning_m {
+        let corner = waterway.centreline().corners()[0];
+        let points = file
+            .fairway
+            .centreline_m
+            .as_ref()
+            .expect("a bend has a centreline");
+        let at = points.get_ref()[corner.point];
+        let span = file
+            .fairway
+            .bend_radius_m
+            .as_ref()
+            .map_or(points.span(), Spanned::span);
+        return Err(ctx.err(
+            span,
+            "fairway.bend_radius_m",
+            format!(
+                "corner {} at ({}, {}): the inner bank's radius, {r_m} − {}/2 = {inner_m:.1} m, \
+                 is tighter than the steady turning radius of the fleet's longest ship \
+                 ({turning_m:.1} m at Lpp {longest} m, Table 2): use a larger bend_radius_m",
+                corner.point,
+                at[0],
+                at[1],
+                waterway.width().max_m()
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn fleet(file: &ScenarioFile, ctx: &Ctx) -> Result<FleetSpec, ScenarioError> {

@@ -66,15 +66,35 @@ impl MeasureSpec {
     }
 }
 
-/// The fairway: a straight channel (`docs/simulator.md` §1).
+/// The fairway (`docs/simulator.md` §1, §7). Its shape is the scenario's
+/// [`crate::geometry::waterway::Waterway`]; these are the numbers the
+/// theory and the sizes use.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FairwaySpec {
-    /// Navigable width `W`, m.
+    /// Navigable width `W`, m: the channel's width, or, on a fairway that
+    /// narrows or bends, that of its bottleneck (least width, less the
+    /// reference hull's sagitta in a bend), where the theory is evaluated.
     pub width_m: f64,
-    /// Length `Lf`, m; ships leave when the bow passes it.
+    /// Length `Lf` along the centreline, m; ships leave when the bow passes it.
     pub length_m: f64,
     /// Bow clearance from each bank, m; `None`: each ship's `s/2`.
     pub bank_clearance_m: Option<f64>,
+}
+
+/// The path of a fairway that is not a straight channel of one width, as
+/// given in the file (`docs/simulator.md` §7). Written to the manifest only
+/// when present, so straight scenarios keep their manifests.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PathSpec {
+    /// Centreline corners, m (local frame).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub centreline_m: Option<Vec<[f64; 2]>>,
+    /// Radius of the corner arcs, m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bend_radius_m: Option<f64>,
+    /// `(chainage_m, width_m)` points.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub width_profile: Option<Vec<[f64; 2]>>,
 }
 
 /// Whether particulars other than length and speed scatter.

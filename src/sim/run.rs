@@ -248,14 +248,25 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
     let theory = scenario.theory.clone();
     let spec = scenario.measure;
     let gate = gate_flow(sim.crossings(), spec.window_start_s, spec.window_end_s);
-    let region_area_m2 = (spec.region_x1_m - spec.region_x0_m) * scenario.fairway.width_m;
+    let region_length_m = spec.region_x1_m - spec.region_x0_m;
+    let (region_area_m2, region_width_m) = if scenario.waterway.is_uniform_straight() {
+        (
+            region_length_m * scenario.fairway.width_m,
+            scenario.fairway.width_m,
+        )
+    } else {
+        let area_m2 = scenario
+            .waterway
+            .area_m2(spec.region_x0_m, spec.region_x1_m);
+        (area_m2, area_m2 / region_length_m)
+    };
     let region = sim.region().stats(region_area_m2);
     let counters = *sim.counters();
     let alongside = TheoryAlongside::from(&theory);
     let flow = gate.flow_ships_per_h;
     let saturated = counters.empty_queue_steps_in_window == 0;
     let kv_ships_per_h = region.density_per_km2 / 1e6
-        * scenario.fairway.width_m
+        * region_width_m
         * crate::model::units::kn_to_mps(region.space_mean_speed_kn)
         * 3600.0;
     let summary = RunSummary {

@@ -7,8 +7,9 @@ use std::path::{Path, PathBuf};
 
 /// The library's top-level modules, bottom layer first. Modules on one
 /// line are one layer and may not import each other.
-const LAYERS: [&[&str]; 8] = [
+const LAYERS: [&[&str]; 9] = [
     &["model", "columns"],
+    &["geometry"],
     &["blocking"],
     &["fleet"],
     &["scenario"],

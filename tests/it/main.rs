@@ -21,4 +21,5 @@ mod scenario_resolve;
 mod strip_properties;
 mod sweep_shards;
 mod sweep_status;
+mod waterways;
 mod wind_in_runs;

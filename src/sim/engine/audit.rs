@@ -4,6 +4,7 @@
 
 use super::grid::{Grid, GridItem};
 use crate::fleet::ship::Ship;
+use crate::geometry::waterway::Waterway;
 use crate::model::frame::Heading;
 
 /// How many of the two bows lie inside the other's area, for aligned areas
@@ -44,5 +45,22 @@ pub fn count_clearance_violations(ships: &[Ship]) -> u64 {
     ships
         .iter()
         .filter(|s| s.y_m < s.y_min_m || s.y_m > s.y_max_m)
+        .count() as u64
+}
+
+/// How far outside its band a bow may lie by the rounding of the band's
+/// arithmetic (`w(0)/2 − (w/2 − c)` is not `c` to the bit), m.
+pub const BAND_ROUNDING_M: f64 = 1e-7;
+
+/// Ships whose bow is outside its band where it is now, on a fairway that
+/// narrows or bends: the band of the bow's own place (width there, the
+/// sagitta while the hull is on an arc).
+pub fn count_band_violations(ships: &[Ship], waterway: &Waterway) -> u64 {
+    ships
+        .iter()
+        .filter(|s| {
+            let (lo, hi) = waterway.band_y_m(s.x_m, s.x_m, s.bank_clearance_m, s.loa_m);
+            s.y_m < lo - BAND_ROUNDING_M || s.y_m > hi + BAND_ROUNDING_M
+        })
         .count() as u64
 }

@@ -38,6 +38,7 @@ impl GridItem {
 /// Ships bucketed by the cell of their position at the last rebuild.
 #[derive(Debug, Clone, Default)]
 pub struct Grid {
+    y0_m: f64,
     inv_cell_x: f64,
     inv_cell_y: f64,
     cells_x: usize,
@@ -76,7 +77,15 @@ impl Grid {
     }
 
     fn row(&self, y_m: f64) -> usize {
-        ((y_m * self.inv_cell_y) as usize).min(self.cells_y - 1)
+        (((y_m - self.y0_m) * self.inv_cell_y) as usize).min(self.cells_y - 1)
+    }
+
+    /// The same grid over `[0, length_m] × [y0_m, y0_m + width_m]`: for a
+    /// waterway whose `y` runs below 0 where it is wider than at the
+    /// entrance.
+    pub fn from_y_m(mut self, y0_m: f64) -> Self {
+        self.y0_m = y0_m;
+        self
     }
 
     /// Re-buckets every ship by its current position.
@@ -205,6 +214,8 @@ mod tests {
             s_m: 110.0,
             y_min_m: 0.0,
             y_max_m: 1000.0,
+            bank_clearance_m: 0.0,
+            merge_y_m: None,
             entered_s: 0.0,
             steering: Default::default(),
         }

@@ -12,6 +12,7 @@ pub mod demand;
 pub mod entry;
 pub mod grid;
 pub mod motion;
+pub mod plane;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -28,6 +29,12 @@ use crate::scenario::{Dynamics, EntryPolicy, InitialState, Scenario};
 use crate::sim::measure::gate::{Crossing, crossing_time_s};
 use crate::sim::measure::region::RegionSums;
 use crate::sim::measure::relative::{self, RelativePosition};
+
+/// How far ahead of the place where its band runs out a ship starts to
+/// merge, beyond the stretch it needs to shift across: in the fleet's
+/// largest `r`, so that ships behind have room to keep out of its area at
+/// the merge `y` once it is merging.
+pub const MERGE_LEAD_IN_R: f64 = 2.0;
 
 /// Stream numbers of the three generators (`docs/simulator.md` §6).
 pub mod streams {
@@ -104,7 +111,7 @@ fn lattice_rows(scenario: &Scenario) -> (Vec<f64>, f64) {
 }
 
 fn planner_for(scenario: &Scenario) -> EntryPlanner {
-    let width_m = scenario.fairway.width_m;
+    let width_m = scenario.entrance_width_m();
     let area = scenario.reference.area;
     let b_m = scenario.reference.bank_clearance_m;
     let mut lanes_y_m = Vec::new();
@@ -134,22 +141,44 @@ impl Simulation {
     pub fn new(scenario: &Scenario) -> Self {
         let factory = scenario.factory();
         let (max_r_m, max_s_m, max_speed_mps) = factory.extremes();
+        let waterway = &scenario.waterway;
+        let reach_factor = match waterway.centreline().bend_radius_m() {
+            // A little over R / (R − W/2), the most a chainage or offset
+            // difference exceeds the plane distance it stands for.
+            Some(r_m) => 1.05 * r_m / (r_m - 0.5 * waterway.width().max_m()),
+            None => 1.0,
+        };
         let motion = MotionParams {
             dt_s: scenario.time.dt_s,
             lateral_speed_mps: scenario.lateral_speed_mps,
             max_r_m,
             max_s_m,
             max_speed_mps,
+            path: (!waterway.is_uniform_straight()).then(|| std::sync::Arc::new(waterway.clone())),
+            reach_factor,
         };
-        let mut arrivals_rng = stream(scenario.seed, streams::ARRIVALS);
-        let queue = Queue::new(scenario.demand, &mut arrivals_rng);
-        let mut sim = Self {
-            grid: Grid::new(
+        let grid = if waterway.is_uniform_straight() {
+            Grid::new(
                 scenario.fairway.length_m,
                 scenario.fairway.width_m,
                 max_r_m,
                 max_s_m,
-            ),
+            )
+        } else {
+            // y = n + w(0)/2 runs over w(0)/2 ± (widest)/2.
+            let widest_m = waterway.width().max_m();
+            Grid::new(
+                waterway.length_m(),
+                widest_m,
+                max_r_m * reach_factor,
+                max_s_m * reach_factor,
+            )
+            .from_y_m(0.5 * (waterway.width().at_m(0.0) - widest_m))
+        };
+        let mut arrivals_rng = stream(scenario.seed, streams::ARRIVALS);
+        let queue = Queue::new(scenario.demand, &mut arrivals_rng);
+        let mut sim = Self {
+            grid,
             planner: planner_for(scenario),
             scenario: scenario.clone(),
             factory,
@@ -283,7 +312,42 @@ impl Simulation {
                 ship.speed_mps = m.speed_mps;
                 ship.steering = m.steering;
             } else {
-                let chosen = choose_move(&self.ships, &self.grid, &self.motion, idx);
+                if let Some(path) = &self.motion.path {
+                    // The band over the hull and the bow's place now.
+                    let ship = &mut self.ships[idx];
+                    let (lo, hi) = path.band_y_m(
+                        ship.x_m - ship.loa_m,
+                        ship.x_m,
+                        ship.bank_clearance_m,
+                        ship.loa_m,
+                    );
+                    // A band that holds no y, or no longer the ship's own
+                    // (it cannot be left by the bow), pins it laterally.
+                    let (mut lo, mut hi) = (lo.min(ship.y_m), hi.max(ship.y_m));
+                    ship.merge_y_m = None;
+                    if self.motion.lateral_speed_mps > 0.0 {
+                        let ahead = path.lookahead(
+                            ship.x_m,
+                            ship.y_m,
+                            ship.bank_clearance_m,
+                            ship.loa_m,
+                            ship.desired_speed_mps,
+                            self.motion.lateral_speed_mps,
+                            MERGE_LEAD_IN_R * self.motion.max_r_m,
+                            ship.s_m,
+                        );
+                        ship.merge_y_m = ahead.merge_y_m;
+                        lo = lo.max(ahead.keep_y_m.0);
+                        hi = hi.min(ahead.keep_y_m.1);
+                    }
+                    ship.y_min_m = lo;
+                    ship.y_max_m = hi;
+                }
+                let mut chosen = choose_move(&self.ships, &self.grid, &self.motion, idx);
+                if let Some(path) = self.motion.path.as_deref().filter(|w| w.has_bends()) {
+                    chosen =
+                        plane::back_off(&self.ships, &self.grid, &self.motion, path, idx, chosen);
+                }
                 let ship = &mut self.ships[idx];
                 ship.x_m += chosen.advance_m;
                 ship.y_m = chosen.y_m;
@@ -379,8 +443,17 @@ impl Simulation {
     }
 
     fn audit(&mut self) {
-        self.counters.intrusions += audit::count_intrusions(&self.grid, &self.ships);
-        self.counters.clearance_violations += audit::count_clearance_violations(&self.ships);
+        match self.motion.path.as_deref() {
+            Some(path) if path.has_bends() => {
+                self.counters.intrusions +=
+                    plane::count_plane_intrusions(&self.grid, &self.ships, path);
+            }
+            _ => self.counters.intrusions += audit::count_intrusions(&self.grid, &self.ships),
+        }
+        self.counters.clearance_violations += match self.motion.path.as_deref() {
+            Some(path) => audit::count_band_violations(&self.ships, path),
+            None => audit::count_clearance_violations(&self.ships),
+        };
         let present = self.ships.len() as u64;
         if self.counters.entered != self.counters.exited + present {
             self.counters.conservation_failures += 1;

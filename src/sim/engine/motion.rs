@@ -7,9 +7,12 @@
 //! held below `V0` may shift across by at most `v_lat·dt`, to a position where
 //! it can go faster and where its own area covers no follower's bow.
 
+use std::sync::Arc;
+
 use super::grid::Grid;
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
+use crate::geometry::waterway::Waterway;
 use crate::model::manoeuvring::nomoto::FirstOrder;
 use crate::model::manoeuvring::safe_speed::safe_speed_mps;
 
@@ -18,7 +21,7 @@ use crate::model::manoeuvring::safe_speed::safe_speed_mps;
 pub const HELD_TOLERANCE: f64 = 1e-6;
 
 /// Reach of the neighbour queries, fixed for a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct MotionParams {
     /// Time step, s.
     pub dt_s: f64,
@@ -30,6 +33,13 @@ pub struct MotionParams {
     pub max_s_m: f64,
     /// Largest desired speed in the fleet, m/s.
     pub max_speed_mps: f64,
+    /// The waterway, when it narrows or bends (`None`: a straight fairway
+    /// of one width, where nothing varies along it).
+    pub path: Option<Arc<Waterway>>,
+    /// How much further than in the plane a neighbour may lie in chainage
+    /// and offset: 1 on straight fairways, `R / (R − W/2)` (and a little)
+    /// in a bend of radius `R`, where the inner side is shorter.
+    pub reach_factor: f64,
 }
 
 impl MotionParams {
@@ -49,6 +59,7 @@ pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize
 }
 
 /// [`forward_bound_m`] and the index of the ship that sets it, if any.
+/// A merging ship also keeps behind what it would meet at its merge `y`.
 pub fn bound_and_leader(
     ships: &[Ship],
     grid: &Grid,
@@ -56,20 +67,78 @@ pub fn bound_and_leader(
     idx: usize,
     y_m: f64,
 ) -> (f64, Option<usize>) {
+    let (mut bound, mut leader) = bound_at(ships, grid, p, idx, y_m, false);
+    if let Some(path) = &p.path {
+        let me = &ships[idx];
+        if let Some(merge_y_m) = me.merge_y_m {
+            // Behind the ships ahead in the order at the merge y; those
+            // behind it keep out of its way instead.
+            let (b, l) = bound_at(ships, grid, p, idx, merge_y_m, true);
+            if b < bound {
+                (bound, leader) = (b, l);
+            }
+        }
+        // Where the bow would leave its band: a narrowing, or the inner
+        // side of a bend.
+        let reach_m = me.desired_speed_mps * p.dt_s;
+        bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, me.loa_m, reach_m));
+    }
+    (bound, leader)
+}
+
+/// The bound at `y_m` from the areas of the ships ahead, and from the
+/// areas merging ships ahead will sweep on their way to their merge `y`:
+/// a follower keeps out of all of them, so a merging ship can always shift
+/// across once it is clear of the ships ahead at its merge `y`.
+fn bound_at(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    y_m: f64,
+    earlier_only: bool,
+) -> (f64, Option<usize>) {
     let me = &ships[idx];
     let mut leader = None;
-    let reach_y_m = p.max_s_m.max(me.s_m) + p.lateral_step_m();
+    let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
+    if let Some(path) = &p.path {
+        // A merging ship's swept area reaches as far across as its merge.
+        reach_y_m += path.width().max_m();
+    }
     let mut bound = f64::INFINITY;
     // The grid holds positions from the start of the step; ships ahead have
     // since moved forward by at most one step.
     grid.for_each_near(
         me.x_m - p.max_step_m(),
-        me.x_m + p.max_r_m + 2.0 * p.max_step_m(),
+        me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
         y_m - reach_y_m,
         y_m + reach_y_m,
         |other| {
-            if other.x_m >= me.x_m && other.index as usize != idx {
-                let b = other.area().max_follower_bow_x_m(y_m, me.s_m);
+            let counts = if earlier_only {
+                (other.index as usize) < idx
+            } else {
+                other.x_m >= me.x_m && other.index as usize != idx
+            };
+            if counts {
+                let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
+                // Ships earlier in the front-to-back order (ahead, or level
+                // and first) sweep an area on the way to their merge y that
+                // the later ones keep out of; never the other way round, so
+                // that two ships level with each other do not hold each
+                // other up.
+                if p.path.is_some()
+                    && (other.index as usize) < idx
+                    && let Some(merge_y_m) = ships[other.index as usize].merge_y_m
+                {
+                    // Its area anywhere on the way across to its merge y:
+                    // the nearest such area to this y binds.
+                    let (lo, hi) = (other.y_m.min(merge_y_m), other.y_m.max(merge_y_m));
+                    let swept = PlacedArea {
+                        y_m: y_m.clamp(lo, hi),
+                        ..other.area()
+                    };
+                    b = b.min(swept.max_follower_bow_x_m(y_m, me.s_m));
+                }
                 if b < bound {
                     bound = b;
                     leader = Some(other.index as usize);
@@ -127,6 +196,9 @@ pub struct Move {
 pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
     let me = &ships[idx];
     let desired_m = me.desired_speed_mps * p.dt_s;
+    if let Some(m) = merge_move(ships, grid, p, idx) {
+        return m;
+    }
     let straight_m = (forward_bound_m(ships, grid, p, idx, me.y_m) - me.x_m).clamp(0.0, desired_m);
     let mut best = Move {
         advance_m: straight_m,
@@ -155,6 +227,32 @@ pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) ->
         }
     }
     best
+}
+
+/// A merging ship's step towards its merge `y`, if the rule allows one:
+/// it shifts across whenever it can, held or not, as far as the step takes
+/// it without passing the merge `y`.
+fn merge_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Option<Move> {
+    let me = &ships[idx];
+    let merge_y_m = me.merge_y_m?;
+    if p.lateral_speed_mps <= 0.0 {
+        return None;
+    }
+    let step_m = p.lateral_step_m();
+    let y_m = me.clamp_y_m(if merge_y_m > me.y_m {
+        (me.y_m + step_m).min(merge_y_m)
+    } else {
+        (me.y_m - step_m).max(merge_y_m)
+    });
+    if y_m == me.y_m {
+        return None;
+    }
+    let bound_m = forward_bound_m(ships, grid, p, idx, y_m);
+    if bound_m < me.x_m {
+        return None;
+    }
+    let advance_m = (bound_m - me.x_m).min(me.desired_speed_mps * p.dt_s);
+    followers_clear(ships, grid, p, idx, me.x_m + advance_m, y_m).then_some(Move { advance_m, y_m })
 }
 
 /// Restores front-to-back order (x descending) after a step. Ships rarely
@@ -283,6 +381,8 @@ mod tests {
             s_m: 100.0,
             y_min_m: 50.0,
             y_max_m: 150.0,
+            bank_clearance_m: 0.0,
+            merge_y_m: None,
             entered_s: 0.0,
             steering: Steering {
                 k_per_s: 0.1,
@@ -300,6 +400,8 @@ mod tests {
             max_r_m: 200.0,
             max_s_m: 100.0,
             max_speed_mps: 5.0,
+            path: None,
+            reach_factor: 1.0,
         }
     }
 

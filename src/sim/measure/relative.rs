@@ -151,6 +151,8 @@ mod tests {
             s_m: 100.0,
             y_min_m: 0.0,
             y_max_m: 500.0,
+            bank_clearance_m: 0.0,
+            merge_y_m: None,
             entered_s: 0.0,
             steering: Default::default(),
         };

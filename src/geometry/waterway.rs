@@ -1,0 +1,382 @@
+//! A waterway as the engine sees it (`docs/simulator.md` §7): chainage `x`
+//! along the centreline and a lateral coordinate `y = n + w(0)/2`, the
+//! offset to port of the centreline shifted so that the starboard bank at
+//! the entrance is `y = 0`. On a straight fairway of one width these are
+//! the coordinates the engine has always used (`y` from one bank).
+//!
+//! A ship's **band** is the set of `y` its bow may take: its bank clearance
+//! `c` inside each bank, and, on the inner side of a bend, also the hull's
+//! sagitta ([`super::bend`]) while any of the hull is on the arc.
+
+use super::bend::hull_sagitta_m;
+use super::centreline::{Centreline, Corner};
+use super::width::WidthProfile;
+use crate::model::frame::Heading;
+
+/// Along-track gap kept between a bow and the place where its band would
+/// no longer hold it, m (as the blocking rule's boundary margin).
+pub const BANK_MARGIN_M: f64 = 1e-6;
+
+/// A centreline with its width.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Waterway {
+    centreline: Centreline,
+    width: WidthProfile,
+    entrance_half_m: f64,
+}
+
+/// What a ship sees of the band ahead.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lookahead {
+    /// The nearest `y` of the band over the stretch it needs to shift
+    /// across, when its own `y` is outside it.
+    pub merge_y_m: Option<f64>,
+    /// The `y` it may move to by its own lateral moves: its `y` and the
+    /// band ahead (it does not move away from where it has to go).
+    pub keep_y_m: (f64, f64),
+}
+
+/// A stretch of the waterway with one width trend and no change of
+/// curvature: the unit of the section-by-section theory.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Section {
+    /// Chainage where it starts, m.
+    pub start_m: f64,
+    /// Chainage where it ends, m.
+    pub end_m: f64,
+    /// Least width on it, m.
+    pub width_m: f64,
+    /// Bend radius on it, m (`None`: straight).
+    pub bend_radius_m: Option<f64>,
+}
+
+impl Waterway {
+    /// A straight fairway `length_m` long and `width_m` wide.
+    pub fn straight(length_m: f64, width_m: f64) -> Self {
+        Self::new(
+            Centreline::straight(length_m),
+            WidthProfile::constant(width_m),
+        )
+    }
+
+    /// The waterway of a centreline and a width profile.
+    pub fn new(centreline: Centreline, width: WidthProfile) -> Self {
+        let entrance_half_m = 0.5 * width.at_m(0.0);
+        Self {
+            centreline,
+            width,
+            entrance_half_m,
+        }
+    }
+
+    /// The centreline.
+    pub fn centreline(&self) -> &Centreline {
+        &self.centreline
+    }
+
+    /// The width profile.
+    pub fn width(&self) -> &WidthProfile {
+        &self.width
+    }
+
+    /// Length along the centreline, m.
+    pub fn length_m(&self) -> f64 {
+        self.centreline.length_m()
+    }
+
+    /// Whether this is a straight fairway of one width, where the engine's
+    /// curvilinear coordinates are the plane's and nothing varies along it.
+    pub fn is_uniform_straight(&self) -> bool {
+        self.centreline.is_straight() && self.width.is_constant()
+    }
+
+    /// Whether the centreline bends.
+    pub fn has_bends(&self) -> bool {
+        !self.centreline.is_straight()
+    }
+
+    /// Lateral offset to port of the centreline of the engine's `y_m`, m.
+    pub fn offset_m(&self, y_m: f64) -> f64 {
+        y_m - self.entrance_half_m
+    }
+
+    /// The engine's `y` of the starboard and port banks at chainage `x_m`.
+    pub fn banks_y_m(&self, x_m: f64) -> (f64, f64) {
+        let half_m = 0.5 * self.width.at_m(x_m);
+        (self.entrance_half_m - half_m, self.entrance_half_m + half_m)
+    }
+
+    /// Plane position of the engine's place `(x_m, y_m)`, with the tangent
+    /// heading there: the frame a bow's blocking area is turned to.
+    pub fn plane(&self, x_m: f64, y_m: f64) -> ([f64; 2], Heading) {
+        let at = self.centreline.at(x_m);
+        (
+            at.offset(self.offset_m(y_m)),
+            Heading::from_rad(at.heading_rad),
+        )
+    }
+
+    /// The clear half width on `[from_m, to_m]`: on a straight fairway the
+    /// exact distance to the bank polylines; in a bend, where the banks
+    /// are concentric arcs, the offset across.
+    fn clear_half_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> f64 {
+        if self.width.is_constant() {
+            0.5 * self.width.points()[0][1] - clearance_m
+        } else {
+            self.width.min_clear_half_width_m(from_m, to_m, clearance_m)
+        }
+    }
+
+    /// Corners whose arcs some part of a hull `loa_m` long, with its bow on
+    /// `[from_m, to_m]`, lies on.
+    fn corners_under(&self, from_m: f64, to_m: f64, loa_m: f64) -> impl Iterator<Item = &Corner> {
+        self.centreline
+            .corners()
+            .iter()
+            .filter(move |c| c.start_m <= to_m && c.end_m + loa_m >= from_m)
+    }
+
+    /// The sagitta a hull `loa_m` long sweeps in this waterway's bends, m,
+    /// on the radius of the inner bank (the largest it can be). `None` where
+    /// the hull is too long for the bend.
+    pub fn bend_sagitta_m(&self, loa_m: f64) -> Option<f64> {
+        match self.centreline.bend_radius_m() {
+            Some(r_m) => hull_sagitta_m(loa_m, r_m - 0.5 * self.width.max_m()),
+            None => Some(0.0),
+        }
+    }
+
+    /// The band of `y` for a bow anywhere on `[from_m, to_m]` of a ship with
+    /// bank clearance `clearance_m` and length overall `loa_m`: the
+    /// intersection of its bands there. Empty (`lo > hi`) where it fits
+    /// nowhere.
+    pub fn band_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64, loa_m: f64) -> (f64, f64) {
+        let half_m = self.clear_half_m(from_m, to_m, clearance_m);
+        let (mut lo, mut hi) = (-half_m, half_m);
+        let sag_m = self.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY);
+        for corner in self.corners_under(from_m, to_m, loa_m) {
+            if corner.turn_rad > 0.0 {
+                hi = hi.min(half_m - sag_m);
+            } else {
+                lo = lo.max(-half_m + sag_m);
+            }
+        }
+        (self.entrance_half_m + lo, self.entrance_half_m + hi)
+    }
+
+    /// The largest bow chainage, from `x_m` up to `x_m + reach_m`, that a
+    /// ship at `y_m` may reach without its bow leaving its band;
+    /// `f64::INFINITY` if it stays inside all the way. [`BANK_MARGIN_M`]
+    /// is kept inside.
+    pub fn bank_bound_m(
+        &self,
+        x_m: f64,
+        y_m: f64,
+        clearance_m: f64,
+        loa_m: f64,
+        reach_m: f64,
+    ) -> f64 {
+        let n_m = self.offset_m(y_m);
+        let mut bound = if self.width.is_constant() {
+            f64::INFINITY
+        } else {
+            match self
+                .width
+                .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
+            {
+                Some(s_m) => s_m - BANK_MARGIN_M,
+                None => f64::INFINITY,
+            }
+        };
+        let sag_m = self.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY);
+        for corner in self.corners_under(x_m, x_m + reach_m, loa_m) {
+            let half_m = self.clear_half_m(corner.start_m, corner.end_m, clearance_m);
+            let inner_m = if corner.turn_rad > 0.0 { n_m } else { -n_m };
+            if inner_m > half_m - sag_m {
+                bound = bound.min((corner.start_m - BANK_MARGIN_M).max(x_m));
+            }
+        }
+        bound
+    }
+
+    /// Where a ship at `(x_m, y_m)` may sail and must merge to, looking
+    /// ahead (sailing `speed_mps`, shifting at `lateral_speed_mps`, with
+    /// `lead_m` to spare; rows `row_spacing_m` apart in a narrower band
+    /// ahead): see [`Lookahead`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn lookahead(
+        &self,
+        x_m: f64,
+        y_m: f64,
+        clearance_m: f64,
+        loa_m: f64,
+        speed_mps: f64,
+        lateral_speed_mps: f64,
+        lead_m: f64,
+        row_spacing_m: f64,
+    ) -> Lookahead {
+        let ahead_m = |shift_m: f64| lead_m + 1.5 * speed_mps * shift_m / lateral_speed_mps;
+        // The farthest look-ahead any shift could need, then the one this
+        // shift needs.
+        let far = self.band_y_m(x_m, x_m + ahead_m(self.width.max_m()), clearance_m, loa_m);
+        let shift_m = (far.0 - y_m).max(y_m - far.1).max(0.0);
+        let near = self.band_y_m(x_m, x_m + ahead_m(shift_m), clearance_m, loa_m);
+        let here = self.band_y_m(x_m, x_m, clearance_m, loa_m);
+        let merge_y_m = if near.0 > near.1 {
+            Some(0.5 * (near.0 + near.1))
+        } else if near.1 - near.0 < here.1 - here.0 - 1e-9 {
+            // The band narrows ahead: make for the nearest of the rows `s`
+            // apart (or more, spread evenly) that it holds, so that ships
+            // from across the wide part form the narrow part's rows.
+            let rows = ((near.1 - near.0) / row_spacing_m).floor() + 1.0;
+            let pitch_m = if rows > 1.0 {
+                (near.1 - near.0) / (rows - 1.0)
+            } else {
+                0.0
+            };
+            let row_y_m = if rows > 1.0 {
+                near.0 + ((y_m - near.0) / pitch_m).round().clamp(0.0, rows - 1.0) * pitch_m
+            } else {
+                0.5 * (near.0 + near.1)
+            };
+            ((row_y_m - y_m).abs() > 1e-9).then_some(row_y_m)
+        } else {
+            (y_m < near.0 || y_m > near.1).then(|| y_m.clamp(near.0, near.1))
+        };
+        // Never away from the far band, nor from the near one.
+        let keep = if merge_y_m.is_some() { near } else { far };
+        Lookahead {
+            merge_y_m,
+            keep_y_m: (keep.0.min(y_m), keep.1.max(y_m)),
+        }
+    }
+
+    /// The sections: split at every point of the width profile and at both
+    /// ends of every arc.
+    pub fn sections(&self) -> Vec<Section> {
+        let mut cuts: Vec<f64> = vec![0.0, self.length_m()];
+        cuts.extend(self.width.points().iter().map(|p| p[0]));
+        for c in self.centreline.corners() {
+            cuts.push(c.start_m);
+            cuts.push(c.end_m);
+        }
+        cuts.retain(|&s| (0.0..=self.length_m()).contains(&s));
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup();
+        cuts.windows(2)
+            .filter(|w| w[1] > w[0])
+            .map(|w| {
+                let bend = self.centreline.max_curvature_per_m(w[0], w[1]) > 0.0;
+                Section {
+                    start_m: w[0],
+                    end_m: w[1],
+                    width_m: self.width.min_between_m(w[0], w[1]),
+                    bend_radius_m: if bend {
+                        self.centreline.bend_radius_m()
+                    } else {
+                        None
+                    },
+                }
+            })
+            .collect()
+    }
+
+    /// Water area between chainages `x0_m` and `x1_m`, m² (the width
+    /// integrated along the centreline; exact for a linear profile).
+    pub fn area_m2(&self, x0_m: f64, x1_m: f64) -> f64 {
+        let mut knots = vec![x0_m];
+        knots.extend(
+            self.width
+                .points()
+                .iter()
+                .map(|p| p[0])
+                .filter(|&s| s > x0_m && s < x1_m),
+        );
+        knots.push(x1_m);
+        knots
+            .windows(2)
+            .map(|w| 0.5 * (self.width.at_m(w[0]) + self.width.at_m(w[1])) * (w[1] - w[0]))
+            .sum()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn narrowing() -> Waterway {
+        let c = Centreline::straight(9000.0);
+        let w =
+            WidthProfile::new(&[[0.0, 1000.0], [3000.0, 1000.0], [3500.0, 250.0]], 9000.0).unwrap();
+        Waterway::new(c, w)
+    }
+
+    #[test]
+    fn a_straight_fairway_keeps_the_old_coordinates() {
+        let w = Waterway::straight(5000.0, 250.0);
+        assert!(w.is_uniform_straight());
+        assert_eq!(w.plane(100.0, 30.0).0, [100.0, 30.0 - 125.0]);
+        assert_eq!(w.band_y_m(0.0, 5000.0, 20.0, 30.0), (20.0, 230.0));
+        assert_eq!(w.bank_bound_m(10.0, 20.0, 20.0, 30.0, 100.0), f64::INFINITY);
+        assert_eq!(w.area_m2(1000.0, 2000.0), 250_000.0);
+    }
+
+    #[test]
+    fn a_ship_off_the_narrow_band_is_stopped_where_it_would_leave_it() {
+        let w = narrowing();
+        // y = 100: 400 m to starboard of the centreline. The taper's side
+        // slopes 0.75, so 10 m from the bank take 12.5 m across: the bow
+        // must stop where w/2 = 412.5, at 3000 + 87.5/0.75.
+        let b = w.bank_bound_m(2900.0, 100.0, 10.0, 30.0, 500.0);
+        assert!((b - (3000.0 + 87.5 / 0.75)).abs() < 2e-6, "{b}");
+        // On the centreline it passes.
+        assert_eq!(
+            w.bank_bound_m(2900.0, 500.0, 10.0, 30.0, 500.0),
+            f64::INFINITY
+        );
+        // The band over the narrow part, clear of the taper's foot: 500 ± (125 − 10).
+        assert_eq!(w.band_y_m(3550.0, 4000.0, 10.0, 30.0), (385.0, 615.0));
+        // 3000 m at 1000, 500 m of taper at 625 on average, 5500 m at 250.
+        assert!((w.area_m2(0.0, 9000.0) - (3.0e6 + 312_500.0 + 1_375_000.0)).abs() < 1e-6);
+        let s = w.sections();
+        assert_eq!(s.len(), 3);
+        assert_eq!(
+            (s[1].start_m, s[1].end_m, s[1].width_m),
+            (3000.0, 3500.0, 250.0)
+        );
+    }
+
+    #[test]
+    fn the_inner_side_of_a_bend_gives_up_the_hull_sagitta() {
+        // Turn to port (north) with R = 1000 m, 200 m wide: inner bank radius
+        // 900 m; a 100 m hull sweeps 50²/(900 + √(900² − 50²)) = 1.3906 m.
+        let c =
+            Centreline::new(&[[0.0, 0.0], [3000.0, 0.0], [3000.0, 3000.0]], Some(1000.0)).unwrap();
+        let w = Waterway::new(c, WidthProfile::constant(200.0));
+        let sag = w.bend_sagitta_m(100.0).unwrap();
+        assert!((sag - 2500.0 / (900.0 + (900f64 * 900.0 - 2500.0).sqrt())).abs() < 1e-12);
+        let corner = w.centreline().corners()[0];
+        let (lo, hi) = w.band_y_m(corner.start_m + 10.0, corner.start_m + 20.0, 10.0, 100.0);
+        assert_eq!(lo, 10.0);
+        assert!((hi - (190.0 - sag)).abs() < 1e-12);
+        // Before the bend the band is whole; the stern clears the arc only
+        // a hull length past its end.
+        assert_eq!(w.band_y_m(100.0, 200.0, 10.0, 100.0), (10.0, 190.0));
+        let after = corner.end_m + 50.0;
+        assert!(w.band_y_m(after, after, 10.0, 100.0).1 < 190.0);
+        assert_eq!(w.band_y_m(after + 51.0, after + 60.0, 10.0, 100.0).1, 190.0);
+        // A bow hard on the inner edge is held at the start of the arc.
+        let b = w.bank_bound_m(corner.start_m - 50.0, 189.0, 10.0, 100.0, 200.0);
+        assert!((b - (corner.start_m - BANK_MARGIN_M)).abs() < 1e-9);
+        assert_eq!(
+            w.bank_bound_m(corner.start_m - 50.0, 150.0, 10.0, 100.0, 200.0),
+            f64::INFINITY
+        );
+        // Plane frame in the arc: tangent heading and the offset to port.
+        let mid = 0.5 * (corner.start_m + corner.end_m);
+        let (p, h) = w.plane(mid, 100.0 + 50.0);
+        let at = w.centreline().at(mid);
+        assert!((p[0] - (at.x_m - 50.0 * h.sin)).abs() < 1e-9);
+        assert!((h.sin - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,209 @@
+//! Fairways that narrow and bend: the band, the plane rule and the flow
+//! past a bottleneck.
+
+use fairway::blocking::shapes::{
+    HALF_ELLIPSE_EDGES, half_ellipse_polygon, inscribed_half_ellipse_polygon, turned_bow_pose,
+};
+use fairway::geometry::banks::Banks;
+use fairway::geometry::centreline::Centreline;
+use fairway::geometry::waterway::Waterway;
+use fairway::geometry::width::WidthProfile;
+use fairway::scenario::Scenario;
+use fairway::scenario::resolve::parse;
+use fairway::sim::engine::Simulation;
+use fairway::sim::engine::plane::PlaneArea;
+use parry2d::math::Vector;
+use parry2d::query::PointQuery;
+use proptest::prelude::*;
+
+fn scenario(fairway: &str, time: &str) -> Scenario {
+    let text = format!(
+        r#"name = "waterway"
+seed = 7
+[fairway]
+{fairway}
+[fleet]
+length = {{ kind = "fixed", lpp_m = 25.0 }}
+speed = {{ kind = "regression", residual_sd = 0.0 }}
+[blocking]
+speed_exponent = 0.0
+[behaviour]
+lateral_speed_mps = 0.5
+[time]
+{time}
+"#
+    );
+    parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Runs `steps` steps and checks, at every step, that every bow keeps its
+/// clearance from the parry banks and no bow is inside another's area in
+/// the plane (by the analytic turned test, exhaustively over pairs).
+fn run_checked(scenario: &Scenario, steps: u32) -> Simulation {
+    let waterway = &scenario.waterway;
+    let banks = Banks::new(waterway.centreline(), waterway.width());
+    let mut sim = Simulation::new(scenario);
+    for _ in 0..steps {
+        sim.step();
+        let ships = sim.ships();
+        let areas: Vec<PlaneArea> = ships
+            .iter()
+            .map(|s| PlaneArea::at(waterway, s.x_m, s.y_m, s.r_m, s.s_m))
+            .collect();
+        for (i, s) in ships.iter().enumerate() {
+            let (p, _) = waterway.plane(s.x_m, s.y_m);
+            let d = banks.distance_m(p);
+            // parry works in f32 about the origin: 1 cm at 10 km.
+            assert!(
+                d >= s.bank_clearance_m - 0.02,
+                "ship {} at ({}, {}) is {d} m from a bank",
+                s.id,
+                s.x_m,
+                s.y_m
+            );
+            for (j, a) in areas.iter().enumerate() {
+                assert!(
+                    i == j || !a.holds(&areas[i]),
+                    "ship {} inside the area of ship {}: {:?} {:?}",
+                    s.id,
+                    ships[j].id,
+                    s,
+                    ships[j]
+                );
+            }
+        }
+    }
+    assert_eq!(sim.counters().intrusions, 0);
+    assert_eq!(sim.counters().clearance_violations, 0);
+    assert_eq!(sim.counters().conservation_failures, 0);
+    sim
+}
+
+#[test]
+fn a_narrowing_is_passed_without_intrusions_or_grounding() {
+    let s = scenario(
+        "length_m = 6000.0\nwidth_profile = [[0.0, 1000.0], [1500.0, 1000.0], [2000.0, 250.0]]",
+        "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5",
+    );
+    assert_eq!(s.fairway.width_m, 250.0);
+    let sim = run_checked(&s, 3000);
+    assert!(sim.counters().exited > 20, "{:?}", sim.counters());
+}
+
+#[test]
+fn a_bend_is_sailed_without_intrusions_or_grounding() {
+    // 2 km east, then a 90° turn to port on R = 1500 m, then north.
+    let s = scenario(
+        "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [3500.0, 0.0], [3500.0, 3500.0]]\nbend_radius_m = 1500.0",
+        "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5",
+    );
+    let sim = run_checked(&s, 3000);
+    assert!(sim.counters().exited > 20, "{:?}", sim.counters());
+}
+
+/// A fairway that runs 3 km east, then turns by `turn_deg` on `radius_m`.
+fn bend(radius_m: f64, turn_deg: f64, width_m: f64) -> Waterway {
+    let t = turn_deg.to_radians();
+    let c = Centreline::new(
+        &[
+            [0.0, 0.0],
+            [6000.0, 0.0],
+            [6000.0 + 6000.0 * t.cos(), 6000.0 * t.sin()],
+        ],
+        Some(radius_m),
+    )
+    .unwrap();
+    Waterway::new(c, WidthProfile::constant(width_m))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    /// The plane test of the engine in a bend against parry's polygons
+    /// placed at the same bow and heading, both ways: inside the inscribed
+    /// polygon is inside the area (an area too small fails), outside the
+    /// containing one is outside it (one too large fails).
+    #[test]
+    fn the_plane_rule_in_a_bend_is_bracketed_by_parry(
+        radius_m in 800.0f64..5000.0,
+        turn_deg in prop_oneof![-90.0f64..-10.0, 10.0f64..90.0],
+        r_m in 50.0f64..400.0,
+        s_over_r in 0.2f64..1.0,
+        x_m in 4000.0f64..9000.0,
+        y_m in 20.0f64..480.0,
+        dx_m in -500.0f64..50.0,
+        dy_m in -300.0f64..300.0,
+    ) {
+        let w = bend(radius_m, turn_deg, 500.0);
+        let s_m = s_over_r * r_m;
+        let leader = PlaneArea::at(&w, x_m, y_m, r_m, s_m);
+        let bow = PlaneArea::at(&w, x_m + dx_m, (y_m + dy_m).clamp(0.0, 500.0), r_m, s_m);
+        let holds = leader.holds(&bow);
+        let (lx, ly) = (leader.area.x_m, leader.area.y_m);
+        let heading_rad = leader.heading.sin.atan2(leader.heading.cos);
+        let pose = turned_bow_pose(lx, ly, heading_rad, lx, ly);
+        let point = Vector::new((bow.area.x_m - lx) as f32, (bow.area.y_m - ly) as f32);
+        let (xi, eta) = leader.heading.to_bow_frame(bow.area.x_m - lx, bow.area.y_m - ly);
+        let q = ((xi / r_m).powi(2) + (eta / s_m).powi(2)).sqrt();
+        let clear = 1e-3;
+        let inner = inscribed_half_ellipse_polygon(r_m, s_m, HALF_ELLIPSE_EDGES);
+        if inner.contains_point(&pose, point) && xi < -clear * r_m && q < 1.0 - clear {
+            prop_assert!(holds, "inside the inscribed polygon but not held: ξ {xi}, q {q}");
+        }
+        let outer = half_ellipse_polygon(r_m, s_m, HALF_ELLIPSE_EDGES);
+        if !outer.contains_point(&pose, point) && (xi > clear * r_m || q > 1.0 + clear) {
+            prop_assert!(!holds, "outside the containing polygon but held: ξ {xi}, q {q}");
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(6))]
+
+    /// Random bends: zero intrusions in the plane, no bow nearer a bank
+    /// than its clearance, every ship accounted for.
+    #[test]
+    fn bends_keep_the_rule_and_the_banks(
+        radius_m in 800.0f64..3000.0,
+        turn_deg in prop_oneof![-80.0f64..-15.0, 15.0f64..80.0],
+        width_m in 200.0f64..500.0,
+    ) {
+        let t = turn_deg.to_radians();
+        let fairway = format!(
+            "width_m = {width_m}\ncentreline_m = [[0.0, 0.0], [6000.0, 0.0], [{}, {}]]\nbend_radius_m = {radius_m}",
+            6000.0 + 3000.0 * t.cos(),
+            3000.0 * t.sin()
+        );
+        let s = scenario(&fairway, "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5");
+        let sim = run_checked(&s, 3000);
+        prop_assert!(sim.counters().exited > 5, "{:?}", sim.counters());
+    }
+}
+
+/// The shipped narrowing: nothing crosses a bank or enters an area, and the
+/// flow past it stays below the narrow section's packing bound (Oler's, at
+/// 250 m) and above half its strip packing. The merge model is cautious:
+/// measured 90.5 ships/h against a strip capacity of 153.9 (a ratio of
+/// 0.59); a ratio above 1 at the bound would be a broken rule.
+#[test]
+fn the_flow_past_a_narrowing_is_set_below_the_narrow_sections_bound() {
+    let text = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    let s = parse("scenarios/narrowing.toml", &text).unwrap();
+    assert_eq!(s.fairway.width_m, 250.0, "the theory is the bottleneck's");
+    let out = fairway::sim::run::run(&s, &mut |_, _| {});
+    let summary = &out.summary;
+    assert_eq!(summary.intrusions, 0);
+    assert_eq!(summary.clearance_violations, 0);
+    let strip = s.theory.strip.ships_per_h;
+    let oler = s.theory.strip.upper_bound_ships_per_h;
+    assert!(
+        summary.flow_ships_per_h <= oler,
+        "{} > {oler}",
+        summary.flow_ships_per_h
+    );
+    assert!(
+        summary.flow_ships_per_h >= 0.5 * strip,
+        "{} < half of {strip}",
+        summary.flow_ships_per_h
+    );
+}
