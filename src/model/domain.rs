@@ -186,6 +186,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn numbers_are_written_plainly_unless_tiny_or_huge() {
+        assert_eq!(readable(250.0), "250");
+        assert_eq!(readable(0.0), "0");
+        assert_eq!(readable(-0.5), "-0.5");
+        assert_eq!(readable(1e-300), "1e-300");
+        assert_eq!(readable(2.5e12), "2.5e12");
+        assert_eq!(readable(f64::INFINITY), "inf");
+        assert_eq!(readable(f64::NAN), "NaN");
+    }
+
+    #[test]
     fn ends_are_kept_or_excluded_as_declared() {
         assert!(LPP_M.contains(1.0) && LPP_M.contains(500.0));
         assert!(!LPP_M.contains(0.999) && !LPP_M.contains(500.001));

@@ -351,6 +351,32 @@ mod tests {
     }
 
     #[test]
+    fn every_row_at_100_m_by_hand() {
+        // λ = 2: log10 Y = 2a + b, read off docs/models.md Table 2 and
+        // raised by hand (e.g. GT register: 2·2.73 − 1.85 = 3.61 → 4073.8 t).
+        let expected = [
+            (FULL_LOAD_SPEED, 12.4738),
+            (OBSERVED_SPEED_URAGA, 10.3992),
+            (OBSERVED_SPEED_KEIHIN, 11.1429),
+            (GROSS_TONNAGE_WIDE, 3981.07),
+            (GROSS_TONNAGE_REGISTER, 4073.80),
+            (BREADTH_WIDE, 16.9044),
+            (BREADTH_REGISTER, 15.0661),
+            (DEPTH_WIDE, 8.33681),
+            (DEPTH_REGISTER, 8.43335),
+            (ADVANCE, 331.131),
+            (TRANSFER, 151.356),
+            (TACTICAL_DIAMETER, 316.228),
+            (TURNING_RADIUS, 194.984),
+            (STOPPING_DISTANCE, 660.693),
+        ];
+        for (row, value) in expected {
+            let got = row.median(2.0);
+            assert!((got / value - 1.0).abs() < 1e-5, "{:?}: {got} vs {value}", row.quantity);
+        }
+    }
+
+    #[test]
     fn breadth_of_a_25_m_ship_by_hand() {
         // λ = log10 25 = 1.39794; log10 B = 0.751·1.39794 − 0.274 = 0.775853;
         // B = 10^0.775853 = 5.9683 m.

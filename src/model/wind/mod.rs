@@ -238,6 +238,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn ferries_are_passenger_ships_tankers_tankers_and_the_rest_cargo() {
+        let classes: Vec<StandardClass> = ShipType::ALL.iter().map(|t| t.standard_class()).collect();
+        use StandardClass::{Cargo, Passenger, Tanker};
+        // In the order of Table 6: ferry, four cargo, four tanker, trawler, tug.
+        assert_eq!(
+            classes,
+            [Passenger, Cargo, Cargo, Cargo, Cargo, Tanker, Tanker, Tanker, Tanker, Cargo, Cargo]
+        );
+    }
+
+    #[test]
     fn isherwood_by_hand_at_several_angles() {
         let p = ShipType::CargoMidshipLoaded.parameters();
         // θ = 90°, C_X: A0 + A4 S/L + A6 M = 0.355 − 0.247·1.51 + 0.018·4 = 0.05403.
