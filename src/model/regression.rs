@@ -372,7 +372,11 @@ mod tests {
         ];
         for (row, value) in expected {
             let got = row.median(2.0);
-            assert!((got / value - 1.0).abs() < 1e-5, "{:?}: {got} vs {value}", row.quantity);
+            assert!(
+                (got / value - 1.0).abs() < 1e-5,
+                "{:?}: {got} vs {value}",
+                row.quantity
+            );
         }
     }
 

@@ -22,14 +22,27 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         s.wall_s,
         s.ship_updates as f64 / s.wall_s.max(1e-9)
     );
+    let shape = if scenario.waterway.is_uniform_straight() {
+        format!(
+            "{:.0} m × {:.0} m",
+            scenario.fairway.width_m, scenario.fairway.length_m
+        )
+    } else {
+        let w = scenario.waterway.width();
+        let bends = scenario.waterway.centreline().corners().len();
+        format!(
+            "{:.0} m along its centreline, {:.0}–{:.0} m wide, {bends} bend{} (theory at the bottleneck, {:.0} m)",
+            scenario.fairway.length_m,
+            w.narrowest().1,
+            w.max_m(),
+            if bends == 1 { "" } else { "s" },
+            scenario.fairway.width_m
+        )
+    };
     let _ = writeln!(
         text,
-        "  fairway {:.0} m × {:.0} m, {:?} entry, lateral speed {} m/s, reference ship Lpp {:.1} m",
-        scenario.fairway.width_m,
-        scenario.fairway.length_m,
-        scenario.entry.policy,
-        scenario.lateral_speed_mps,
-        t.reference_lpp_m
+        "  fairway {shape}, {:?} entry, lateral speed {} m/s, reference ship Lpp {:.1} m",
+        scenario.entry.policy, scenario.lateral_speed_mps, t.reference_lpp_m
     );
     let saturation = if s.saturated {
         "saturated: the queue never emptied"
@@ -91,6 +104,35 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
             w.reference.swept_width_m,
             w.s_in_wind_m
         );
+    }
+    if !s.sections.is_empty() {
+        let _ = writeln!(
+            text,
+            "\n  {:<24} {:>8} {:>8} {:>9} {:>9} {:>12}",
+            "section (chainage, m)", "width", "usable", "strip", "lanes", "measured ÷"
+        );
+        for sec in &s.sections {
+            let bend = sec
+                .bend_radius_m
+                .map_or(String::new(), |r| format!(" R {r:.0}"));
+            let _ = writeln!(
+                text,
+                "  {:<24} {:>8.1} {:>8.1} {:>9.1} {:>9.1} {:>12.3}",
+                format!("{:.0}–{:.0}{bend}", sec.start_m, sec.end_m),
+                sec.width_m,
+                sec.usable_width_m,
+                sec.strip_ships_per_h,
+                sec.lanes_ships_per_h,
+                s.flow_ships_per_h / sec.strip_ships_per_h
+            );
+        }
+        if let Some(b) = &s.bottleneck {
+            let _ = writeln!(
+                text,
+                "  bottleneck at {:.0} m: {:.1} m usable, strip {:.1} ships/h; the gate measured {:.1}",
+                b.chainage_m, b.width_m, b.strip_ships_per_h, s.flow_ships_per_h
+            );
+        }
     }
     let _ = writeln!(
         text,

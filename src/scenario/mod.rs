@@ -83,6 +83,27 @@ pub struct Scenario {
     pub possible_theory: Option<CapacityTheory>,
 }
 
+/// The theory of one section of a fairway that bends or narrows
+/// (`docs/simulator.md` §7.5): strip and lanes at its usable width.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SectionTheory {
+    /// Chainage where it starts, m.
+    pub start_m: f64,
+    /// Chainage where it ends, m.
+    pub end_m: f64,
+    /// Least width on it, m.
+    pub width_m: f64,
+    /// Bend radius, m (`None`: straight).
+    pub bend_radius_m: Option<f64>,
+    /// Width less the reference hull's sagitta in a bend, m.
+    pub usable_width_m: f64,
+    /// Strip packing at the usable width, ships/h (0 where the reference
+    /// ship does not fit).
+    pub strip_ships_per_h: f64,
+    /// Lanes at the usable width, ships/h (0 where none fits).
+    pub lanes_ships_per_h: f64,
+}
+
 /// The reference ship for theory and for `lanes`/`lattice`: the fleet's
 /// geometric-mean length at its group speed, with Table 2 medians.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -191,6 +212,47 @@ impl Scenario {
             self.waterway.area_m2(0.0, self.fairway.length_m)
         };
         area_m2 * crate::model::traffic::packing::rho_max_per_m2(&self.reference.area)
+    }
+
+    /// The theory of each section, on a fairway that bends or narrows;
+    /// empty on a straight fairway of one width.
+    pub fn section_theories(&self) -> Vec<SectionTheory> {
+        if self.waterway.is_uniform_straight() {
+            return Vec::new();
+        }
+        let loa_m = crate::model::traffic::loa::loa_from_lpp(self.reference.lpp_m);
+        self.waterway
+            .sections()
+            .iter()
+            .map(|section| {
+                let sag_m = match section.bend_radius_m {
+                    Some(_) => self
+                        .waterway
+                        .bend_sagitta_m(loa_m)
+                        .unwrap_or(section.width_m),
+                    None => 0.0,
+                };
+                let usable_width_m = section.width_m - sag_m;
+                let fairway = FairwaySpec {
+                    width_m: usable_width_m,
+                    ..self.fairway
+                };
+                let theory = self
+                    .reference
+                    .theories(&self.fleet, &fairway, &self.blocking)
+                    .ok()
+                    .map(|(t, _)| t);
+                SectionTheory {
+                    start_m: section.start_m,
+                    end_m: section.end_m,
+                    width_m: section.width_m,
+                    bend_radius_m: section.bend_radius_m,
+                    usable_width_m,
+                    strip_ships_per_h: theory.as_ref().map_or(0.0, |t| t.strip.ships_per_h),
+                    lanes_ships_per_h: theory.as_ref().map_or(0.0, |t| t.lanes.ships_per_h),
+                }
+            })
+            .collect()
     }
 
     /// The fairway's width at the entrance, m, where ships enter.

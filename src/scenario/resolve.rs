@@ -115,6 +115,8 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
             .map_err(|e| {
                 let key = if file.fairway.width_m.is_some() {
                     "fairway.width_m"
+                } else if file.fairway.width_profile.is_some() {
+                    "fairway.width_profile"
                 } else {
                     "fairway.width_over_s"
                 };
@@ -348,6 +350,7 @@ fn width_span(file: &ScenarioFile) -> Range<usize> {
         .as_ref()
         .map(Spanned::span)
         .or_else(|| f.width_over_s.as_ref().map(Spanned::span))
+        .or_else(|| f.width_profile.as_ref().map(Spanned::span))
         .unwrap_or(0..0)
 }
 

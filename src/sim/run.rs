@@ -135,9 +135,32 @@ pub struct RunSummary {
     pub steps: u64,
     /// Ship-updates (ship-steps) simulated.
     pub ship_updates: u64,
+    /// Length along the centreline, m, on a fairway that bends or narrows
+    /// (absent on a straight fairway of one width, whose summary is as it
+    /// always was).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fairway_length_m: Option<f64>,
+    /// The section of least strip capacity, on a fairway that bends or
+    /// narrows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bottleneck: Option<Bottleneck>,
+    /// The theory of every section, on a fairway that bends or narrows.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub sections: Vec<crate::scenario::SectionTheory>,
     /// Wall-clock time of the simulation, s (the only field that is not
     /// reproducible).
     pub wall_s: f64,
+}
+
+/// Where a fairway that bends or narrows carries least.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Bottleneck {
+    /// Chainage where the section is narrowest, m.
+    pub chainage_m: f64,
+    /// Its usable width, m.
+    pub width_m: f64,
+    /// Its strip packing capacity, ships/h.
+    pub strip_ships_per_h: f64,
 }
 
 /// Everything a run produces.
@@ -263,6 +286,7 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
     let region = sim.region().stats(region_area_m2);
     let counters = *sim.counters();
     let alongside = TheoryAlongside::from(&theory);
+    let sections = scenario.section_theories();
     let flow = gate.flow_ships_per_h;
     let saturated = counters.empty_queue_steps_in_window == 0;
     let kv_ships_per_h = region.density_per_km2 / 1e6
@@ -293,6 +317,24 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
         ratio_to_lanes: flow / alongside.lanes_ships_per_h,
         packing_over_strip: region.packing_rs / alongside.strip_packing_rs,
         wind: wind_summary(scenario, flow),
+        fairway_length_m: (!scenario.waterway.is_uniform_straight())
+            .then_some(scenario.fairway.length_m),
+        bottleneck: sections
+            .iter()
+            .min_by(|a, b| a.strip_ships_per_h.total_cmp(&b.strip_ships_per_h))
+            .map(|s| Bottleneck {
+                // Where the section is narrowest: one of its ends.
+                chainage_m: if scenario.waterway.width().at_m(s.end_m)
+                    < scenario.waterway.width().at_m(s.start_m)
+                {
+                    s.end_m
+                } else {
+                    s.start_m
+                },
+                width_m: s.usable_width_m,
+                strip_ships_per_h: s.strip_ships_per_h,
+            }),
+        sections,
         relative_samples: sim.relative_positions().len() as u64,
         warnings: run_warnings(
             scenario,

@@ -20,6 +20,7 @@ fn the_shipped_scenarios_are_valid() {
     for path in [
         "scenarios/keihin-canal.toml",
         "scenarios/fairway-1km-mixed.toml",
+        "scenarios/narrowing.toml",
     ] {
         let text = std::fs::read_to_string(path).unwrap();
         parse(path, &text).unwrap_or_else(|e| panic!("{e}"));

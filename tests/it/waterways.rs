@@ -207,3 +207,93 @@ fn the_flow_past_a_narrowing_is_set_below_the_narrow_sections_bound() {
         summary.flow_ships_per_h
     );
 }
+
+/// Every bad path names its key and says what is wrong.
+#[test]
+fn bad_paths_name_the_key_and_the_fault() {
+    let base = "width_m = 250.0\nlength_m = 5000.0";
+    let cases: [(&str, &str, &str); 12] = [
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0]]",
+            "fairway.centreline_m",
+            "at least two points",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [4000.0, 0.0]]",
+            "fairway.centreline_m",
+            "points 1 and 2 are the same point",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [4000.0, 4000.0], [2000.0, -100.0]]\nbend_radius_m = 500.0",
+            "fairway.centreline_m",
+            "crosses itself",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [4000.0, 4000.0]]",
+            "fairway.bend_radius_m",
+            "give bend_radius_m",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [4000.0, 4000.0]]\nbend_radius_m = 5000.0",
+            "fairway.bend_radius_m",
+            "no room for the arc at corner 1",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [4000.0, 4000.0]]\nbend_radius_m = 150.0",
+            "fairway.bend_radius_m",
+            "tighter than the steady turning radius",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [400.0, 0.0], [4000.0, 4000.0]]\nbend_radius_m = 600.0",
+            "fairway.centreline_m",
+            "straight leg",
+        ),
+        (
+            "length_m = 5000.0\nwidth_profile = [[0.0, 500.0], [2000.0, 250.0], [2000.0, 300.0]]",
+            "fairway.width_profile",
+            "does not increase",
+        ),
+        (
+            "length_m = 5000.0\nwidth_profile = [[0.0, 500.0], [6000.0, 250.0]]",
+            "fairway.width_profile",
+            "runs past the centreline",
+        ),
+        (
+            "length_m = 5000.0\nwidth_profile = [[0.0, 500.0], [2000.0, 100.0]]",
+            "fairway.width_profile",
+            "below a single lane",
+        ),
+        (
+            "width_m = 250.0\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0]]\nlength_m = 4000.0",
+            "fairway.length_m",
+            "not both",
+        ),
+        (
+            &format!("{base}\nbend_radius_m = 500.0"),
+            "fairway.bend_radius_m",
+            "not given",
+        ),
+    ];
+    for (fairway, key, fault) in cases {
+        let text = format!(
+            "name = \"p\"\nseed = 1\n[fairway]\n{fairway}\n[fleet]\nlength = {{ kind = \"fixed\", lpp_m = 25.0 }}\n\
+             speed = {{ kind = \"regression\", residual_sd = 0.0 }}\n[blocking]\nspeed_exponent = 0.0\n\
+             [time]\ndt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5\n"
+        );
+        let e = parse("p.toml", &text).unwrap_err();
+        assert_eq!(e.key, key, "{e}");
+        assert!(e.message.contains(fault), "{fault:?} not in: {e}");
+        assert!(e.line >= 4, "{e}");
+    }
+    // What the engine does not do yet on such a fairway is refused.
+    let narrowing = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    for (set, key) in [
+        ("behaviour.dynamics=\"nomoto\"", "behaviour.dynamics"),
+        ("time.initial=\"lattice\"", "time.initial"),
+        ("entry.policy=\"lattice\"", "entry.policy"),
+    ] {
+        let text = fairway::scenario::overrides::apply(&narrowing, &[set.to_string()]).unwrap();
+        let e = parse("narrowing.toml", &text).unwrap_err();
+        assert_eq!(e.key, key, "{e}");
+    }
+}

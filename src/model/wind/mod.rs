@@ -239,12 +239,15 @@ mod tests {
 
     #[test]
     fn ferries_are_passenger_ships_tankers_tankers_and_the_rest_cargo() {
-        let classes: Vec<StandardClass> = ShipType::ALL.iter().map(|t| t.standard_class()).collect();
+        let classes: Vec<StandardClass> =
+            ShipType::ALL.iter().map(|t| t.standard_class()).collect();
         use StandardClass::{Cargo, Passenger, Tanker};
         // In the order of Table 6: ferry, four cargo, four tanker, trawler, tug.
         assert_eq!(
             classes,
-            [Passenger, Cargo, Cargo, Cargo, Cargo, Tanker, Tanker, Tanker, Tanker, Cargo, Cargo]
+            [
+                Passenger, Cargo, Cargo, Cargo, Cargo, Tanker, Tanker, Tanker, Tanker, Cargo, Cargo
+            ]
         );
     }
 
