@@ -12,6 +12,7 @@
 //! | layer | modules | what |
 //! |---|---|---|
 //! | model | [`model`], [`columns`] | the three papers as pure functions: [`model::traffic`] (Fujii), [`model::manoeuvring`] (Nomoto), [`model::wind`] (Isherwood, Ueda), with shared [`model::units`], [`model::regression`] and [`model::frame`] |
+//! | geometry | [`geometry`] | the waterway: centreline with arcs, width profile, `parry2d` banks, the hull's sagitta in a bend |
 //! | rule | [`blocking`] | the blocking rule: the analytic half-ellipse test and its `parry2d` reference |
 //! | ships | [`fleet`] | lengths, speeds and particulars sampled from Table 2; the ship factory |
 //! | scenario | [`scenario`] | a TOML file validated, then resolved once with its reference ship and theory |

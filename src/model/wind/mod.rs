@@ -238,6 +238,16 @@ mod tests {
     use super::*;
 
     #[test]
+    fn side_over_front_area_from_the_table_6_ratios_by_hand() {
+        // Ferry: (2A_L/LOA²)/(2A_T/B²)·(LOA/B)² = 0.192/1.95 · 7.66² = 5.77729.
+        let ferry = ShipType::Ferry.parameters().lateral_over_transverse();
+        assert!((ferry - 5.777_29).abs() < 1e-5, "{ferry}");
+        // Cargo, amidships, loaded: 0.111/1.67 · 7.8² = 4.04386.
+        let cargo = ShipType::CargoMidshipLoaded.parameters().lateral_over_transverse();
+        assert!((cargo - 4.043_86).abs() < 1e-5, "{cargo}");
+    }
+
+    #[test]
     fn ferries_are_passenger_ships_tankers_tankers_and_the_rest_cargo() {
         let classes: Vec<StandardClass> =
             ShipType::ALL.iter().map(|t| t.standard_class()).collect();
