@@ -6,6 +6,7 @@ use crate::fleet::length::LengthDistribution;
 use crate::fleet::particulars::{Residuals, ShipParticulars};
 use crate::fleet::ship::{Ship, Steering};
 use crate::fleet::speed::SpeedModel;
+use crate::geometry::bend::hull_sagitta_m;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::units::kn_to_mps;
 use crate::model::wind::drift::{SteadyWind, wind_effect};
@@ -25,6 +26,10 @@ pub struct ShipFactory {
     pub bank_clearance_m: Option<f64>,
     /// Fairway width at the entrance, m.
     pub width_m: f64,
+    /// The inner bank's radius in the fairway's bends, m (`None`: no
+    /// bends): every ship's clearance then also holds the sagitta its hull
+    /// sweeps on that radius (`docs/simulator.md` §7.3).
+    pub bend_radius_m: Option<f64>,
     /// Non-dimensional `(K′, T′)` given to every ship (Nomoto dynamics).
     pub nomoto: (f64, f64),
     /// A steady wind, if any.
@@ -53,7 +58,10 @@ impl ShipFactory {
             .bank_clearance_m
             .map(|b| b + extra_m / 2.0)
             .unwrap_or(area.s_m / 2.0)
-            .max((particulars.breadth_m + extra_m) / 2.0);
+            .max((particulars.breadth_m + extra_m) / 2.0)
+            + self
+                .bend_radius_m
+                .map_or(0.0, |r| hull_sagitta_m(particulars.loa_m, r).unwrap_or(r));
         let (y_min_m, y_max_m) = if 2.0 * clearance_m <= self.width_m {
             (clearance_m, self.width_m - clearance_m)
         } else {

@@ -5,11 +5,12 @@
 //! the coordinates the engine has always used (`y` from one bank).
 //!
 //! A ship's **band** is the set of `y` its bow may take: its bank clearance
-//! `c` inside each bank, and, on the inner side of a bend, also the hull's
-//! sagitta ([`super::bend`]) while any of the hull is on the arc.
+//! `c` from each bank, in the plane. On a fairway with bends `c` holds the
+//! hull's sagitta ([`super::bend`]) on the inner bank's radius, on both
+//! sides and all along, so that no ship has to shift across to enter a bend.
 
 use super::bend::hull_sagitta_m;
-use super::centreline::{Centreline, Corner};
+use super::centreline::Centreline;
 use super::width::WidthProfile;
 use crate::model::frame::Heading;
 
@@ -127,76 +128,50 @@ impl Waterway {
         }
     }
 
-    /// Corners whose arcs some part of a hull `loa_m` long, with its bow on
-    /// `[from_m, to_m]`, lies on.
-    fn corners_under(&self, from_m: f64, to_m: f64, loa_m: f64) -> impl Iterator<Item = &Corner> {
+    /// The radius of the tightest path a ship may sail in this waterway's
+    /// bends, m: the inner bank's. `None` without bends.
+    pub fn inner_bank_radius_m(&self) -> Option<f64> {
         self.centreline
-            .corners()
-            .iter()
-            .filter(move |c| c.start_m <= to_m && c.end_m + loa_m >= from_m)
+            .bend_radius_m()
+            .map(|r_m| r_m - 0.5 * self.width.max_m())
     }
 
     /// The sagitta a hull `loa_m` long sweeps in this waterway's bends, m,
-    /// on the radius of the inner bank (the largest it can be). `None` where
-    /// the hull is too long for the bend.
+    /// on the radius of the inner bank (the largest it can be): 0 without
+    /// bends, `None` where the hull is too long for the bend.
     pub fn bend_sagitta_m(&self, loa_m: f64) -> Option<f64> {
-        match self.centreline.bend_radius_m() {
-            Some(r_m) => hull_sagitta_m(loa_m, r_m - 0.5 * self.width.max_m()),
+        match self.inner_bank_radius_m() {
+            Some(r_m) => hull_sagitta_m(loa_m, r_m),
             None => Some(0.0),
         }
     }
 
     /// The band of `y` for a bow anywhere on `[from_m, to_m]` of a ship with
-    /// bank clearance `clearance_m` and length overall `loa_m`: the
+    /// bank clearance `clearance_m` (which on a fairway with bends already
+    /// holds its hull's sagitta, added by the ship factory): the
     /// intersection of its bands there. Empty (`lo > hi`) where it fits
     /// nowhere.
-    pub fn band_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64, loa_m: f64) -> (f64, f64) {
+    pub fn band_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
         let half_m = self.clear_half_m(from_m, to_m, clearance_m);
-        let (mut lo, mut hi) = (-half_m, half_m);
-        let sag_m = self.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY);
-        for corner in self.corners_under(from_m, to_m, loa_m) {
-            if corner.turn_rad > 0.0 {
-                hi = hi.min(half_m - sag_m);
-            } else {
-                lo = lo.max(-half_m + sag_m);
-            }
-        }
-        (self.entrance_half_m + lo, self.entrance_half_m + hi)
+        (self.entrance_half_m - half_m, self.entrance_half_m + half_m)
     }
 
     /// The largest bow chainage, from `x_m` up to `x_m + reach_m`, that a
     /// ship at `y_m` may reach without its bow leaving its band;
     /// `f64::INFINITY` if it stays inside all the way. [`BANK_MARGIN_M`]
     /// is kept inside.
-    pub fn bank_bound_m(
-        &self,
-        x_m: f64,
-        y_m: f64,
-        clearance_m: f64,
-        loa_m: f64,
-        reach_m: f64,
-    ) -> f64 {
-        let n_m = self.offset_m(y_m);
-        let mut bound = if self.width.is_constant() {
-            f64::INFINITY
-        } else {
-            match self
-                .width
-                .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
-            {
-                Some(s_m) => s_m - BANK_MARGIN_M,
-                None => f64::INFINITY,
-            }
-        };
-        let sag_m = self.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY);
-        for corner in self.corners_under(x_m, x_m + reach_m, loa_m) {
-            let half_m = self.clear_half_m(corner.start_m, corner.end_m, clearance_m);
-            let inner_m = if corner.turn_rad > 0.0 { n_m } else { -n_m };
-            if inner_m > half_m - sag_m {
-                bound = bound.min((corner.start_m - BANK_MARGIN_M).max(x_m));
-            }
+    pub fn bank_bound_m(&self, x_m: f64, y_m: f64, clearance_m: f64, reach_m: f64) -> f64 {
+        if self.width.is_constant() {
+            return f64::INFINITY;
         }
-        bound
+        let n_m = self.offset_m(y_m);
+        match self
+            .width
+            .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
+        {
+            Some(s_m) => s_m - BANK_MARGIN_M,
+            None => f64::INFINITY,
+        }
     }
 
     /// Where a ship at `(x_m, y_m)` may sail and must merge to, looking
@@ -209,7 +184,6 @@ impl Waterway {
         x_m: f64,
         y_m: f64,
         clearance_m: f64,
-        loa_m: f64,
         speed_mps: f64,
         lateral_speed_mps: f64,
         lead_m: f64,
@@ -218,10 +192,10 @@ impl Waterway {
         let ahead_m = |shift_m: f64| lead_m + 1.5 * speed_mps * shift_m / lateral_speed_mps;
         // The farthest look-ahead any shift could need, then the one this
         // shift needs.
-        let far = self.band_y_m(x_m, x_m + ahead_m(self.width.max_m()), clearance_m, loa_m);
+        let far = self.band_y_m(x_m, x_m + ahead_m(self.width.max_m()), clearance_m);
         let shift_m = (far.0 - y_m).max(y_m - far.1).max(0.0);
-        let near = self.band_y_m(x_m, x_m + ahead_m(shift_m), clearance_m, loa_m);
-        let here = self.band_y_m(x_m, x_m, clearance_m, loa_m);
+        let near = self.band_y_m(x_m, x_m + ahead_m(shift_m), clearance_m);
+        let here = self.band_y_m(x_m, x_m, clearance_m);
         let merge_y_m = if near.0 > near.1 {
             Some(0.5 * (near.0 + near.1))
         } else if near.1 - near.0 < here.1 - here.0 - 1e-9 {
@@ -316,8 +290,8 @@ mod tests {
         let w = Waterway::straight(5000.0, 250.0);
         assert!(w.is_uniform_straight());
         assert_eq!(w.plane(100.0, 30.0).0, [100.0, 30.0 - 125.0]);
-        assert_eq!(w.band_y_m(0.0, 5000.0, 20.0, 30.0), (20.0, 230.0));
-        assert_eq!(w.bank_bound_m(10.0, 20.0, 20.0, 30.0, 100.0), f64::INFINITY);
+        assert_eq!(w.band_y_m(0.0, 5000.0, 20.0), (20.0, 230.0));
+        assert_eq!(w.bank_bound_m(10.0, 20.0, 20.0, 100.0), f64::INFINITY);
         assert_eq!(w.area_m2(1000.0, 2000.0), 250_000.0);
     }
 
@@ -327,15 +301,12 @@ mod tests {
         // y = 100: 400 m to starboard of the centreline. The taper's side
         // slopes 0.75, so 10 m from the bank take 12.5 m across: the bow
         // must stop where w/2 = 412.5, at 3000 + 87.5/0.75.
-        let b = w.bank_bound_m(2900.0, 100.0, 10.0, 30.0, 500.0);
+        let b = w.bank_bound_m(2900.0, 100.0, 10.0, 500.0);
         assert!((b - (3000.0 + 87.5 / 0.75)).abs() < 2e-6, "{b}");
         // On the centreline it passes.
-        assert_eq!(
-            w.bank_bound_m(2900.0, 500.0, 10.0, 30.0, 500.0),
-            f64::INFINITY
-        );
+        assert_eq!(w.bank_bound_m(2900.0, 500.0, 10.0, 500.0), f64::INFINITY);
         // The band over the narrow part, clear of the taper's foot: 500 ± (125 − 10).
-        assert_eq!(w.band_y_m(3550.0, 4000.0, 10.0, 30.0), (385.0, 615.0));
+        assert_eq!(w.band_y_m(3550.0, 4000.0, 10.0), (385.0, 615.0));
         // 3000 m at 1000, 500 m of taper at 625 on average, 5500 m at 250.
         assert!((w.area_m2(0.0, 9000.0) - (3.0e6 + 312_500.0 + 1_375_000.0)).abs() < 1e-6);
         let s = w.sections();
@@ -347,36 +318,36 @@ mod tests {
     }
 
     #[test]
-    fn the_inner_side_of_a_bend_gives_up_the_hull_sagitta() {
-        // Turn to port (north) with R = 1000 m, 200 m wide: inner bank radius
-        // 900 m; a 100 m hull sweeps 50²/(900 + √(900² − 50²)) = 1.3906 m.
+    fn a_bend_sweeps_the_hull_sagitta_on_the_inner_banks_radius() {
+        // Turn to port with R = 1000 m, 200 m wide: inner bank radius
+        // 900 m; a 100 m hull sweeps 50²/(900 + √(900² − 50²)) = 1.38996 m.
         let c =
             Centreline::new(&[[0.0, 0.0], [3000.0, 0.0], [3000.0, 3000.0]], Some(1000.0)).unwrap();
         let w = Waterway::new(c, WidthProfile::constant(200.0));
+        assert_eq!(w.inner_bank_radius_m(), Some(900.0));
         let sag = w.bend_sagitta_m(100.0).unwrap();
         assert!((sag - 2500.0 / (900.0 + (900f64 * 900.0 - 2500.0).sqrt())).abs() < 1e-12);
-        let corner = w.centreline().corners()[0];
-        let (lo, hi) = w.band_y_m(corner.start_m + 10.0, corner.start_m + 20.0, 10.0, 100.0);
-        assert_eq!(lo, 10.0);
-        assert!((hi - (190.0 - sag)).abs() < 1e-12);
-        // Before the bend the band is whole; the stern clears the arc only
-        // a hull length past its end.
-        assert_eq!(w.band_y_m(100.0, 200.0, 10.0, 100.0), (10.0, 190.0));
-        let after = corner.end_m + 50.0;
-        assert!(w.band_y_m(after, after, 10.0, 100.0).1 < 190.0);
-        assert_eq!(w.band_y_m(after + 51.0, after + 60.0, 10.0, 100.0).1, 190.0);
-        // A bow hard on the inner edge is held at the start of the arc.
-        let b = w.bank_bound_m(corner.start_m - 50.0, 189.0, 10.0, 100.0, 200.0);
-        assert!((b - (corner.start_m - BANK_MARGIN_M)).abs() < 1e-9);
+        assert!((sag - 1.389_96).abs() < 1e-5);
         assert_eq!(
-            w.bank_bound_m(corner.start_m - 50.0, 150.0, 10.0, 100.0, 200.0),
-            f64::INFINITY
+            Waterway::straight(10.0, 5.0).bend_sagitta_m(100.0),
+            Some(0.0)
         );
         // Plane frame in the arc: tangent heading and the offset to port.
+        let corner = w.centreline().corners()[0];
         let mid = 0.5 * (corner.start_m + corner.end_m);
         let (p, h) = w.plane(mid, 100.0 + 50.0);
         let at = w.centreline().at(mid);
         assert!((p[0] - (at.x_m - 50.0 * h.sin)).abs() < 1e-9);
+        assert!((p[1] - (at.y_m + 50.0 * h.cos)).abs() < 1e-9);
         assert!((h.sin - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-12);
+        // A bend alone narrows no band and holds no bow.
+        assert_eq!(
+            w.band_y_m(corner.start_m, corner.end_m, 10.0),
+            (10.0, 190.0)
+        );
+        assert_eq!(
+            w.bank_bound_m(corner.start_m, 189.0, 10.0, 200.0),
+            f64::INFINITY
+        );
     }
 }

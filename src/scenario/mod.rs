@@ -95,7 +95,8 @@ pub struct SectionTheory {
     pub width_m: f64,
     /// Bend radius, m (`None`: straight).
     pub bend_radius_m: Option<f64>,
-    /// Width less the reference hull's sagitta in a bend, m.
+    /// Width less the reference hull's sagitta from each bank on a fairway
+    /// with bends, m.
     pub usable_width_m: f64,
     /// Strip packing at the usable width, ships/h (0 where the reference
     /// ship does not fit).
@@ -194,6 +195,7 @@ impl Scenario {
             blocking: self.blocking,
             bank_clearance_m: self.fairway.bank_clearance_m,
             width_m: self.entrance_width_m(),
+            bend_radius_m: self.waterway.inner_bank_radius_m(),
             wind: self.wind,
             // Fitted once, at the reference length, to Fujii's Table 2.
             nomoto: match self.dynamics {
@@ -225,14 +227,13 @@ impl Scenario {
             .sections()
             .iter()
             .map(|section| {
-                let sag_m = match section.bend_radius_m {
-                    Some(_) => self
-                        .waterway
-                        .bend_sagitta_m(loa_m)
-                        .unwrap_or(section.width_m),
-                    None => 0.0,
-                };
-                let usable_width_m = section.width_m - sag_m;
+                // Every ship keeps its hull's sagitta from both banks, all
+                // along a fairway with bends.
+                let sag_m = self
+                    .waterway
+                    .bend_sagitta_m(loa_m)
+                    .unwrap_or(section.width_m);
+                let usable_width_m = section.width_m - 2.0 * sag_m;
                 let fairway = FairwaySpec {
                     width_m: usable_width_m,
                     ..self.fairway

@@ -325,14 +325,14 @@ fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(),
     } else {
         0.0
     };
-    if 2.0 * clearance_m + sag_m >= narrow_m {
+    if 2.0 * (clearance_m + sag_m) >= narrow_m {
         return Err(ctx.err(
             path_span(),
             "fairway.width_profile",
             format!(
                 "the fleet's largest ship needs {:.1} m of width (a bank clearance of {clearance_m:.1} m \
                  each side{}), more than the {narrow_m} m at chainage {narrow_at_m} m",
-                2.0 * clearance_m + sag_m,
+                2.0 * (clearance_m + sag_m),
                 if sag_m > 0.0 { format!(" and {sag_m:.2} m swept in the bends") } else { String::new() }
             ),
         ));
@@ -494,18 +494,13 @@ fn fairway(
     })
 }
 
-/// The width left at the narrowest section: its width, less the reference
-/// hull's sagitta where the section bends (Table 3 LOA of `lpp_m`).
+/// The width left at the narrowest place: its width, less the reference
+/// hull's sagitta from each bank on a fairway with bends (Table 3 LOA of
+/// `lpp_m`).
 pub fn bottleneck_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
     let loa_m = crate::model::traffic::loa::loa_from_lpp(lpp_m);
-    waterway
-        .sections()
-        .iter()
-        .map(|s| match s.bend_radius_m {
-            Some(_) => s.width_m - waterway.bend_sagitta_m(loa_m).unwrap_or(s.width_m),
-            None => s.width_m,
-        })
-        .fold(f64::INFINITY, f64::min)
+    let (_, narrowest_m) = waterway.width().narrowest();
+    narrowest_m - 2.0 * waterway.bend_sagitta_m(loa_m).unwrap_or(narrowest_m)
 }
 
 /// Every bend must be one the fleet can steer: the inner bank's radius at

@@ -243,7 +243,9 @@ mod tests {
         let ferry = ShipType::Ferry.parameters().lateral_over_transverse();
         assert!((ferry - 5.777_29).abs() < 1e-5, "{ferry}");
         // Cargo, amidships, loaded: 0.111/1.67 · 7.8² = 4.04386.
-        let cargo = ShipType::CargoMidshipLoaded.parameters().lateral_over_transverse();
+        let cargo = ShipType::CargoMidshipLoaded
+            .parameters()
+            .lateral_over_transverse();
         assert!((cargo - 4.043_86).abs() < 1e-5, "{cargo}");
     }
 

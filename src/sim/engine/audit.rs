@@ -53,13 +53,12 @@ pub fn count_clearance_violations(ships: &[Ship]) -> u64 {
 pub const BAND_ROUNDING_M: f64 = 1e-7;
 
 /// Ships whose bow is outside its band where it is now, on a fairway that
-/// narrows or bends: the band of the bow's own place (width there, the
-/// sagitta while the hull is on an arc).
+/// narrows or bends: the band of the bow's own place.
 pub fn count_band_violations(ships: &[Ship], waterway: &Waterway) -> u64 {
     ships
         .iter()
         .filter(|s| {
-            let (lo, hi) = waterway.band_y_m(s.x_m, s.x_m, s.bank_clearance_m, s.loa_m);
+            let (lo, hi) = waterway.band_y_m(s.x_m, s.x_m, s.bank_clearance_m);
             s.y_m < lo - BAND_ROUNDING_M || s.y_m > hi + BAND_ROUNDING_M
         })
         .count() as u64

@@ -315,12 +315,8 @@ impl Simulation {
                 if let Some(path) = &self.motion.path {
                     // The band over the hull and the bow's place now.
                     let ship = &mut self.ships[idx];
-                    let (lo, hi) = path.band_y_m(
-                        ship.x_m - ship.loa_m,
-                        ship.x_m,
-                        ship.bank_clearance_m,
-                        ship.loa_m,
-                    );
+                    let (lo, hi) =
+                        path.band_y_m(ship.x_m - ship.loa_m, ship.x_m, ship.bank_clearance_m);
                     // A band that holds no y, or no longer the ship's own
                     // (it cannot be left by the bow), pins it laterally.
                     let (mut lo, mut hi) = (lo.min(ship.y_m), hi.max(ship.y_m));
@@ -330,7 +326,6 @@ impl Simulation {
                             ship.x_m,
                             ship.y_m,
                             ship.bank_clearance_m,
-                            ship.loa_m,
                             ship.desired_speed_mps,
                             self.motion.lateral_speed_mps,
                             MERGE_LEAD_IN_R * self.motion.max_r_m,

@@ -81,7 +81,7 @@ pub fn bound_and_leader(
         // Where the bow would leave its band: a narrowing, or the inner
         // side of a bend.
         let reach_m = me.desired_speed_mps * p.dt_s;
-        bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, me.loa_m, reach_m));
+        bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, reach_m));
     }
     (bound, leader)
 }
