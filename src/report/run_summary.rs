@@ -134,6 +134,17 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
             );
         }
     }
+    for g in s.gates.iter().skip(1) {
+        let _ = writeln!(
+            text,
+            "  gate at {:.0} m: {:.1} ships/h ({} crossings); strip there {:.1}, measured ÷ {:.3}",
+            g.chainage_m,
+            g.flow_ships_per_h,
+            g.crossings,
+            g.theory_ships_per_h,
+            g.flow_ships_per_h / g.theory_ships_per_h
+        );
+    }
     let _ = writeln!(
         text,
         "\n  ships entered {}, exited {}, present {}; intrusions {}, clearance violations {}",

@@ -218,8 +218,23 @@ pub struct TimeFile {
 pub struct MeasureFile {
     /// Gate position, m; default mid-fairway.
     pub gate_x_m: Option<Spanned<f64>>,
+    /// Gates by chainage along the centreline, m: one number or a list
+    /// (instead of `gate_x_m`; the first gate's flow is the run's flow).
+    pub gate_chainage_m: Option<Spanned<GateChainages>>,
+    /// Density region `[s0, s1]` by chainage, m (the same as `region_x_m`).
+    pub region_chainage_m: Option<Spanned<[f64; 2]>>,
     /// Density region `[x0, x1]`, m; default the middle half.
     pub region_x_m: Option<Spanned<[f64; 2]>>,
     /// Interval between relative-position samples, s; default 60.
     pub relative_sample_s: Option<Spanned<f64>>,
+}
+
+/// `gate_chainage_m`: one gate or several.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum GateChainages {
+    /// One gate.
+    One(f64),
+    /// Several gates, in any order.
+    Many(Vec<f64>),
 }

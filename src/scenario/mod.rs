@@ -70,6 +70,10 @@ pub struct Scenario {
     pub time: TimeSpec,
     /// Measurement.
     pub measure: MeasureSpec,
+    /// Every gate by chainage, when `gate_chainage_m` is given (the first is
+    /// `measure.gate_x_m`); empty otherwise.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub gates_m: Vec<f64>,
     /// The reference ship, derived from the fields above.
     #[serde(skip)]
     pub reference: ReferenceShip,

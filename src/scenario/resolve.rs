@@ -5,7 +5,7 @@ use std::ops::Range;
 
 use toml::Spanned;
 
-use super::file::{DemandFile, LengthFile, ScenarioFile, SpeedFile};
+use super::file::{DemandFile, GateChainages, LengthFile, ScenarioFile, SpeedFile};
 use super::{
     DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
     MeasureSpec, ParticularsMode, PathSpec, ReferenceShip, Scenario, ScenarioError, TimeSpec,
@@ -83,7 +83,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         path,
     } = fairway(file, ctx, &fleet, &blocking)?;
     let time = time(file, ctx)?;
-    let measure = measure(file, ctx, &fairway, &time)?;
+    let (measure, gates_m) = measure(file, ctx, &fairway, &time)?;
     let demand = demand(file, ctx)?;
     let entry = EntrySpec {
         policy: file.entry.policy.unwrap_or(EntryPolicy::Earliest),
@@ -129,6 +129,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         path,
         waterway,
         measure,
+        gates_m,
         fleet,
         blocking,
         demand,
@@ -698,9 +699,52 @@ fn measure(
     ctx: &Ctx,
     fairway: &FairwaySpec,
     time: &TimeSpec,
-) -> Result<MeasureSpec, ScenarioError> {
+) -> Result<(MeasureSpec, Vec<f64>), ScenarioError> {
     let m = &file.measure;
     let length_m = fairway.length_m;
+    if let (Some(_), Some(v)) = (&m.gate_x_m, &m.gate_chainage_m) {
+        return Err(ctx.err(
+            v.span(),
+            "measure.gate_chainage_m",
+            "give gate_x_m or gate_chainage_m, not both",
+        ));
+    }
+    if let (Some(_), Some(v)) = (&m.region_x_m, &m.region_chainage_m) {
+        return Err(ctx.err(
+            v.span(),
+            "measure.region_chainage_m",
+            "give region_x_m or region_chainage_m, not both",
+        ));
+    }
+    let gate_key = if m.gate_chainage_m.is_some() {
+        "measure.gate_chainage_m"
+    } else {
+        "measure.gate_x_m"
+    };
+    let mut gates_m = Vec::new();
+    if let Some(v) = &m.gate_chainage_m {
+        gates_m = match v.get_ref() {
+            GateChainages::One(s) => vec![*s],
+            GateChainages::Many(list) => list.clone(),
+        };
+        if gates_m.is_empty() || gates_m.len() > MAX_GATES {
+            return Err(ctx.err(
+                v.span(),
+                gate_key,
+                format!("give 1 to {MAX_GATES} gates, got {}", gates_m.len()),
+            ));
+        }
+        if let Some(bad) = gates_m
+            .iter()
+            .find(|s| !(s.is_finite() && **s > 0.0 && **s < length_m))
+        {
+            return Err(ctx.err(
+                v.span(),
+                gate_key,
+                format!("must lie inside the fairway, 0 < chainage < {length_m}, got {bad}"),
+            ));
+        }
+    }
     let gate_x_m = match &m.gate_x_m {
         Some(v) if !(v.get_ref().is_finite() && *v.get_ref() > 0.0 && *v.get_ref() < length_m) => {
             return Err(ctx.err(
@@ -713,15 +757,20 @@ fn measure(
             ));
         }
         Some(v) => *v.get_ref(),
-        None => length_m / 2.0,
+        None => gates_m.first().copied().unwrap_or(length_m / 2.0),
     };
-    let (region_x0_m, region_x1_m) = match &m.region_x_m {
+    let region_key = if m.region_chainage_m.is_some() {
+        "measure.region_chainage_m"
+    } else {
+        "measure.region_x_m"
+    };
+    let (region_x0_m, region_x1_m) = match m.region_x_m.as_ref().or(m.region_chainage_m.as_ref()) {
         Some(v) => {
             let [x0, x1] = *v.get_ref();
             if !(x0.is_finite() && x1.is_finite() && 0.0 <= x0 && x0 < x1 && x1 <= length_m) {
                 return Err(ctx.err(
                     v.span(),
-                    "measure.region_x_m",
+                    region_key,
                     format!("must be [x0, x1] with 0 ≤ x0 < x1 ≤ {length_m}, got [{x0}, {x1}]"),
                 ));
             }
@@ -730,7 +779,7 @@ fn measure(
         None => (length_m / 4.0, 3.0 * length_m / 4.0),
     };
     let window_start_s = time.warmup_h * SECONDS_PER_HOUR;
-    Ok(MeasureSpec {
+    let spec = MeasureSpec {
         gate_x_m,
         region_x0_m,
         region_x1_m,
@@ -742,8 +791,12 @@ fn measure(
             .map(|v| ctx.within(v, "measure.relative_sample_s", domain::RELATIVE_SAMPLE_S))
             .transpose()?
             .unwrap_or(DEFAULT_RELATIVE_SAMPLE_S),
-    })
+    };
+    Ok((spec, gates_m))
 }
+
+/// Most gates a run may have.
+pub const MAX_GATES: usize = 100;
 
 /// The cross-field check of the step: one step is shorter than half the
 /// smallest blocking area.

@@ -147,9 +147,28 @@ pub struct RunSummary {
     /// The theory of every section, on a fairway that bends or narrows.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sections: Vec<crate::scenario::SectionTheory>,
+    /// Every gate, with its flow and the theory where it stands, when gates
+    /// are given by chainage or the fairway bends or narrows.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub gates: Vec<GateSummary>,
     /// Wall-clock time of the simulation, s (the only field that is not
     /// reproducible).
     pub wall_s: f64,
+}
+
+/// One gate of a run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GateSummary {
+    /// Chainage, m.
+    pub chainage_m: f64,
+    /// The ships counted: `"down"` (the one direction of a one-way fairway).
+    pub direction: &'static str,
+    /// Crossings per hour of window.
+    pub flow_ships_per_h: f64,
+    /// Crossings in the window.
+    pub crossings: u64,
+    /// Strip packing of the section the gate stands in, ships/h.
+    pub theory_ships_per_h: f64,
 }
 
 /// Where a fairway that bends or narrows carries least.
@@ -266,6 +285,55 @@ fn run_warnings(
     warnings
 }
 
+/// The gates of a run: the first from its crossings, the others from their
+/// times; each beside the strip capacity of its section.
+fn gate_summaries(
+    scenario: &Scenario,
+    sim: &Simulation,
+    sections: &[crate::scenario::SectionTheory],
+    first_flow: f64,
+    first_crossings: u64,
+) -> Vec<GateSummary> {
+    let gates_m: Vec<f64> = if scenario.gates_m.is_empty() {
+        if sections.is_empty() {
+            return Vec::new();
+        }
+        vec![scenario.measure.gate_x_m]
+    } else {
+        scenario.gates_m.clone()
+    };
+    let spec = scenario.measure;
+    let theory_at = |s_m: f64| {
+        sections
+            .iter()
+            .find(|s| s.start_m <= s_m && s_m <= s.end_m)
+            .map_or(scenario.theory.strip.ships_per_h, |s| s.strip_ships_per_h)
+    };
+    gates_m
+        .iter()
+        .enumerate()
+        .map(|(k, &s_m)| {
+            let (flow_ships_per_h, crossings) = if k == 0 {
+                (first_flow, first_crossings)
+            } else {
+                let times = &sim.other_gate_times_s()[k - 1];
+                let n = times
+                    .iter()
+                    .filter(|t| (spec.window_start_s..=spec.window_end_s).contains(*t))
+                    .count() as u64;
+                (n as f64 * 3600.0 / spec.window_s(), n)
+            };
+            GateSummary {
+                chainage_m: s_m,
+                direction: "down",
+                flow_ships_per_h,
+                crossings,
+                theory_ships_per_h: theory_at(s_m),
+            }
+        })
+        .collect()
+}
+
 fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
     let scenario = sim.scenario();
     let theory = scenario.theory.clone();
@@ -334,6 +402,7 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
                 width_m: s.usable_width_m,
                 strip_ships_per_h: s.strip_ships_per_h,
             }),
+        gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings),
         sections,
         relative_samples: sim.relative_positions().len() as u64,
         warnings: run_warnings(

@@ -297,3 +297,73 @@ fn bad_paths_name_the_key_and_the_fault() {
         assert_eq!(e.key, key, "{e}");
     }
 }
+
+/// Gates by chainage: the first is the run's gate; a second at the same
+/// place counts the same crossings; on the straight fairway the list
+/// changes no number of the run.
+#[test]
+fn gates_by_chainage_count_like_the_gate() {
+    let base = scenario(
+        "width_m = 250.0\nlength_m = 5000.0",
+        "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5",
+    );
+    let listed = {
+        let text = format!(
+            "name = \"g\"\nseed = 7\n[fairway]\nwidth_m = 250.0\nlength_m = 5000.0\n[fleet]\n\
+             length = {{ kind = \"fixed\", lpp_m = 25.0 }}\nspeed = {{ kind = \"regression\", residual_sd = 0.0 }}\n\
+             [blocking]\nspeed_exponent = 0.0\n[behaviour]\nlateral_speed_mps = 0.5\n[time]\ndt_s = 1.0\n\
+             warmup_h = 0.5\nmeasure_h = 0.5\n[measure]\ngate_chainage_m = [2500.0, 2500.0, 4000.0]\n"
+        );
+        parse("g.toml", &text).unwrap()
+    };
+    assert_eq!(listed.measure.gate_x_m, 2500.0);
+    let a = fairway::sim::run::run(&base, &mut |_, _| {}).summary;
+    let b = fairway::sim::run::run(&listed, &mut |_, _| {}).summary;
+    assert_eq!(a.flow_ships_per_h, b.flow_ships_per_h);
+    assert_eq!(a.crossings, b.crossings);
+    assert!(
+        a.gates.is_empty(),
+        "a straight run without a gate list keeps its summary"
+    );
+    assert_eq!(b.gates.len(), 3);
+    assert_eq!(b.gates[0].crossings, b.crossings);
+    assert_eq!(b.gates[1].crossings, b.crossings);
+    assert!(b.gates[2].crossings > 0 && b.gates[2].crossings <= b.crossings + 20);
+    assert_eq!(b.gates[2].theory_ships_per_h, base.theory.strip.ships_per_h);
+    for (measure, key, fault) in [
+        (
+            "gate_x_m = 100.0\ngate_chainage_m = 200.0",
+            "measure.gate_chainage_m",
+            "not both",
+        ),
+        (
+            "gate_chainage_m = [100.0, 6000.0]",
+            "measure.gate_chainage_m",
+            "inside the fairway",
+        ),
+        (
+            "gate_chainage_m = []",
+            "measure.gate_chainage_m",
+            "1 to 100 gates",
+        ),
+        (
+            "region_x_m = [0.0, 10.0]\nregion_chainage_m = [0.0, 10.0]",
+            "measure.region_chainage_m",
+            "not both",
+        ),
+        (
+            "region_chainage_m = [10.0, 0.0]",
+            "measure.region_chainage_m",
+            "0 ≤ x0 < x1",
+        ),
+    ] {
+        let text = format!(
+            "name = \"g\"\nseed = 7\n[fairway]\nwidth_m = 250.0\nlength_m = 5000.0\n[fleet]\n\
+             length = {{ kind = \"fixed\", lpp_m = 25.0 }}\n[time]\ndt_s = 1.0\nwarmup_h = 0.5\n\
+             measure_h = 0.5\n[measure]\n{measure}\n"
+        );
+        let e = parse("g.toml", &text).unwrap_err();
+        assert_eq!(e.key, key, "{e}");
+        assert!(e.message.contains(fault), "{fault:?} not in {e}");
+    }
+}

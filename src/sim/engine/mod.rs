@@ -81,6 +81,8 @@ pub struct Simulation {
     step_index: u64,
     counters: Counters,
     crossings: Vec<Crossing>,
+    /// Crossing times at the gates after the first (`Scenario::gates_m`).
+    other_gate_times_s: Vec<Vec<f64>>,
     region: RegionSums,
     relative: Vec<RelativePosition>,
     next_relative_s: f64,
@@ -191,6 +193,7 @@ impl Simulation {
             step_index: 0,
             counters: Counters::default(),
             crossings: Vec::new(),
+            other_gate_times_s: vec![Vec::new(); scenario.gates_m.len().saturating_sub(1)],
             region: RegionSums::default(),
             relative: Vec::new(),
             next_relative_s: scenario.measure.window_start_s,
@@ -262,6 +265,11 @@ impl Simulation {
     /// Gate crossings so far, in time order.
     pub fn crossings(&self) -> &[Crossing] {
         &self.crossings
+    }
+
+    /// Crossing times at the gates after the first, in time order per gate.
+    pub fn other_gate_times_s(&self) -> &[Vec<f64>] {
+        &self.other_gate_times_s
     }
 
     /// Region sums over the window so far.
@@ -350,6 +358,11 @@ impl Simulation {
             }
             let ship = &mut self.ships[idx];
             self.grid.update(idx, ship.x_m, ship.y_m);
+            for (k, &g_m) in self.scenario.gates_m.iter().skip(1).enumerate() {
+                if let Some(t_s) = crossing_time_s(x0_m, ship.x_m, g_m, t0_s, dt_s) {
+                    self.other_gate_times_s[k].push(t_s);
+                }
+            }
             if let Some(t_s) = crossing_time_s(x0_m, ship.x_m, gate_x_m, t0_s, dt_s) {
                 self.crossings.push(Crossing {
                     t_s,
