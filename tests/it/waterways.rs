@@ -308,13 +308,11 @@ fn gates_by_chainage_count_like_the_gate() {
         "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5",
     );
     let listed = {
-        let text = format!(
-            "name = \"g\"\nseed = 7\n[fairway]\nwidth_m = 250.0\nlength_m = 5000.0\n[fleet]\n\
-             length = {{ kind = \"fixed\", lpp_m = 25.0 }}\nspeed = {{ kind = \"regression\", residual_sd = 0.0 }}\n\
+        let text = "name = \"g\"\nseed = 7\n[fairway]\nwidth_m = 250.0\nlength_m = 5000.0\n[fleet]\n\
+             length = { kind = \"fixed\", lpp_m = 25.0 }\nspeed = { kind = \"regression\", residual_sd = 0.0 }\n\
              [blocking]\nspeed_exponent = 0.0\n[behaviour]\nlateral_speed_mps = 0.5\n[time]\ndt_s = 1.0\n\
-             warmup_h = 0.5\nmeasure_h = 0.5\n[measure]\ngate_chainage_m = [2500.0, 2500.0, 4000.0]\n"
-        );
-        parse("g.toml", &text).unwrap()
+             warmup_h = 0.5\nmeasure_h = 0.5\n[measure]\ngate_chainage_m = [2500.0, 2500.0, 4000.0]\n";
+        parse("g.toml", text).unwrap()
     };
     assert_eq!(listed.measure.gate_x_m, 2500.0);
     let a = fairway::sim::run::run(&base, &mut |_, _| {}).summary;
