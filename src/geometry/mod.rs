@@ -7,5 +7,6 @@
 pub mod banks;
 pub mod bend;
 pub mod centreline;
+pub mod lonlat;
 pub mod waterway;
 pub mod width;

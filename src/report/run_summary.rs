@@ -44,6 +44,24 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         "  fairway {shape}, {:?} entry, lateral speed {} m/s, reference ship Lpp {:.1} m",
         scenario.entry.policy, scenario.lateral_speed_mps, t.reference_lpp_m
     );
+    if let Some(source) = scenario
+        .path
+        .as_ref()
+        .and_then(|p| p.centreline_geojson.as_ref())
+    {
+        let p = &source.projection;
+        let _ = writeln!(
+            text,
+            "  centreline from {}: {} points about ({}, {}), azimuthal equidistant; legs within \
+             {:.5} % of their geodesic lengths ({:.1} m in all)",
+            source.file,
+            p.points_m.len(),
+            p.origin_lon_lat[0],
+            p.origin_lon_lat[1],
+            p.max_length_error * 100.0,
+            p.geodesic_length_m
+        );
+    }
     let saturation = if s.saturated {
         "saturated: the queue never emptied"
     } else {

@@ -82,6 +82,9 @@ pub struct FairwayFile {
     /// Centreline corners `[[x, y], …]`, m, in a local metric frame (x east,
     /// y north); default a straight line `length_m` long.
     pub centreline_m: Option<Spanned<Vec<[f64; 2]>>>,
+    /// A GeoJSON file (relative to the scenario's folder) holding the
+    /// centreline as a WGS84 LineString, instead of `centreline_m`.
+    pub centreline_geojson: Option<Spanned<String>>,
     /// Radius of the arcs that round the centreline's corners, m.
     pub bend_radius_m: Option<Spanned<f64>>,
     /// `[[chainage_m, width_m], …]`, linear between (instead of `width_m`).

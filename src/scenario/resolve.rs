@@ -265,6 +265,7 @@ fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(),
         f.centreline_m
             .as_ref()
             .map(Spanned::span)
+            .or_else(|| f.centreline_geojson.as_ref().map(Spanned::span))
             .or_else(|| f.width_profile.as_ref().map(Spanned::span))
             .unwrap_or(0..0)
     };
@@ -406,25 +407,45 @@ fn fairway(
         .as_ref()
         .map(|v| ctx.within(v, "fairway.bend_radius_m", domain::BEND_RADIUS_M))
         .transpose()?;
-    let centreline = match (&f.centreline_m, &f.length_m) {
-        (Some(points), None) => Centreline::new(points.get_ref(), bend_radius_m).map_err(|e| {
-            let key = match e {
-                CentrelineError::NoRadius(..) | CentrelineError::ArcDoesNotFit { .. } => {
-                    "fairway.bend_radius_m"
-                }
-                _ => "fairway.centreline_m",
-            };
-            let span = match (key, &f.bend_radius_m) {
-                ("fairway.bend_radius_m", Some(r)) => r.span(),
-                _ => points.span(),
-            };
-            ctx.err(span, key, format!("the centreline {e}"))
-        })?,
+    let geojson = geojson_centreline(f, ctx)?;
+    let given_points = match (&f.centreline_m, &geojson) {
+        (Some(points), None) => Some((points.get_ref().clone(), points.span())),
+        (None, Some((source, span))) => Some((source.projection.points_m.clone(), span.clone())),
+        (None, None) => None,
+        (Some(_), Some((_, span))) => {
+            return Err(ctx.err(
+                span.clone(),
+                "fairway.centreline_geojson",
+                "give centreline_m or centreline_geojson, not both",
+            ));
+        }
+    };
+    let centreline_key = if geojson.is_some() {
+        "fairway.centreline_geojson"
+    } else {
+        "fairway.centreline_m"
+    };
+    let centreline = match (&given_points, &f.length_m) {
+        (Some((points, points_span)), None) => {
+            Centreline::new(points, bend_radius_m).map_err(|e| {
+                let key = match e {
+                    CentrelineError::NoRadius(..) | CentrelineError::ArcDoesNotFit { .. } => {
+                        "fairway.bend_radius_m"
+                    }
+                    _ => centreline_key,
+                };
+                let span = match (key, &f.bend_radius_m) {
+                    ("fairway.bend_radius_m", Some(r)) => r.span(),
+                    _ => points_span.clone(),
+                };
+                ctx.err(span, key, format!("the centreline {e}"))
+            })?
+        }
         (Some(_), Some(v)) => {
             return Err(ctx.err(
                 v.span(),
                 "fairway.length_m",
-                "give length_m or centreline_m, not both (the length is the centreline's)",
+                "give length_m or a centreline, not both (the length is the centreline's)",
             ));
         }
         (None, length) => {
@@ -432,7 +453,7 @@ fn fairway(
                 return Err(ctx.err(
                     r.span(),
                     "fairway.bend_radius_m",
-                    "rounds the corners of centreline_m, which is not given",
+                    "rounds the corners of a centreline, and none is given",
                 ));
             }
             Centreline::straight(match length {
@@ -442,10 +463,10 @@ fn fairway(
         }
     };
     if !domain::FAIRWAY_LENGTH_M.contains(centreline.length_m()) {
-        let span = f.centreline_m.as_ref().map_or(0..0, Spanned::span);
+        let span = given_points.as_ref().map_or(0..0, |(_, span)| span.clone());
         return Err(ctx.err(
             span,
-            "fairway.centreline_m",
+            centreline_key,
             format!(
                 "is {} m long; {}",
                 centreline.length_m(),
@@ -469,9 +490,12 @@ fn fairway(
         (None, None) => unreachable!("a width is given"),
     };
     let waterway = Waterway::new(centreline, width);
-    check_bends(&waterway, file, ctx, fleet)?;
-    let path = (f.centreline_m.is_some() || f.width_profile.is_some()).then(|| PathSpec {
-        centreline_m: f.centreline_m.as_ref().map(|v| v.get_ref().clone()),
+    if let Some((points, _)) = &given_points {
+        check_bends(&waterway, points, file, ctx, fleet)?;
+    }
+    let path = (given_points.is_some() || f.width_profile.is_some()).then(|| PathSpec {
+        centreline_m: given_points.as_ref().map(|(points, _)| points.clone()),
+        centreline_geojson: geojson.map(|(source, _)| source),
         bend_radius_m,
         width_profile: f.width_profile.as_ref().map(|v| v.get_ref().clone()),
     });
@@ -495,6 +519,44 @@ fn fairway(
     })
 }
 
+/// The centreline of `centreline_geojson`, read from beside the scenario
+/// file and projected, with the key's span.
+fn geojson_centreline(
+    f: &super::file::FairwayFile,
+    ctx: &Ctx,
+) -> Result<Option<(super::spec::GeoJsonSource, Range<usize>)>, ScenarioError> {
+    let Some(v) = &f.centreline_geojson else {
+        return Ok(None);
+    };
+    let key = "fairway.centreline_geojson";
+    let folder = std::path::Path::new(ctx.source_name)
+        .parent()
+        .unwrap_or(std::path::Path::new(""));
+    let path = folder.join(v.get_ref());
+    let fail = |message: String| ctx.err(v.span(), key, message);
+    let size = std::fs::metadata(&path)
+        .map_err(|e| fail(format!("cannot read {}: {e}", path.display())))?
+        .len();
+    if size > crate::geometry::lonlat::MAX_BYTES {
+        return Err(fail(format!(
+            "{} is {size} bytes; at most {} are read",
+            path.display(),
+            crate::geometry::lonlat::MAX_BYTES
+        )));
+    }
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| fail(format!("cannot read {}: {e}", path.display())))?;
+    let projection = crate::geometry::lonlat::project(&text)
+        .map_err(|e| fail(format!("{} {e}", path.display())))?;
+    Ok(Some((
+        super::spec::GeoJsonSource {
+            file: v.get_ref().clone(),
+            projection,
+        },
+        v.span(),
+    )))
+}
+
 /// The width left at the narrowest place: its width, less the reference
 /// hull's sagitta from each bank on a fairway with bends (Table 3 LOA of
 /// `lpp_m`).
@@ -508,6 +570,7 @@ pub fn bottleneck_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
 /// least the steady turning radius `D_p` of Table 2 for the longest ship.
 fn check_bends(
     waterway: &Waterway,
+    points: &[[f64; 2]],
     file: &ScenarioFile,
     ctx: &Ctx,
     fleet: &FleetSpec,
@@ -520,17 +583,12 @@ fn check_bends(
     let turning_m = crate::model::regression::TURNING_RADIUS.median(lambda_from_lpp(longest));
     if inner_m < turning_m {
         let corner = waterway.centreline().corners()[0];
-        let points = file
-            .fairway
-            .centreline_m
-            .as_ref()
-            .expect("a bend has a centreline");
-        let at = points.get_ref()[corner.point];
+        let at = points[corner.point];
         let span = file
             .fairway
             .bend_radius_m
             .as_ref()
-            .map_or(points.span(), Spanned::span);
+            .map_or(0..0, Spanned::span);
         return Err(ctx.err(
             span,
             "fairway.bend_radius_m",

@@ -86,15 +86,27 @@ pub struct FairwaySpec {
 /// when present, so straight scenarios keep their manifests.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PathSpec {
-    /// Centreline corners, m (local frame).
+    /// Centreline corners, m (local frame; projected, for GeoJSON).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub centreline_m: Option<Vec<[f64; 2]>>,
+    /// The GeoJSON file the centreline came from, and its projection.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub centreline_geojson: Option<GeoJsonSource>,
     /// Radius of the corner arcs, m.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub bend_radius_m: Option<f64>,
     /// `(chainage_m, width_m)` points.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub width_profile: Option<Vec<[f64; 2]>>,
+}
+
+/// A centreline read from GeoJSON.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GeoJsonSource {
+    /// The file as given in the scenario.
+    pub file: String,
+    /// The projection's origin and its error.
+    pub projection: crate::geometry::lonlat::Projected,
 }
 
 /// Whether particulars other than length and speed scatter.

@@ -21,6 +21,8 @@ fn the_shipped_scenarios_are_valid() {
         "scenarios/keihin-canal.toml",
         "scenarios/fairway-1km-mixed.toml",
         "scenarios/narrowing.toml",
+        "scenarios/bend-study.toml",
+        "scenarios/approach.toml",
     ] {
         let text = std::fs::read_to_string(path).unwrap();
         parse(path, &text).unwrap_or_else(|e| panic!("{e}"));

@@ -365,3 +365,63 @@ fn gates_by_chainage_count_like_the_gate() {
         assert!(e.message.contains(fault), "{fault:?} not in {e}");
     }
 }
+
+/// The shipped GeoJSON approach: projected within 0.1 %, and its bend,
+/// taper and narrow reach sailed with the rule and the banks kept.
+#[test]
+fn the_geojson_approach_keeps_the_rule_and_the_banks() {
+    let text = std::fs::read_to_string("scenarios/approach.toml").unwrap();
+    let s = parse("scenarios/approach.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    let source = s
+        .path
+        .as_ref()
+        .unwrap()
+        .centreline_geojson
+        .as_ref()
+        .unwrap();
+    assert!(source.projection.max_length_error < 1e-3);
+    // The projected polyline is as long as its geodesic legs, to 1e-5.
+    let points = &source.projection.points_m;
+    let plane_m: f64 = points
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum();
+    assert!((plane_m / source.projection.geodesic_length_m - 1.0).abs() < 1e-5);
+    let sim = run_checked(&s, 4500);
+    assert!(sim.counters().exited > 30, "{:?}", sim.counters());
+}
+
+/// Bad GeoJSON is refused naming the key and the file.
+#[test]
+fn bad_geojson_is_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let write = |name: &str, body: &str| std::fs::write(dir.path().join(name), body).unwrap();
+    write(
+        "point.geojson",
+        r#"{"type": "Point", "coordinates": [1.0, 2.0]}"#,
+    );
+    write(
+        "metres.geojson",
+        r#"{"type": "LineString", "coordinates": [[500000.0, 6100000.0], [501000.0, 6100000.0]]}"#,
+    );
+    write(
+        "empty.geojson",
+        r#"{"type": "LineString", "coordinates": []}"#,
+    );
+    for (file, fault) in [
+        ("point.geojson", "not a LineString"),
+        ("metres.geojson", "not longitude and latitude"),
+        ("empty.geojson", "no coordinates"),
+        ("missing.geojson", "cannot read"),
+    ] {
+        let text = format!(
+            "name = \"g\"\nseed = 1\n[fairway]\nwidth_m = 250.0\ncentreline_geojson = \"{file}\"\n[fleet]\n\
+             length = {{ kind = \"fixed\", lpp_m = 25.0 }}\n[time]\ndt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5\n"
+        );
+        let source = dir.path().join("g.toml");
+        let e = parse(source.to_str().unwrap(), &text).unwrap_err();
+        assert_eq!(e.key, "fairway.centreline_geojson", "{e}");
+        assert!(e.message.contains(fault), "{fault:?} not in {e}");
+        assert!(e.message.contains(file), "{e}");
+    }
+}

@@ -1,0 +1,219 @@
+//! A centreline from GeoJSON (`docs/simulator.md` §7.1): a `LineString`
+//! (or a `Feature` holding one) in WGS84 longitude and latitude, projected
+//! to the local metric frame by the azimuthal equidistant projection about
+//! its first point, on the WGS84 ellipsoid (Karney's geodesics, through
+//! the `geo` crate).
+//!
+//! The projection keeps every distance from the first point and every
+//! azimuth from it exactly; other distances shrink or stretch by about
+//! `(d/R)²` for an extent `d` on an earth of radius `R`, 1e-5 over 20 km.
+//! Each leg's projected length is compared with its geodesic length, and a
+//! line whose worst leg is off by more than [`MAX_LENGTH_ERROR`] is refused.
+
+use geo::{Bearing, Distance, Geodesic, Point};
+use geojson::{GeoJson, GeometryValue};
+
+/// Largest relative error of a leg's length the projection may make.
+pub const MAX_LENGTH_ERROR: f64 = 1e-3;
+/// Largest GeoJSON file read, bytes.
+pub const MAX_BYTES: u64 = 16 << 20;
+
+/// What is wrong with a GeoJSON centreline.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LonLatError {
+    /// Not GeoJSON at all.
+    #[error("is not GeoJSON: {0}")]
+    NotGeoJson(String),
+    /// GeoJSON, but no LineString.
+    #[error("holds a {0}, not a LineString (or a Feature holding one)")]
+    NotALineString(String),
+    /// A LineString without coordinates.
+    #[error("has a LineString with no coordinates")]
+    NoCoordinates,
+    /// A position that is not longitude and latitude.
+    #[error(
+        "position {0} is ({1}, {2}), not longitude and latitude in degrees (−180 to 180, −90 to 90): \
+         give WGS84 lon/lat, not projected metres"
+    )]
+    NotLonLat(usize, f64, f64),
+    /// An extent too large for a local frame.
+    #[error(
+        "spans too far for a local metric frame: the projection changes the length of leg {0} by \
+         {1:.3} %, more than {pct} %",
+        pct = MAX_LENGTH_ERROR * 100.0
+    )]
+    TooLarge(usize, f64),
+}
+
+/// A projected centreline.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Projected {
+    /// The points in the local frame, m (x east, y north, the first at 0).
+    pub points_m: Vec<[f64; 2]>,
+    /// Longitude and latitude of the origin, degrees.
+    pub origin_lon_lat: [f64; 2],
+    /// Sum of the legs' geodesic lengths, m.
+    pub geodesic_length_m: f64,
+    /// The largest relative error of a leg's length.
+    pub max_length_error: f64,
+}
+
+/// The LineString of a GeoJSON text, projected.
+///
+/// ```
+/// use fairway::geometry::lonlat::project;
+/// // 0.1° of latitude north from the equator: 11 057.4 m on WGS84.
+/// let p = project(r#"{"type": "LineString", "coordinates": [[0.0, 0.0], [0.0, 0.1]]}"#)?;
+/// assert!((p.points_m[1][1] - 11_057.43).abs() < 0.01 && p.points_m[1][0].abs() < 1e-6);
+/// # Ok::<(), fairway::geometry::lonlat::LonLatError>(())
+/// ```
+pub fn project(text: &str) -> Result<Projected, LonLatError> {
+    let json: GeoJson = text
+        .parse()
+        .map_err(|e: geojson::Error| LonLatError::NotGeoJson(e.to_string()))?;
+    let value = match json {
+        GeoJson::Geometry(g) => g.value,
+        GeoJson::Feature(f) => match f.geometry {
+            Some(g) => g.value,
+            None => {
+                return Err(LonLatError::NotALineString(
+                    "Feature without a geometry".into(),
+                ));
+            }
+        },
+        GeoJson::FeatureCollection(_) => {
+            return Err(LonLatError::NotALineString("FeatureCollection".into()));
+        }
+    };
+    let GeometryValue::LineString { .. } = &value else {
+        return Err(LonLatError::NotALineString(kind(&value).into()));
+    };
+    let line = geo::LineString::<f64>::try_from(&value)
+        .map_err(|e| LonLatError::NotGeoJson(e.to_string()))?;
+    if line.0.is_empty() {
+        return Err(LonLatError::NoCoordinates);
+    }
+    let points: Vec<Point<f64>> = line.points().collect();
+    for (i, p) in points.iter().enumerate() {
+        if !(p.x().is_finite() && p.y().is_finite() && p.x().abs() <= 180.0 && p.y().abs() <= 90.0)
+        {
+            return Err(LonLatError::NotLonLat(i, p.x(), p.y()));
+        }
+    }
+    let origin = points[0];
+    let points_m: Vec<[f64; 2]> = points
+        .iter()
+        .map(|&p| {
+            let d = Geodesic.distance(origin, p);
+            if d == 0.0 {
+                return [0.0, 0.0];
+            }
+            let azimuth = Geodesic.bearing(origin, p).to_radians();
+            [d * azimuth.sin(), d * azimuth.cos()]
+        })
+        .collect();
+    let mut geodesic_length_m = 0.0;
+    let mut max_length_error: f64 = 0.0;
+    for (i, w) in points.windows(2).enumerate() {
+        let true_m = Geodesic.distance(w[0], w[1]);
+        geodesic_length_m += true_m;
+        let (a, b) = (points_m[i], points_m[i + 1]);
+        let plane_m = (b[0] - a[0]).hypot(b[1] - a[1]);
+        if true_m > 0.0 {
+            let error = (plane_m / true_m - 1.0).abs();
+            if error > MAX_LENGTH_ERROR {
+                return Err(LonLatError::TooLarge(i, error * 100.0));
+            }
+            max_length_error = max_length_error.max(error);
+        }
+    }
+    Ok(Projected {
+        points_m,
+        origin_lon_lat: [origin.x(), origin.y()],
+        geodesic_length_m,
+        max_length_error,
+    })
+}
+
+fn kind(value: &GeometryValue) -> &'static str {
+    match value {
+        GeometryValue::Point { .. } => "Point",
+        GeometryValue::MultiPoint { .. } => "MultiPoint",
+        GeometryValue::LineString { .. } => "LineString",
+        GeometryValue::MultiLineString { .. } => "MultiLineString",
+        GeometryValue::Polygon { .. } => "Polygon",
+        GeometryValue::MultiPolygon { .. } => "MultiPolygon",
+        GeometryValue::GeometryCollection { .. } => "GeometryCollection",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_leg_east_along_the_equator_keeps_its_length() {
+        // 0.1° of longitude on the equator: a · 0.1 · π/180 = 11 131.95 m
+        // (a = 6 378 137 m), east of the origin.
+        let p = project(
+            r#"{"type": "Feature", "properties": {}, "geometry":
+               {"type": "LineString", "coordinates": [[10.0, 0.0], [10.1, 0.0]]}}"#,
+        )
+        .unwrap();
+        let expected = 6_378_137.0 * 0.1f64.to_radians();
+        assert!(
+            (p.points_m[1][0] - expected).abs() < 1e-3,
+            "{:?}",
+            p.points_m
+        );
+        assert!(p.points_m[1][1].abs() < 1e-6);
+        assert!((p.geodesic_length_m - expected).abs() < 1e-3);
+        assert_eq!(p.origin_lon_lat, [10.0, 0.0]);
+    }
+
+    #[test]
+    fn a_bent_approach_at_55_north_is_kept_to_a_millionth() {
+        // Three points about 10 km apart at 55° N: the legs not from the
+        // origin are distorted by about (d/R)², far below 0.1 %.
+        let p = project(
+            r#"{"type": "LineString", "coordinates": [[12.0, 55.0], [12.15, 55.02], [12.25, 55.1]]}"#,
+        )
+        .unwrap();
+        assert!(p.max_length_error < 1e-5, "{}", p.max_length_error);
+        assert_eq!(p.points_m.len(), 3);
+        assert!(p.points_m[1][0] > 9000.0 && p.points_m[1][0] < 10_000.0);
+    }
+
+    #[test]
+    fn bad_geojson_says_what_it_is() {
+        assert!(matches!(
+            project("not json"),
+            Err(LonLatError::NotGeoJson(_))
+        ));
+        assert_eq!(
+            project(r#"{"type": "Point", "coordinates": [1.0, 2.0]}"#),
+            Err(LonLatError::NotALineString("Point".into()))
+        );
+        assert_eq!(
+            project(r#"{"type": "FeatureCollection", "features": []}"#),
+            Err(LonLatError::NotALineString("FeatureCollection".into()))
+        );
+        assert_eq!(
+            project(r#"{"type": "LineString", "coordinates": []}"#),
+            Err(LonLatError::NoCoordinates)
+        );
+        assert_eq!(
+            project(
+                r#"{"type": "LineString", "coordinates": [[500000.0, 6100000.0], [500100.0, 6100000.0]]}"#
+            ),
+            Err(LonLatError::NotLonLat(0, 500000.0, 6100000.0))
+        );
+        // From the equator to 60° N: far too long for a local frame.
+        assert!(matches!(
+            project(
+                r#"{"type": "LineString", "coordinates": [[0.0, 0.0], [0.0, 60.0], [60.0, 60.0]]}"#
+            ),
+            Err(LonLatError::TooLarge(1, _))
+        ));
+    }
+}
