@@ -271,7 +271,7 @@ fn bad_paths_name_the_key_and_the_fault() {
         (
             &format!("{base}\nbend_radius_m = 500.0"),
             "fairway.bend_radius_m",
-            "not given",
+            "none is given",
         ),
     ];
     for (fairway, key, fault) in cases {
