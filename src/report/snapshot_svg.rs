@@ -5,6 +5,7 @@
 use std::fmt::Write;
 
 use crate::fleet::ship::Ship;
+use crate::geometry::banks::Banks;
 use crate::scenario::Scenario;
 
 /// Picture width, px.
@@ -12,8 +13,12 @@ const WIDTH_PX: f64 = 1400.0;
 /// Margin around the fairway, px.
 const MARGIN_PX: f64 = 30.0;
 
-/// An SVG of the stretch `[x0_m, x1_m]` of the fairway.
+/// An SVG of the stretch `[x0_m, x1_m]` of the fairway; on a fairway that
+/// bends or narrows, the whole of it in the plane ([`render_waterway`]).
 pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64) -> String {
+    if !scenario.waterway.is_uniform_straight() {
+        return render_waterway(scenario, ships);
+    }
     let width_m = scenario.fairway.width_m;
     let scale = (WIDTH_PX - 2.0 * MARGIN_PX) / (x1_m - x0_m);
     let height_px = width_m * scale + 2.0 * MARGIN_PX + 20.0;
@@ -104,4 +109,133 @@ pub fn snapshot_window_m(scenario: &Scenario) -> (f64, f64) {
         .min(length_m);
     let x0_m = (scenario.measure.gate_x_m - span_m / 2.0).clamp(0.0, length_m - span_m);
     (x0_m, x0_m + span_m)
+}
+
+/// The whole of a fairway that bends or narrows, in the plane (north up):
+/// the water between the banks, the centreline, each ship's band at the
+/// reference clearance, hulls and areas turned to their headings, and the
+/// gates across the fairway.
+pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
+    let waterway = &scenario.waterway;
+    let banks = Banks::new(waterway.centreline(), waterway.width());
+    let all = banks.port_m.iter().chain(&banks.starboard_m);
+    let (mut x_lo, mut x_hi, mut y_lo, mut y_hi) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for p in all {
+        x_lo = x_lo.min(p[0]);
+        x_hi = x_hi.max(p[0]);
+        y_lo = y_lo.min(p[1]);
+        y_hi = y_hi.max(p[1]);
+    }
+    let scale = (WIDTH_PX - 2.0 * MARGIN_PX) / (x_hi - x_lo).max(y_hi - y_lo).max(1.0);
+    let height_px = (y_hi - y_lo) * scale + 2.0 * MARGIN_PX + 20.0;
+    let px = |p: [f64; 2]| {
+        (
+            MARGIN_PX + (p[0] - x_lo) * scale,
+            MARGIN_PX + (y_hi - p[1]) * scale,
+        )
+    };
+    let polyline = |points: &mut dyn Iterator<Item = [f64; 2]>| {
+        points
+            .map(|p| {
+                let (x, y) = px(p);
+                format!("{x:.1},{y:.1}")
+            })
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH_PX:.0}" height="{height_px:.0}" viewBox="0 0 {WIDTH_PX:.0} {height_px:.0}">"#
+    );
+    let _ = writeln!(
+        svg,
+        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
+    );
+    let water = polyline(
+        &mut banks
+            .port_m
+            .iter()
+            .chain(banks.starboard_m.iter().rev())
+            .copied(),
+    );
+    let _ = writeln!(
+        svg,
+        r##"<polygon points="{water}" fill="#dcecf7" stroke="none"/>"##
+    );
+    for bank in [&banks.port_m, &banks.starboard_m] {
+        let _ = writeln!(
+            svg,
+            r##"<polyline points="{}" fill="none" stroke="#34495e" stroke-width="2"/>"##,
+            polyline(&mut bank.iter().copied())
+        );
+    }
+    // The centreline and the band at the reference clearance.
+    let chainages = waterway.centreline().sample(50.0);
+    let c_m = scenario.reference.bank_clearance_m;
+    let _ = writeln!(
+        svg,
+        r##"<polyline points="{}" fill="none" stroke="#95a5a6" stroke-dasharray="10 6"/>"##,
+        polyline(
+            &mut chainages
+                .iter()
+                .map(|&s| waterway.centreline().to_plane(s, 0.0))
+        )
+    );
+    for side in [-1.0, 1.0] {
+        let edge = polyline(&mut chainages.iter().map(|&s| {
+            let half_m = waterway.width().clear_half_width_m(s, c_m).max(0.0);
+            waterway.centreline().to_plane(s, side * half_m)
+        }));
+        let _ = writeln!(
+            svg,
+            r##"<polyline points="{edge}" fill="none" stroke="#7f8c8d" stroke-dasharray="6 4"/>"##
+        );
+    }
+    let gates: Vec<f64> = if scenario.gates_m.is_empty() {
+        vec![scenario.measure.gate_x_m]
+    } else {
+        scenario.gates_m.clone()
+    };
+    for s_m in gates {
+        let half_m = 0.5 * waterway.width().at_m(s_m);
+        let (a, b) = (
+            px(waterway.centreline().to_plane(s_m, -half_m)),
+            px(waterway.centreline().to_plane(s_m, half_m)),
+        );
+        let _ = writeln!(
+            svg,
+            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#c0392b" stroke-width="1.5"/>"##,
+            a.0, a.1, b.0, b.1
+        );
+    }
+    for ship in ships {
+        let (p, heading) = waterway.plane(ship.x_m, ship.y_m);
+        let (bx, by) = px(p);
+        // SVG turns clockwise with y down: the plane's heading, negated.
+        let deg = -heading.sin.atan2(heading.cos).to_degrees();
+        let (rx, ry) = (ship.r_m * scale, ship.s_m * scale);
+        let _ = writeln!(
+            svg,
+            r##"<g transform="translate({bx:.1} {by:.1}) rotate({deg:.2})"><path d="M 0 {:.1} A {rx:.1} {ry:.1} 0 0 0 0 {:.1} Z" fill="#f5b041" fill-opacity="0.25" stroke="#d68910" stroke-width="0.6"/><rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#1a5276"/></g>"##,
+            -ry,
+            ry,
+            -ship.loa_m * scale,
+            -ship.breadth_m * scale / 2.0,
+            (ship.loa_m * scale).max(1.0),
+            (ship.breadth_m * scale).max(1.0)
+        );
+    }
+    let w = waterway.width();
+    let _ = writeln!(
+        svg,
+        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: {:.0} m along the centreline, {:.0}–{:.0} m wide, north up; blocking half-ellipses in orange, hulls in blue, gates in red, centreline and reference clearance dashed</text>"##,
+        height_px - 8.0,
+        scenario.name,
+        waterway.length_m(),
+        w.narrowest().1,
+        w.max_m()
+    );
+    svg.push_str("</svg>\n");
+    svg
 }

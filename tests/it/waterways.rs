@@ -425,3 +425,50 @@ fn bad_geojson_is_named() {
         assert!(e.message.contains(file), "{e}");
     }
 }
+
+/// The snapshot of a curved fairway draws the whole of it in the plane:
+/// both banks, every ship turned to its heading, every gate.
+#[test]
+fn the_snapshot_draws_the_curved_fairway() {
+    let text = std::fs::read_to_string("scenarios/approach.toml").unwrap();
+    let s = parse("scenarios/approach.toml", &text).unwrap();
+    let mut sim = Simulation::new(&s);
+    for _ in 0..2500 {
+        sim.step();
+    }
+    let svg = fairway::report::snapshot_svg::render_snapshot(&s, sim.ships(), 0.0, 1.0);
+    assert_eq!(svg.matches("<g transform=").count(), sim.ships().len());
+    assert_eq!(
+        svg.matches("<polyline").count(),
+        5,
+        "two banks, the centreline, two clearance lines"
+    );
+    assert_eq!(
+        svg.matches(r##"stroke="#c0392b""##).count(),
+        s.gates_m.len()
+    );
+    // Ships past the bend are drawn turned by its 42° (SVG turns clockwise).
+    let turned = sim
+        .ships()
+        .iter()
+        .filter(|sh| sh.x_m > s.waterway.centreline().corners()[0].end_m)
+        .count();
+    assert!(turned > 0);
+    let rotations: Vec<f64> = svg
+        .split("rotate(")
+        .skip(1)
+        .map(|t| t.split(')').next().unwrap().parse().unwrap())
+        .collect();
+    let last_deg = (s.waterway.centreline().at(0.0).heading_rad
+        + s.waterway.centreline().corners()[0].turn_rad)
+        .to_degrees();
+    assert!((last_deg - 42.0).abs() < 2.0, "{last_deg}");
+    assert_eq!(
+        rotations
+            .iter()
+            .filter(|r| (**r + last_deg).abs() < 0.01)
+            .count(),
+        turned
+    );
+    assert!(svg.ends_with("</svg>\n"));
+}
