@@ -155,6 +155,19 @@ pub fn norrbin_p(k_prime: f64, t_prime: f64) -> f64 {
 mod tests {
     use super::*;
 
+    #[test]
+    fn step_response_by_hand() {
+        // K = 0.1 /s, δ = 0.2 rad, T = 10 s, after one T:
+        // 0.1 · 0.2 · (1 − e⁻¹) = 0.012 642 411 177 rad/s.
+        let m = FirstOrder {
+            k_per_s: 0.1,
+            t_s: 10.0,
+        };
+        let r = m.step_yaw_rate(0.2, 10.0);
+        assert!((r - 0.012_642_411_177).abs() < 1e-12, "{r}");
+        assert_eq!(m.step_yaw_rate(0.2, 0.0), 0.0);
+    }
+
     /// RK4 on the second-order ODE with a ramped rudder, split at the end of
     /// the ramp (where `δ̇` jumps).
     fn integrate(m: &SecondOrder, rudder_rad: f64, steer_s: f64, until_s: f64) -> f64 {

@@ -238,6 +238,22 @@ mod tests {
     use super::*;
 
     #[test]
+    fn all_three_loads_by_hand() {
+        // U = 10 m/s: q = ½ · 1.206 · 100 = 60.3 Pa. X = q A_T C_X =
+        // 60.3 · 100 · 0.5 = 3015 N; Y = 60.3 · 500 · 0.8 = 24 120 N;
+        // N = 60.3 · 500 · 50 · 0.1 = 150 750 N m.
+        let c = Coefficients {
+            angle_deg: 30.0,
+            cx: 0.5,
+            cy: 0.8,
+            cn: 0.1,
+        };
+        let (x, y, n) = loads(&c, 10.0, 100.0, 500.0, 50.0);
+        assert!((x - 3015.0).abs() < 1e-9 && (y - 24_120.0).abs() < 1e-9);
+        assert!((n - 150_750.0).abs() < 1e-6);
+    }
+
+    #[test]
     fn side_over_front_area_from_the_table_6_ratios_by_hand() {
         // Ferry: (2A_L/LOA²)/(2A_T/B²)·(LOA/B)² = 0.192/1.95 · 7.66² = 5.77729.
         let ferry = ShipType::Ferry.parameters().lateral_over_transverse();

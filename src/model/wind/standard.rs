@@ -72,3 +72,28 @@ pub fn standard(
         cn: sign * projected * phi.sin() * (0.5 - point) / al,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_formula_weighs_the_areas_by_cos_and_sin_squared() {
+        // At 60°, cos² = 0.25 and sin² = 0.75: the projected area for
+        // A_L/A_T = 2 is 0.25 + 1.5 = 1.75, for 4 it is 3.25; C_X · A_T
+        // scales with it, all else equal.
+        let (a, b) = (
+            standard(StandardClass::Cargo, 2.0, 60.0),
+            standard(StandardClass::Cargo, 4.0, 60.0),
+        );
+        assert!(
+            (a.cx / b.cx - 1.75 / 3.25).abs() < 1e-12,
+            "{} {}",
+            a.cx,
+            b.cx
+        );
+        // The centre of pressure at 0.291 + 0.0023 · 60 = 0.429 of the
+        // length: C_N / C_Y = 0.5 − 0.429 = 0.071.
+        assert!((a.cn / a.cy - 0.071).abs() < 1e-12);
+    }
+}

@@ -393,6 +393,34 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_merging_ship_shifts_towards_its_merge_y_by_one_lateral_step() {
+        use crate::geometry::waterway::Waterway;
+        // A straight fairway 200 m wide (y from 0 to 200) that narrows
+        // far ahead, so that nothing but the merge moves the ship across.
+        let w = Waterway::new(
+            crate::geometry::centreline::Centreline::straight(10_000.0),
+            crate::geometry::width::WidthProfile::new(
+                &[[0.0, 200.0], [8000.0, 200.0], [9000.0, 100.0]],
+                10_000.0,
+            )
+            .unwrap(),
+        );
+        let p = MotionParams {
+            path: Some(std::sync::Arc::new(w)),
+            ..params(0.5)
+        };
+        for (merge_y_m, expected_y_m) in [(120.0, 100.5), (80.0, 99.5), (100.2, 100.2)] {
+            let mut me = ship(0, 1000.0, 5.0);
+            me.merge_y_m = Some(merge_y_m);
+            let ships = [me];
+            let m = choose_move(&ships, &grid(&ships), &p, 0);
+            assert_eq!(m.y_m, expected_y_m, "towards {merge_y_m}");
+            // Shifting does not cost it its way: nothing is ahead.
+            assert_eq!(m.advance_m, 5.0);
+        }
+    }
+
     fn params(lateral_speed_mps: f64) -> MotionParams {
         MotionParams {
             dt_s: 1.0,
