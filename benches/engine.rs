@@ -1,6 +1,7 @@
 //! Engine cost on one thread: one step of saturated fairways with
 //! about 100, 1 000, 10 000 and 100 000 ships present, the blocking test
-//! (analytic fast path against the parry query), and a full Keihin run.
+//! (analytic fast path against the parry query), a full Keihin run, and a
+//! step of a fairway with a bend against the same fairway straight.
 //! Throughput is in ship-updates (ship-steps), so criterion's "elem/s" is
 //! ship-updates per second.
 
@@ -13,14 +14,18 @@ use parry2d::math::{Pose, Vector};
 use parry2d::query::PointQuery;
 use std::hint::black_box;
 
-/// A 1 km fairway of 25 m ships (10 rows), long enough for `ships` ships,
-/// warm-started on the strip lattice and stepped until it has settled.
+/// A fairway of 25 m ships (`s` = 110.8 m, so `W/s` rows), long enough
+/// for `ships` ships, warm-started on the strip lattice and stepped until it
+/// has settled. 1 km wide up to 10 000 ships; wider beyond, so that the
+/// length stays inside the 1 000 km a scenario allows.
 fn saturated(ships: u64) -> Simulation {
-    let length_m = ships as f64 * 201.4 / 10.0;
+    let width_m: f64 = if ships > 10_000 { 4000.0 } else { 1000.0 };
+    let rows = (width_m / 110.8).floor();
+    let length_m = ships as f64 * 201.4 / rows;
     let text = overrides::apply(
         DEFAULT_SCENARIO_TOML,
         &[
-            "fairway.width_m=1000".into(),
+            format!("fairway.width_m={width_m}"),
             format!("fairway.length_m={length_m:.0}"),
             "time.initial=\"lattice\"".into(),
         ],
@@ -35,7 +40,7 @@ fn saturated(ships: u64) -> Simulation {
 }
 
 fn steps(c: &mut Criterion) {
-    let mut group = c.benchmark_group("engine/step_saturated_1km");
+    let mut group = c.benchmark_group("engine/step_saturated");
     group.sample_size(20);
     for ships in [100, 1_000, 10_000, 100_000] {
         let mut sim = saturated(ships);
@@ -100,5 +105,41 @@ fn keihin_run(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, steps, blocking_test, keihin_run);
+/// A 250 m fairway of 25 m ships, straight or with a 30° bend, saturated
+/// and settled: what the plane checks of a bend cost per ship-update.
+fn bend_vs_straight(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine/step_250m_bend_vs_straight");
+    group.sample_size(20);
+    let bend = [
+        "fairway.centreline_m=[[0.0, 0.0], [6000.0, 0.0], [11196.152, 3000.0]]",
+        "fairway.bend_radius_m=2014",
+    ];
+    let cases: [(&str, &[&str]); 2] = [
+        ("straight", &["fairway.length_m=11975"]),
+        ("bend_R2014", &bend),
+    ];
+    for (name, path) in cases {
+        let mut sets: Vec<String> = path.iter().map(|s| s.to_string()).collect();
+        sets.push("time.dt_s=2.0".into());
+        // A centreline replaces the straight fairway's length.
+        let base = if name == "straight" {
+            DEFAULT_SCENARIO_TOML.to_string()
+        } else {
+            DEFAULT_SCENARIO_TOML.replace("length_m = 5000.0\n", "")
+        };
+        let text = overrides::apply(&base, &sets).unwrap();
+        let scenario = resolve::parse("bench", &text).unwrap();
+        let mut sim = Simulation::new(&scenario);
+        for _ in 0..5000 {
+            sim.step();
+        }
+        group.throughput(Throughput::Elements(sim.ships().len() as u64));
+        group.bench_function(format!("{name}_{}_ships", sim.ships().len()), |b| {
+            b.iter(|| sim.step())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, steps, blocking_test, keihin_run, bend_vs_straight);
 criterion_main!(benches);
