@@ -127,6 +127,20 @@ pub fn nk(h: &Hull, nk: &NkInputs, t_s: f64) -> Option<f64> {
 mod tests {
     use super::*;
 
+    #[test]
+    fn a_slender_full_ship_takes_its_radius_from_eq_7_by_hand() {
+        // L 200, B 20, d 10, C_B 0.5, A_e/(L d) = 0.02: eq. 6 gives
+        // 3 · (2 + 5) / 0.02 · 1e-3 = 1.05; eq. 7 gives
+        // 4.2 · (200 / 10)² · (3 · 2 − 1) / 0.02 · 1e-5 = 4.2, the larger.
+        let h = Hull {
+            lpp_m: 200.0,
+            beam_m: 20.0,
+            draught_m: 10.0,
+            cb: 0.5,
+        };
+        assert!((turning_radius_ratio(&h, 0.02) - 4.2).abs() < 1e-12);
+    }
+
     fn tanker() -> Hull {
         // L/B = 6.5, B/d = 2.7, C_B = 0.8 (the paper's large-tanker range).
         Hull {

@@ -36,3 +36,17 @@ pub fn safe_speed_mps(
     }
     decel_mps2 * (-dt_s + (dt_s * dt_s + 2.0 * reserve / decel_mps2).sqrt())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_moving_leader_adds_its_stopping_distance_by_hand() {
+        // Gap 50 m, leader at 5 m/s braking at 1 m/s² (12.5 m to stop),
+        // own braking 0.25 m/s², no reaction time: v = √(2 · 0.25 · 62.5)
+        // = 5.590 17 m/s.
+        let v = safe_speed_mps(50.0, 5.0, 1.0, 0.25, 0.0);
+        assert!((v - 5.590_17).abs() < 1e-5, "{v}");
+    }
+}

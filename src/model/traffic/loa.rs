@@ -75,6 +75,14 @@ mod tests {
     use super::*;
 
     #[test]
+    fn loa_from_lpp_by_hand() {
+        // Lpp 25 m: 25/0.90 = 27.778 m (the 20–40 m class); Lpp 100 m:
+        // 100/0.93 = 107.527 m (80–160 m).
+        assert!((loa_from_lpp(25.0) - 27.777_78).abs() < 1e-5);
+        assert!((loa_from_lpp(100.0) - 107.526_88).abs() < 1e-5);
+    }
+
+    #[test]
     fn factors_by_band() {
         assert_eq!(lpp_factor(15.0), 0.90);
         assert_eq!(lpp_factor(39.9), 0.90);

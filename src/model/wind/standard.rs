@@ -78,6 +78,14 @@ mod tests {
     use super::*;
 
     #[test]
+    fn iwai_direction_by_hand() {
+        // θ = 45°: u = 0.5, φ = (1 − 0.075 − 0.2) · 90 = 65.25°; mirrored
+        // about 90° at 135°: 114.75°.
+        assert!((standard_phi_deg(45.0) - 65.25).abs() < 1e-12);
+        assert!((standard_phi_deg(135.0) - 114.75).abs() < 1e-12);
+    }
+
+    #[test]
     fn the_formula_weighs_the_areas_by_cos_and_sin_squared() {
         // At 60°, cos² = 0.25 and sin² = 0.75: the projected area for
         // A_L/A_T = 2 is 0.25 + 1.5 = 1.75, for 4 it is 3.25; C_X · A_T
