@@ -13,6 +13,20 @@ const WIDTH_PX: f64 = 1400.0;
 /// Margin around the fairway, px.
 const MARGIN_PX: f64 = 30.0;
 
+/// The opening of a picture `height_px` tall, on white.
+fn svg_open(height_px: f64) -> String {
+    let mut svg = String::new();
+    let _ = writeln!(
+        svg,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH_PX:.0}" height="{height_px:.0}" viewBox="0 0 {WIDTH_PX:.0} {height_px:.0}">"#
+    );
+    let _ = writeln!(
+        svg,
+        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
+    );
+    svg
+}
+
 /// An SVG of the stretch `[x0_m, x1_m]` of the fairway; on a fairway that
 /// bends or narrows, the whole of it in the plane ([`render_waterway`]).
 pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64) -> String {
@@ -25,15 +39,7 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
     // Fairway x to the right, y = 0 bank at the bottom.
     let px = |x_m: f64| MARGIN_PX + (x_m - x0_m) * scale;
     let py = |y_m: f64| MARGIN_PX + (width_m - y_m) * scale;
-    let mut svg = String::new();
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH_PX:.0}" height="{height_px:.0}" viewBox="0 0 {WIDTH_PX:.0} {height_px:.0}">"#
-    );
-    let _ = writeln!(
-        svg,
-        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
-    );
+    let mut svg = svg_open(height_px);
     let _ = writeln!(
         svg,
         r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#dcecf7" stroke="#34495e" stroke-width="2"/>"##,
@@ -143,15 +149,7 @@ pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let mut svg = String::new();
-    let _ = writeln!(
-        svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{WIDTH_PX:.0}" height="{height_px:.0}" viewBox="0 0 {WIDTH_PX:.0} {height_px:.0}">"#
-    );
-    let _ = writeln!(
-        svg,
-        r##"<rect width="100%" height="100%" fill="#ffffff"/>"##
-    );
+    let mut svg = svg_open(height_px);
     let water = polyline(
         &mut banks
             .port_m

@@ -250,6 +250,16 @@ mod tests {
         };
         let (x, y, n) = loads(&c, 10.0, 100.0, 500.0, 50.0);
         assert!((x - 3015.0).abs() < 1e-9 && (y - 24_120.0).abs() < 1e-9);
+        // U = 20 m/s, beam on: q = 241.2 Pa; C_Y = 1 on A_L = 100 m² →
+        // 24 120 N, and C_N = 0.1 over L = 30 m → 72 360 N m.
+        let beam = Coefficients {
+            angle_deg: 90.0,
+            cx: 0.0,
+            cy: 1.0,
+            cn: 0.1,
+        };
+        let (_, y, n2) = loads(&beam, 20.0, 50.0, 100.0, 30.0);
+        assert!((y - 24_120.0).abs() < 1e-9 && (n2 - 72_360.0).abs() < 1e-9);
         assert!((n - 150_750.0).abs() < 1e-6);
     }
 
@@ -354,19 +364,5 @@ mod tests {
         assert!((c.cy - 0.75 * 4.5f64.to_radians().sin() / 4.0).abs() < 1e-12);
         // Following wind: C_X negative.
         assert!(standard(StandardClass::Tanker, 4.0, 180.0).cx < 0.0);
-    }
-
-    #[test]
-    fn loads_by_hand() {
-        // U = 20 m/s: q = 0.5·1.206·400 = 241.2 Pa; C_Y = 1 on A_L = 100 m² → 24 120 N.
-        let c = Coefficients {
-            angle_deg: 90.0,
-            cx: 0.0,
-            cy: 1.0,
-            cn: 0.1,
-        };
-        let (_, y, n) = loads(&c, 20.0, 50.0, 100.0, 30.0);
-        assert!((y - 24_120.0).abs() < 1e-9);
-        assert!((n - 72_360.0).abs() < 1e-9);
     }
 }
