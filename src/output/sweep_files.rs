@@ -6,7 +6,9 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use crate::output::store::{NamedFile, OutputKind};
-use crate::report::plots::{Point, Series, capacity_vs_width, packing_vs_width};
+use crate::report::plots::{
+    Point, Series, capacity_vs_bend_radius, capacity_vs_width, packing_vs_width,
+};
 use crate::sweep::Sweep;
 use crate::sweep::grid::{Axis, replicate_seed};
 use crate::sweep::record::{self, RunRecord, header};
@@ -104,6 +106,51 @@ fn series(rows: &[GridSummary], axes: &[Axis], x_constant: &str, y_metric: &str)
         .collect()
 }
 
+/// For a sweep over `fairway.bend_radius_m`: one curve of flow against
+/// `R/r` per combination of the other axes, and the strip packing of the
+/// first, point by point; `None` for any other sweep.
+fn bend_series(rows: &[GridSummary], axes: &[Axis]) -> Option<(Vec<Series>, Vec<(f64, f64)>)> {
+    let k = axes.iter().position(|a| a.key == "fairway.bend_radius_m")?;
+    let mut series: Vec<Series> = Vec::new();
+    let mut strip: Vec<(f64, f64)> = Vec::new();
+    for row in rows {
+        let radius_m: f64 = row.axis_values[k].parse().ok()?;
+        let x = radius_m / row.first.r_m;
+        let label = axes
+            .iter()
+            .zip(&row.axis_values)
+            .filter(|(a, _)| a.key != "fairway.bend_radius_m")
+            .map(|(a, v)| format!("{} = {v}", a.key.rsplit('.').next().unwrap_or(&a.key)))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let label = if label.is_empty() {
+            "simulated".to_string()
+        } else {
+            label
+        };
+        let flow = row.estimate("flow_ships_per_h")?;
+        let point: Point = (x, flow.mean, flow.ci95_low, flow.ci95_high);
+        if series.first().is_none_or(|s| s.label == label) {
+            strip.push((x, row.constant("strip_ships_per_h")?));
+        }
+        match series.iter_mut().find(|s| s.label == label) {
+            Some(s) => s.points.push(point),
+            None => series.push(Series {
+                lpp_m: row.first.reference_lpp_m,
+                colour: series.len(),
+                style: 0,
+                points: vec![point],
+                label,
+            }),
+        }
+    }
+    for s in &mut series {
+        s.points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    }
+    strip.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Some((series, strip))
+}
+
 /// The position of `key` in `seen`, adding it if new.
 fn index_of(seen: &mut Vec<String>, key: String) -> usize {
     seen.iter().position(|k| *k == key).unwrap_or_else(|| {
@@ -137,7 +184,7 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
     let packing = series(&summary, &sweep.axes, "width_over_s", "packing_rs");
     let (capacity_svg, capacity_png) = capacity_vs_width(&sweep.base, &capacity)?;
     let (packing_svg, packing_png) = packing_vs_width(&packing)?;
-    let files = vec![
+    let mut files = vec![
         ("runs.csv", record::csv_bytes(&header(sweep), records)?),
         ("summary.csv", summary::csv_bytes(&axis_keys, &summary)?),
         ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
@@ -146,5 +193,10 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
         ("packing_vs_width.svg", packing_svg),
         ("packing_vs_width.png", packing_png),
     ];
+    if let Some((bend_series, strip)) = bend_series(&summary, &sweep.axes) {
+        let (svg, png) = capacity_vs_bend_radius(&bend_series, &strip)?;
+        files.push(("capacity_vs_bend_radius.svg", svg));
+        files.push(("capacity_vs_bend_radius.png", png));
+    }
     Ok((files, summary))
 }

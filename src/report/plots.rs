@@ -352,3 +352,63 @@ pub fn packing_vs_width(series: &[Series]) -> PlotResult<(Vec<u8>, Vec<u8>)> {
         packing_chart(root, series)
     })
 }
+
+/// One grid point of a bend study: `R/r`, the flow's mean and 95 % CI,
+/// and the strip packing at the bottleneck, ships/h.
+pub type BendPoint = (f64, f64, f64, f64, f64);
+
+fn bend_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    series: &[Series],
+    strip: &[(f64, f64)],
+) -> PlotResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let (x_lo, x_hi) = bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
+    let (_, y_hi) = bounds(
+        series
+            .iter()
+            .flat_map(|s| s.points.iter().map(|p| p.3))
+            .chain(strip.iter().map(|p| p.1)),
+    );
+    let mut chart = ChartBuilder::on(&root)
+        .caption("Capacity against bend radius", ("sans-serif", 24))
+        .margin(20)
+        .x_label_area_size(50)
+        .y_label_area_size(70)
+        .build_cartesian_2d((x_lo * 0.8..x_hi * 1.25).log_scale(), 0.0..y_hi * 1.15)?;
+    chart
+        .configure_mesh()
+        .x_desc("bend radius R / blocking-area length r (log scale)")
+        .y_desc("flow past the bend, ships/h (mean, 95 % CI)")
+        .label_style(("sans-serif", 14))
+        .draw()?;
+    let theory = BLACK.stroke_width(1);
+    chart
+        .draw_series(DashedLineSeries::new(strip.to_vec(), 6, 4, theory))?
+        .label("strip packing at the bottleneck")
+        .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 6, 3, theory));
+    for s in series {
+        let colour = COLOURS[s.colour % COLOURS.len()];
+        chart.draw_series(
+            s.points
+                .iter()
+                .map(|p| PathElement::new(vec![(p.0, p.2), (p.0, p.3)], colour.stroke_width(2))),
+        )?;
+        draw_curve(&mut chart, s)?;
+    }
+    finish(&mut chart, &root)
+}
+
+/// `capacity_vs_bend_radius` as (SVG, PNG) bytes: one curve per
+/// combination of the other axes, and the strip packing of the first.
+pub fn capacity_vs_bend_radius(
+    series: &[Series],
+    strip: &[(f64, f64)],
+) -> PlotResult<(Vec<u8>, Vec<u8>)> {
+    svg_and_png(&|root| bend_chart(root, series, strip), &|root| {
+        bend_chart(root, series, strip)
+    })
+}

@@ -472,3 +472,40 @@ fn the_snapshot_draws_the_curved_fairway() {
     );
     assert!(svg.ends_with("</svg>\n"));
 }
+
+/// A sweep over the bend radius plots capacity against `R/r`, with no
+/// intrusion or clearance violation in any run.
+#[test]
+fn a_bend_radius_sweep_plots_capacity_against_r_over_r() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("scenarios/bend-study.toml")
+        .unwrap()
+        .replace("replicates = 4", "replicates = 2")
+        .replace("warmup_h = 1.5", "warmup_h = 1.0")
+        .replace("measure_h = 2.0", "measure_h = 0.5")
+        .replace(
+            "[403.0, 604.0, 1007.0, 2014.0, 4028.0, 10070.0]",
+            "[403.0, 4028.0]",
+        );
+    std::fs::write(dir.path().join("bend.toml"), text).unwrap();
+    let out = crate::common::fairway_in(dir.path(), &["sweep", "bend.toml", "--out", "s"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = std::fs::read_to_string(dir.path().join("s/capacity_vs_bend_radius.svg")).unwrap();
+    assert!(svg.contains("Capacity against bend radius"));
+    assert!(dir.path().join("s/capacity_vs_bend_radius.png").exists());
+    let runs = std::fs::read_to_string(dir.path().join("s/runs.csv")).unwrap();
+    let header: Vec<&str> = runs.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (i, c) = (col("intrusions"), col("clearance_violations"));
+    let rows: Vec<Vec<&str>> = runs
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 4);
+    assert!(rows.iter().all(|r| r[i] == "0" && r[c] == "0"));
+}
