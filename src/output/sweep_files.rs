@@ -106,10 +106,13 @@ fn series(rows: &[GridSummary], axes: &[Axis], x_constant: &str, y_metric: &str)
         .collect()
 }
 
+/// The strip packing's `(R/r, ships/h)` points of a bend study.
+type StripLine = Vec<(f64, f64)>;
+
 /// For a sweep over `fairway.bend_radius_m`: one curve of flow against
 /// `R/r` per combination of the other axes, and the strip packing of the
 /// first, point by point; `None` for any other sweep.
-fn bend_series(rows: &[GridSummary], axes: &[Axis]) -> Option<(Vec<Series>, Vec<(f64, f64)>)> {
+fn bend_series(rows: &[GridSummary], axes: &[Axis]) -> Option<(Vec<Series>, StripLine)> {
     let k = axes.iter().position(|a| a.key == "fairway.bend_radius_m")?;
     let mut series: Vec<Series> = Vec::new();
     let mut strip: Vec<(f64, f64)> = Vec::new();

@@ -353,10 +353,6 @@ pub fn packing_vs_width(series: &[Series]) -> PlotResult<(Vec<u8>, Vec<u8>)> {
     })
 }
 
-/// One grid point of a bend study: `R/r`, the flow's mean and 95 % CI,
-/// and the strip packing at the bottleneck, ships/h.
-pub type BendPoint = (f64, f64, f64, f64, f64);
-
 fn bend_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     series: &[Series],
