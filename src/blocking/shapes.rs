@@ -106,6 +106,22 @@ mod tests {
     }
 
     #[test]
+    fn the_inscribed_polygon_misses_the_ellipse_by_the_stated_factor() {
+        // n = 4 chords of the unit half disc subtend 45° each: their
+        // midpoints lie at cos 22.5° = 0.923 880.
+        assert!((inscribed_polygon_shortfall(4) - 0.923_879_53).abs() < 1e-8);
+        // And on the polygon itself: the midpoint of its first chord.
+        let inner = inscribed_half_ellipse_polygon(1.0, 1.0, 4);
+        let p = inner.points();
+        let (mx, my) = ((p[1].x + p[2].x) / 2.0, (p[1].y + p[2].y) / 2.0);
+        let radius = f64::from(mx.hypot(my));
+        assert!(
+            (radius - inscribed_polygon_shortfall(4)).abs() < 1e-6,
+            "{radius}"
+        );
+    }
+
+    #[test]
     fn polygon_contains_the_ellipse_boundary() {
         let (r_m, s_m) = (200.0, 110.0);
         let poly = half_ellipse_polygon(r_m, s_m, HALF_ELLIPSE_EDGES);
