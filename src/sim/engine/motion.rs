@@ -487,5 +487,38 @@ mod tests {
         assert!((m.steering.yaw_rate_per_s.abs() - 0.1 * mid * (1.0 - decay)).abs() < 1e-15);
         assert!((m.steering.yaw_rate_per_s.abs() - 1.927_83e-4).abs() < 1e-9);
         assert!((m.steering.heading_rad.abs() - 9.799_8e-5).abs() < 1e-9);
+        // The ship turns the way its rudder points.
+        assert_eq!(
+            m.steering.yaw_rate_per_s.signum(),
+            m.steering.rudder_rad.signum()
+        );
+        assert_eq!(
+            m.steering.heading_rad.signum(),
+            m.steering.rudder_rad.signum()
+        );
+    }
+
+    #[test]
+    fn a_free_ship_at_its_desired_speed_does_not_steer() {
+        // Alone at its desired 5 m/s, lateral moves allowed: not held, so no
+        // heading is ordered and the rudder stays amidships.
+        let ships = [ship(0, 500.0, 5.0)];
+        let m = steered_move(&ships, &grid(&ships), &params(0.5), 0);
+        assert_eq!(m.steering.rudder_rad, 0.0);
+        assert_eq!(m.steering.heading_rad, 0.0);
+        assert_eq!(m.speed_mps, 5.0);
+    }
+
+    #[test]
+    fn the_speed_changes_by_a_dt_of_acceleration_at_any_step() {
+        // dt = 0.5 s at 0.5 m/s²: from 2 m/s to 2.25 m/s, not 2.5 or 3.
+        let ships = [ship(0, 500.0, 2.0)];
+        let p = MotionParams {
+            dt_s: 0.5,
+            ..params(0.0)
+        };
+        let m = steered_move(&ships, &grid(&ships), &p, 0);
+        assert!((m.speed_mps - 2.25).abs() < 1e-12, "{}", m.speed_mps);
+        assert!((m.advance_m - 1.125).abs() < 1e-12);
     }
 }
