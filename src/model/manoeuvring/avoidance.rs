@@ -128,6 +128,30 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_turning_track_follows_the_ramped_rudder_in_closed_form() {
+        // K = 0.05 /s, T = 10 s, 10° of rudder ramped at the gear rate
+        // (t1 = 10 / 2.3214 = 4.308 s): at 60 s the heading is the closed
+        // form of docs/models.md §2.2, K δ0 (t − T − t1/2 + T²/t1 (e^{t1/T} − 1) e^{−t/T}).
+        let model = FirstOrder {
+            k_per_s: 0.05,
+            t_s: 10.0,
+        };
+        let track = turning_track(&model, 5.0, 10.0, 60.0);
+        let steer_s = 10.0 / crate::model::manoeuvring::steering::rule_rate_deg_per_s();
+        let expected =
+            model
+                .as_second_order()
+                .heading_after_ramp_rad(10f64.to_radians(), steer_s, 60.0);
+        let at_60 = track[(60.0 / DT_S).round() as usize].2;
+        assert!(
+            (at_60 / expected - 1.0).abs() < 1e-4,
+            "{at_60} vs {expected}"
+        );
+        // It starts at rest, heading along x.
+        assert_eq!(track[0], (0.0, 0.0, 0.0));
+    }
+
+    #[test]
     fn a_leader_lying_across_the_lane_needs_the_stopping_distance_and_half_a_beam() {
         // The leader has swung to 90° at once and lies still across the
         // follower's lane, its bow 5 m to port of the lane's centre line:

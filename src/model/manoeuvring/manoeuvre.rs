@@ -229,6 +229,24 @@ pub fn default_indices(lpp_m: f64) -> (f64, f64) {
 mod tests {
     use super::*;
 
+    #[test]
+    fn the_crossing_of_a_heading_is_interpolated_by_hand() {
+        // From heading 0 at (100, 10) to 1 rad at (110, 30): 0.25 rad is a
+        // quarter of the way, at (102.5, 15).
+        let a = State {
+            x_m: 100.0,
+            y_m: 10.0,
+            ..State::default()
+        };
+        let b = State {
+            x_m: 110.0,
+            y_m: 30.0,
+            heading_rad: 1.0,
+            ..State::default()
+        };
+        assert_eq!(at_heading(&a, &b, 0.25), (102.5, 15.0));
+    }
+
     fn ship(k_prime: f64, t_prime: f64) -> ManoeuvreShip {
         ManoeuvreShip {
             lpp_m: 100.0,
