@@ -380,8 +380,18 @@ impl Centreline {
         self.at(s_m).offset(n_m)
     }
 
+    /// Whether any arc touches the chainage interval `[a_m, b_m]`: where
+    /// none does, the stretch is one straight leg and the engine's
+    /// coordinates are the plane's up to a rigid motion.
+    pub fn bends_within(&self, a_m: f64, b_m: f64) -> bool {
+        self.corners
+            .iter()
+            .any(|c| c.start_m <= b_m && c.end_m >= a_m)
+    }
+
     /// The largest |curvature| met on the chainage interval `[a_m, b_m]`, 1/m.
     pub fn max_curvature_per_m(&self, a_m: f64, b_m: f64) -> f64 {
+        // Strictly inside: a section that only touches an arc's end is straight.
         let bend = self
             .corners
             .iter()
@@ -524,6 +534,19 @@ mod tests {
             Centreline::new(&[[0.0, 0.0], [f64::NAN, 0.0]], None),
             Err(NotFinite(1))
         );
+    }
+
+    #[test]
+    fn bends_are_found_within_a_stretch_and_sections_touching_them_are_straight() {
+        let c =
+            Centreline::new(&[[0.0, 0.0], [1000.0, 0.0], [1000.0, -1000.0]], Some(200.0)).unwrap();
+        // The arc runs from 800 to 800 + 100π.
+        assert!(c.bends_within(700.0, 800.0));
+        assert!(!c.bends_within(0.0, 799.0));
+        assert!(c.bends_within(1000.0, 1200.0));
+        assert!(!c.bends_within(1115.0, 1400.0));
+        assert_eq!(c.max_curvature_per_m(0.0, 800.0), 0.0);
+        assert_eq!(c.max_curvature_per_m(0.0, 801.0), 1.0 / 200.0);
     }
 
     #[test]

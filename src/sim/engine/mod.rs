@@ -347,7 +347,17 @@ impl Simulation {
                     ship.y_max_m = hi;
                 }
                 let mut chosen = choose_move(&self.ships, &self.grid, &self.motion, idx);
-                if let Some(path) = self.motion.path.as_deref().filter(|w| w.has_bends()) {
+                // Only near an arc does the plane differ from the engine's
+                // coordinates: on one straight leg the curvilinear rule is it.
+                let reach_m = self.motion.max_r_m * self.motion.reach_factor
+                    + 2.0 * self.motion.max_speed_mps * self.motion.dt_s;
+                let x_m = self.ships[idx].x_m;
+                if let Some(path) = self
+                    .motion
+                    .path
+                    .as_deref()
+                    .filter(|w| w.centreline().bends_within(x_m - reach_m, x_m + reach_m))
+                {
                     chosen =
                         plane::back_off(&self.ships, &self.grid, &self.motion, path, idx, chosen);
                 }
