@@ -499,6 +499,25 @@ mod tests {
     }
 
     #[test]
+    fn a_held_ship_with_equal_sides_shifts_to_the_lower_y() {
+        // Stopped leader straight ahead at the same y: a shift either way
+        // gains the same, and the tie goes to the lower y.
+        // 3 m short of the area's edge, it wants 5 m: held.
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 797.0, 3.5)];
+        let m = choose_move(&ships, &grid(&ships), &params(0.5), 1);
+        assert_eq!(m.y_m, 99.5);
+        // The gain: the edge of the area 0.5 m off its axis lies further
+        // back by only 200 √(1 − (0.5/100)²) = 199.9975 m, so the ship
+        // advances 3 m less the margin plus 0.0025 m.
+        let depth_gain_m = 200.0 * (1.0 - (1.0 - 0.005f64 * 0.005).sqrt());
+        assert!(
+            (m.advance_m - (3.0 - 1e-6 + depth_gain_m)).abs() < 1e-9,
+            "{}",
+            m.advance_m
+        );
+    }
+
+    #[test]
     fn a_free_ship_at_its_desired_speed_does_not_steer() {
         // Alone at its desired 5 m/s, lateral moves allowed: not held, so no
         // heading is ordered and the rudder stays amidships.
