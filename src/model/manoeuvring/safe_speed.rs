@@ -48,5 +48,9 @@ mod tests {
         // = 5.590 17 m/s.
         let v = safe_speed_mps(50.0, 5.0, 1.0, 0.25, 0.0);
         assert!((v - 5.590_17).abs() < 1e-5, "{v}");
+        // With a reaction time of 1 s: a (−τ + √(τ² + 2R/a)) =
+        // 0.25 (−1 + √501) = 5.345 76 m/s.
+        let v = safe_speed_mps(50.0, 5.0, 1.0, 0.25, 1.0);
+        assert!((v - 5.345_76).abs() < 1e-5, "{v}");
     }
 }

@@ -80,6 +80,9 @@ mod tests {
         // 100/0.93 = 107.527 m (80–160 m).
         assert!((loa_from_lpp(25.0) - 27.777_78).abs() < 1e-5);
         assert!((loa_from_lpp(100.0) - 107.526_88).abs() < 1e-5);
+        // Beyond the table (LOA above 320 m) the last factor holds:
+        // 400/0.95 = 421.053 m.
+        assert!((loa_from_lpp(400.0) - 421.052_63).abs() < 1e-5);
     }
 
     #[test]
