@@ -518,6 +518,37 @@ mod tests {
     }
 
     #[test]
+    fn a_held_ship_steers_to_the_lower_y_at_half_second_steps() {
+        // 1 m short of the area's edge with dt = 0.5 s, so that the
+        // kinematic rule itself is held and would shift to the lower y: the
+        // rudder goes to starboard (negative) by the gear's 0.040517 rad/s ×
+        // 0.5 s; mid-step it is half that. Over the step
+        // r = K δ̄ (1 − e^{−0.05}), ψ = K δ̄ (0.5 − 10 (1 − e^{−0.05})), and
+        // the bow moves by u dt along the mid-step heading ψ/2.
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 799.0, 3.5)];
+        let p = MotionParams {
+            dt_s: 0.5,
+            ..params(0.5)
+        };
+        let m = steered_move(&ships, &grid(&ships), &p, 1);
+        let gear_rad = crate::model::manoeuvring::steering::rule_rate_deg_per_s().to_radians();
+        assert!(
+            (m.steering.rudder_rad + 0.5 * gear_rad).abs() < 1e-15,
+            "{}",
+            m.steering.rudder_rad
+        );
+        let mid = -0.25 * gear_rad;
+        let decay = 1.0 - (-0.05f64).exp();
+        assert!((m.steering.yaw_rate_per_s - 0.1 * mid * decay).abs() < 1e-15);
+        let psi = 0.1 * mid * (0.5 - 10.0 * decay);
+        assert!((m.steering.heading_rad - psi).abs() < 1e-15);
+        let step_m = m.speed_mps * 0.5;
+        assert!((m.advance_m - step_m * (0.5 * psi).cos()).abs() < 1e-12);
+        assert!((m.y_m - (100.0 + step_m * (0.5 * psi).sin())).abs() < 1e-12);
+        assert!(m.y_m < 100.0);
+    }
+
+    #[test]
     fn a_free_ship_at_its_desired_speed_does_not_steer() {
         // Alone at its desired 5 m/s, lateral moves allowed: not held, so no
         // heading is ordered and the rudder stays amidships.
