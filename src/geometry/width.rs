@@ -231,32 +231,6 @@ impl WidthProfile {
         }
         None
     }
-
-    /// The first chainage from `s_m` on (up to `limit_m`) where the width
-    /// falls below `width_m`, or `None`. Linear pieces are solved exactly.
-    pub fn first_narrower_than_m(&self, s_m: f64, limit_m: f64, width_m: f64) -> Option<f64> {
-        if self.at_m(s_m) < width_m {
-            return Some(s_m);
-        }
-        let mut a = s_m;
-        let mut wa = self.at_m(s_m);
-        let knots = self
-            .points
-            .iter()
-            .filter(|p| p[0] > s_m && p[0] < limit_m)
-            .map(|p| p[0])
-            .chain(std::iter::once(limit_m));
-        for b in knots {
-            let wb = self.at_m(b);
-            if wb < width_m {
-                // wa ≥ width > wb on a linear piece.
-                return Some(a + (b - a) * (wa - width_m) / (wa - wb));
-            }
-            a = b;
-            wa = wb;
-        }
-        None
-    }
 }
 
 #[cfg(test)]
@@ -285,14 +259,11 @@ mod tests {
     }
 
     #[test]
-    fn the_first_narrower_place_is_found_on_the_taper() {
+    fn a_profile_reports_its_extremes_and_interpolates() {
         let w =
             WidthProfile::new(&[[0.0, 1000.0], [3000.0, 1000.0], [3500.0, 250.0]], 9000.0).unwrap();
         // 1000 → 250 over 500 m: 500 m wide at 3000 + 500·(500/750).
-        let at = w.first_narrower_than_m(0.0, 9000.0, 500.0).unwrap();
-        assert!((at - (3000.0 + 500.0 * 500.0 / 750.0)).abs() < 1e-9);
-        assert_eq!(w.first_narrower_than_m(0.0, 3000.0, 500.0), None);
-        assert_eq!(w.first_narrower_than_m(4000.0, 9000.0, 300.0), Some(4000.0));
+        assert!((w.at_m(3000.0 + 500.0 * 500.0 / 750.0) - 500.0).abs() < 1e-9);
         assert_eq!(w.narrowest(), (3500.0, 250.0));
         assert_eq!(w.max_m(), 1000.0);
         assert!(!w.is_constant() && WidthProfile::constant(3.0).is_constant());
