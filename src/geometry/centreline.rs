@@ -133,6 +133,8 @@ pub struct Centreline {
     corners: Vec<Corner>,
     radius_m: Option<f64>,
     length_m: f64,
+    /// Points given (the corners are numbered among them).
+    point_count: usize,
 }
 
 fn sub(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
@@ -184,6 +186,7 @@ impl Centreline {
             corners: Vec::new(),
             radius_m: None,
             length_m,
+            point_count: 2,
         }
     }
 
@@ -316,7 +319,69 @@ impl Centreline {
             radius_m: if corners.is_empty() { None } else { radius_m },
             corners,
             length_m: s_m,
+            point_count: n,
         })
+    }
+
+    /// The same path sailed the other way: chainage `s` becomes `L − s`,
+    /// the offset to port `n` becomes `−n`, every arc turns the other way
+    /// about the same centre, and corner `i` of `n` points becomes corner
+    /// `n − 1 − i`.
+    pub fn reversed(&self) -> Self {
+        let l = self.length_m;
+        let pieces = self
+            .pieces
+            .iter()
+            .rev()
+            .map(|p| {
+                let piece = match p.piece {
+                    Piece::Line { start, heading } => Piece::Line {
+                        start: [
+                            start[0] + p.length_m * heading.cos,
+                            start[1] + p.length_m * heading.sin,
+                        ],
+                        heading: Heading {
+                            cos: -heading.cos,
+                            sin: -heading.sin,
+                        },
+                    },
+                    Piece::Arc {
+                        centre,
+                        radius_m,
+                        start_rad,
+                        turn,
+                    } => Piece::Arc {
+                        centre,
+                        radius_m,
+                        start_rad: start_rad + turn * p.length_m / radius_m + std::f64::consts::PI,
+                        turn: -turn,
+                    },
+                };
+                Placed {
+                    s0_m: l - p.s0_m - p.length_m,
+                    length_m: p.length_m,
+                    piece,
+                }
+            })
+            .collect();
+        let corners = self
+            .corners
+            .iter()
+            .rev()
+            .map(|c| Corner {
+                point: self.point_count - 1 - c.point,
+                start_m: l - c.end_m,
+                end_m: l - c.start_m,
+                turn_rad: -c.turn_rad,
+            })
+            .collect();
+        Self {
+            pieces,
+            corners,
+            radius_m: self.radius_m,
+            length_m: l,
+            point_count: self.point_count,
+        }
     }
 
     /// Length along the path, m.

@@ -8,6 +8,15 @@
 //! `c` from each bank, in the plane. On a fairway with bends `c` holds the
 //! hull's sagitta ([`super::bend`]) on the inner bank's radius, on both
 //! sides and all along, so that no ship has to shift across to enter a bend.
+//!
+//! On a two-way fairway each direction sails its **starboard half**
+//! ([`Waterway::starboard_half`]): the water from its starboard bank to a
+//! divider line `d` to starboard of the centreline, `d` half the
+//! separation zone plus half the passing distance. The divider is kept like
+//! a bank (the same clearance `c`), so that opposing hulls, each at least
+//! `c` from its divider, pass at least `2d` apart. The other direction's
+//! half is the starboard half of the [reversed](Waterway::reversed)
+//! waterway.
 
 use super::bend::hull_sagitta_m;
 use super::centreline::Centreline;
@@ -24,6 +33,9 @@ pub struct Waterway {
     centreline: Centreline,
     width: WidthProfile,
     entrance_half_m: f64,
+    /// Offset of the divider to starboard of the centreline, m, when this
+    /// is one direction's half of a two-way fairway.
+    divider_m: Option<f64>,
 }
 
 /// What a ship sees of the band ahead.
@@ -67,6 +79,48 @@ impl Waterway {
             centreline,
             width,
             entrance_half_m,
+            divider_m: None,
+        }
+    }
+
+    /// The starboard half of this waterway, to a divider `divider_m` to
+    /// starboard of the centreline: one direction's water on a two-way
+    /// fairway.
+    pub fn starboard_half(&self, divider_m: f64) -> Self {
+        Self {
+            divider_m: Some(divider_m),
+            ..self.clone()
+        }
+    }
+
+    /// The same waterway sailed the other way (chainage `L − s`, offset
+    /// `−n`), keeping its divider: the starboard half of the reversed
+    /// waterway is the port half of this one.
+    pub fn reversed(&self) -> Self {
+        Self {
+            divider_m: self.divider_m,
+            ..Self::new(
+                self.centreline.reversed(),
+                self.width.reversed(self.length_m()),
+            )
+        }
+    }
+
+    /// The divider's offset to starboard, m, on one direction's half.
+    pub fn divider_m(&self) -> Option<f64> {
+        self.divider_m
+    }
+
+    /// The width of the water a ship sails at chainage `x_m`, m: the whole
+    /// width, or on one direction's half, from its bank to the divider.
+    pub fn lane_width_m(&self, x_m: f64) -> f64 {
+        self.lane_of(self.width.at_m(x_m))
+    }
+
+    fn lane_of(&self, width_m: f64) -> f64 {
+        match self.divider_m {
+            None => width_m,
+            Some(d_m) => 0.5 * width_m - d_m,
         }
     }
 
@@ -99,12 +153,6 @@ impl Waterway {
     /// Lateral offset to port of the centreline of the engine's `y_m`, m.
     pub fn offset_m(&self, y_m: f64) -> f64 {
         y_m - self.entrance_half_m
-    }
-
-    /// The engine's `y` of the starboard and port banks at chainage `x_m`.
-    pub fn banks_y_m(&self, x_m: f64) -> (f64, f64) {
-        let half_m = 0.5 * self.width.at_m(x_m);
-        (self.entrance_half_m - half_m, self.entrance_half_m + half_m)
     }
 
     /// Plane position of the engine's place `(x_m, y_m)`, with the tangent
@@ -153,7 +201,12 @@ impl Waterway {
     /// nowhere.
     pub fn band_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
         let half_m = self.clear_half_m(from_m, to_m, clearance_m);
-        (self.entrance_half_m - half_m, self.entrance_half_m + half_m)
+        let hi_m = match self.divider_m {
+            // The divider is straight along the centreline: one offset.
+            Some(d_m) => -d_m - clearance_m,
+            None => half_m,
+        };
+        (self.entrance_half_m - half_m, self.entrance_half_m + hi_m)
     }
 
     /// The largest bow chainage, from `x_m` up to `x_m + reach_m`, that a
@@ -226,7 +279,7 @@ impl Waterway {
     }
 
     /// The sections: split at every point of the width profile and at both
-    /// ends of every arc.
+    /// ends of every arc; each with its least lane width.
     pub fn sections(&self) -> Vec<Section> {
         let mut cuts: Vec<f64> = vec![0.0, self.length_m()];
         cuts.extend(self.width.points().iter().map(|p| p[0]));
@@ -244,7 +297,7 @@ impl Waterway {
                 Section {
                     start_m: w[0],
                     end_m: w[1],
-                    width_m: self.width.min_between_m(w[0], w[1]),
+                    width_m: self.lane_of(self.width.min_between_m(w[0], w[1])),
                     bend_radius_m: if bend {
                         self.centreline.bend_radius_m()
                     } else {
@@ -255,7 +308,7 @@ impl Waterway {
             .collect()
     }
 
-    /// Water area between chainages `x0_m` and `x1_m`, m² (the width
+    /// Water area between chainages `x0_m` and `x1_m`, m² (the lane width
     /// integrated along the centreline; exact for a linear profile).
     pub fn area_m2(&self, x0_m: f64, x1_m: f64) -> f64 {
         let mut knots = vec![x0_m];
@@ -269,7 +322,7 @@ impl Waterway {
         knots.push(x1_m);
         knots
             .windows(2)
-            .map(|w| 0.5 * (self.width.at_m(w[0]) + self.width.at_m(w[1])) * (w[1] - w[0]))
+            .map(|w| 0.5 * (self.lane_width_m(w[0]) + self.lane_width_m(w[1])) * (w[1] - w[0]))
             .sum()
     }
 }
@@ -349,5 +402,68 @@ mod tests {
             w.bank_bound_m(corner.start_m, 189.0, 10.0, 200.0),
             f64::INFINITY
         );
+    }
+
+    #[test]
+    fn a_direction_keeps_its_starboard_half_clear_of_the_divider() {
+        // 500 m wide, a 40 m separation and 60 m passing distance: the
+        // divider is 50 m to starboard; each direction has 250 − 50 = 200 m.
+        let half = Waterway::straight(5000.0, 500.0).starboard_half(50.0);
+        assert_eq!(half.lane_width_m(100.0), 200.0);
+        // From its bank (y = 0) to 250 − 50 = 200, less 20 m each side.
+        assert_eq!(half.band_y_m(0.0, 5000.0, 20.0), (20.0, 180.0));
+        assert_eq!(half.area_m2(1000.0, 2000.0), 200_000.0);
+        // On the narrowing: the 250 m part leaves 125 − 50 = 75 m.
+        let w = narrowing().starboard_half(50.0);
+        let s = w.sections();
+        assert_eq!(
+            s.iter().map(|s| s.width_m).collect::<Vec<_>>(),
+            [450.0, 75.0, 75.0]
+        );
+        // Centre of the entrance y = 500: band up to 500 − 50 − 10.
+        assert_eq!(w.band_y_m(3550.0, 4000.0, 10.0), (385.0, 440.0));
+    }
+
+    #[test]
+    fn the_reversed_waterway_is_the_same_water_sailed_the_other_way() {
+        let c = Centreline::new(
+            &[
+                [0.0, 0.0],
+                [3000.0, 0.0],
+                [3000.0, 3000.0],
+                [6000.0, 3000.0],
+            ],
+            Some(1000.0),
+        )
+        .unwrap();
+        let width = WidthProfile::new(
+            &[[0.0, 300.0], [2000.0, 300.0], [2500.0, 200.0]],
+            c.length_m(),
+        )
+        .unwrap();
+        let w = Waterway::new(c, width);
+        let r = w.reversed();
+        let l = w.length_m();
+        assert!((r.length_m() - l).abs() < 1e-9);
+        for s_m in [0.0, 1234.5, 2500.0, 3300.0, 4000.0, l] {
+            for n_m in [-80.0, 0.0, 45.0] {
+                // Place (s, n) here is (L − s, −n) there, headed the other way.
+                let (p, h) = w.plane(s_m, n_m + 150.0);
+                let y_r = -n_m + 0.5 * r.width().at_m(0.0);
+                let (q, g) = r.plane(l - s_m, y_r);
+                assert!(
+                    (p[0] - q[0]).abs() < 1e-6 && (p[1] - q[1]).abs() < 1e-6,
+                    "{s_m} {n_m}"
+                );
+                assert!((h.cos + g.cos).abs() < 1e-9 && (h.sin + g.sin).abs() < 1e-9);
+                assert!((w.width().at_m(s_m) - r.width().at_m(l - s_m)).abs() < 1e-9);
+            }
+        }
+        // Corner 1 of four points is corner 2 the other way, turning to port.
+        let (a, b) = (w.centreline().corners(), r.centreline().corners());
+        assert_eq!((a[0].point, b[1].point), (1, 2));
+        assert!(a[0].turn_rad > 0.0 && b[1].turn_rad < 0.0);
+        assert!((b[1].start_m - (l - a[0].end_m)).abs() < 1e-9);
+        assert_eq!(r.reversed().width(), w.width());
     }
 }

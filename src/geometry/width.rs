@@ -72,6 +72,22 @@ impl WidthProfile {
         })
     }
 
+    /// The same profile seen from the other end of a centreline
+    /// `length_m` long: the width at `s` is the width here at `L − s`.
+    pub fn reversed(&self, length_m: f64) -> Self {
+        if self.points.len() == 1 {
+            return self.clone();
+        }
+        Self {
+            points: self
+                .points
+                .iter()
+                .rev()
+                .map(|&[s_m, w_m]| [length_m - s_m, w_m])
+                .collect(),
+        }
+    }
+
     /// The profile's points, `(chainage_m, width_m)`.
     pub fn points(&self) -> &[[f64; 2]] {
         &self.points

@@ -111,6 +111,10 @@ pub const WIDTH_OVER_S: Bounds = Bounds::above(0.0, 10_000.0, "");
 pub const FAIRWAY_LENGTH_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
 /// Radius of the arcs that round a centreline's corners.
 pub const BEND_RADIUS_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
+/// A two-way fairway's separation zone between its two halves.
+pub const SEPARATION_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
+/// A two-way fairway's least lateral distance between opposing hulls.
+pub const PASSING_DISTANCE_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
 /// Bow clearance from a bank.
 pub const BANK_CLEARANCE_M: Bounds = Bounds::closed(0.0, 50_000.0, "m");
 /// A ship's speed through the water.

@@ -5,9 +5,51 @@ use serde::Serialize;
 
 use crate::columns::csv_bytes;
 use crate::output::store::{NamedFile, OutputKind};
-use crate::report::snapshot_svg::{render_snapshot, snapshot_window_m};
+use crate::report::snapshot_svg::{render_snapshot, render_two_way_snapshot, snapshot_window_m};
 use crate::scenario::Scenario;
 use crate::sim::run::RunOutput;
+
+/// A row of a two-way run's `gates.csv`: a crossing with its direction
+/// (`y_m` from that direction's starboard bank, ship ids per direction).
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
+pub struct DirectedCrossing {
+    /// `"down"` or `"up"`.
+    pub direction: String,
+    /// Crossing time, s.
+    pub t_s: f64,
+    /// The ship, numbered within its direction.
+    pub ship_id: u64,
+    /// Lateral position from its direction's starboard bank, m.
+    pub y_m: f64,
+    /// Ship length, m.
+    pub lpp_m: f64,
+    /// Speed over the step, kn.
+    pub speed_kn: f64,
+}
+
+/// `gates.csv`: the crossings of the first gate; on a two-way fairway with
+/// their direction, in time order.
+fn gates_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
+    if out.directions.is_empty() {
+        return csv_bytes(&out.crossings);
+    }
+    let mut rows: Vec<DirectedCrossing> = out
+        .directions
+        .iter()
+        .flat_map(|d| {
+            d.crossings.iter().map(|c| DirectedCrossing {
+                direction: d.direction.label().to_string(),
+                t_s: c.t_s,
+                ship_id: c.ship_id,
+                y_m: c.y_m,
+                lpp_m: c.lpp_m,
+                speed_kn: c.speed_kn,
+            })
+        })
+        .collect();
+    rows.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    csv_bytes(&rows)
+}
 
 /// What produced a run: for `manifest.json`.
 #[derive(Debug, Clone, Serialize)]
@@ -53,7 +95,7 @@ pub fn run_files(
     let (x0_m, x1_m) = snapshot_window_m(scenario);
     Ok(vec![
         ("summary.json", serde_json::to_vec_pretty(&out.summary)?),
-        ("gates.csv", csv_bytes(&out.crossings)?),
+        ("gates.csv", gates_csv(out)?),
         (
             "relative_positions.csv",
             csv_bytes(&out.relative_positions)?,
@@ -61,7 +103,12 @@ pub fn run_files(
         ("manifest.json", serde_json::to_vec_pretty(manifest)?),
         (
             "snapshot.svg",
-            render_snapshot(scenario, &out.final_ships, x0_m, x1_m).into_bytes(),
+            if out.directions.is_empty() {
+                render_snapshot(scenario, &out.final_ships, x0_m, x1_m)
+            } else {
+                render_two_way_snapshot(scenario, &out.directions, x0_m, x1_m)
+            }
+            .into_bytes(),
         ),
     ])
 }

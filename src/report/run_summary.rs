@@ -80,10 +80,48 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         "  density {:.2} per km², packing ρ·r·s {:.3}, space-mean speed {:.2} kn, q/(k·W·v) {:.3}",
         s.density_per_km2, s.packing_rs, s.space_mean_speed_kn, s.flow_over_kv
     );
+    if !s.directions.is_empty() {
+        let t = &scenario.traffic;
+        let _ = writeln!(
+            text,
+            "\n  two-way: each direction keeps to its starboard half, {:.1} m to starboard of the \
+             centreline (separation {} m, passing distance {} m)",
+            t.divider_m(),
+            t.separation_m,
+            t.passing_distance_m
+        );
+        let _ = writeln!(
+            text,
+            "  {:<9} {:>10} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}  saturated",
+            "direction", "half, m", "ships/h", "strip", "÷ strip", "eq. 10", "÷ eq. 10", "per km²"
+        );
+        for d in &s.directions {
+            let ds = &d.summary;
+            let _ = writeln!(
+                text,
+                "  {:<9} {:>10.1} {:>9.1} {:>9.1} {:>9.3} {:>9.1} {:>9.3} {:>9.2}  {}",
+                d.direction,
+                d.lane_width_m,
+                ds.flow_ships_per_h,
+                ds.theory.strip_ships_per_h,
+                ds.ratio_to_strip,
+                ds.theory.eq10_ships_per_h,
+                ds.ratio_to_eq10,
+                ds.density_per_km2,
+                if ds.saturated { "yes" } else { "NO" }
+            );
+        }
+    }
     let _ = writeln!(
         text,
         "\n  {:<32} {:>9} {:>12}",
-        "theory", "ships/h", "measured ÷"
+        if s.directions.is_empty() {
+            "theory"
+        } else {
+            "theory (both halves)"
+        },
+        "ships/h",
+        "measured ÷"
     );
     let mut row = |label: String, value: f64| {
         let _ = writeln!(
@@ -152,11 +190,17 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
             );
         }
     }
-    for g in s.gates.iter().skip(1) {
+    let two_way = !s.directions.is_empty();
+    for g in s.gates.iter().skip(if two_way { 0 } else { 1 }) {
         let _ = writeln!(
             text,
-            "  gate at {:.0} m: {:.1} ships/h ({} crossings); strip there {:.1}, measured ÷ {:.3}",
+            "  gate at {:.0} m{}: {:.1} ships/h ({} crossings); strip there {:.1}, measured ÷ {:.3}",
             g.chainage_m,
+            if two_way {
+                format!(" ({})", g.direction)
+            } else {
+                String::new()
+            },
             g.flow_ships_per_h,
             g.crossings,
             g.theory_ships_per_h,

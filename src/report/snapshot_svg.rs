@@ -6,7 +6,9 @@ use std::fmt::Write;
 
 use crate::fleet::ship::Ship;
 use crate::geometry::banks::Banks;
-use crate::scenario::Scenario;
+use crate::geometry::waterway::Waterway;
+use crate::scenario::{Direction, Scenario};
+use crate::sim::run::DirectionOutput;
 
 /// Picture width, px.
 const WIDTH_PX: f64 = 1400.0;
@@ -31,9 +33,49 @@ fn svg_open(height_px: f64) -> String {
 /// bends or narrows, the whole of it in the plane ([`render_waterway`]).
 pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64) -> String {
     if !scenario.waterway.is_uniform_straight() {
-        return render_waterway(scenario, ships);
+        return render_waterway(scenario, &[(&scenario.waterway, ships)]);
     }
-    let width_m = scenario.fairway.width_m;
+    render_window(
+        scenario,
+        &[(Direction::Down, ships)],
+        x0_m,
+        x1_m,
+        scenario.fairway.width_m,
+    )
+}
+
+/// The snapshot of a two-way run: both directions' ships, each half's
+/// clearance and the divider zone between them.
+pub fn render_two_way_snapshot(
+    scenario: &Scenario,
+    parts: &[DirectionOutput],
+    x0_m: f64,
+    x1_m: f64,
+) -> String {
+    if !scenario.waterway.is_uniform_straight() {
+        let groups: Vec<(&Waterway, &[Ship])> = parts
+            .iter()
+            .map(|p| (&p.scenario.waterway, p.final_ships.as_slice()))
+            .collect();
+        return render_waterway(scenario, &groups);
+    }
+    let groups: Vec<(Direction, &[Ship])> = parts
+        .iter()
+        .map(|p| (p.direction, p.final_ships.as_slice()))
+        .collect();
+    render_window(scenario, &groups, x0_m, x1_m, scenario.fairway.width_m)
+}
+
+/// The stretch `[x0_m, x1_m]` of a straight fairway `width_m` wide, with
+/// each group of ships sailing its direction (an `Up` ship at `(x, y)` of
+/// its own half is at `(L − x, W − y)` here).
+fn render_window(
+    scenario: &Scenario,
+    groups: &[(Direction, &[Ship])],
+    x0_m: f64,
+    x1_m: f64,
+    width_m: f64,
+) -> String {
     let scale = (WIDTH_PX - 2.0 * MARGIN_PX) / (x1_m - x0_m);
     let height_px = width_m * scale + 2.0 * MARGIN_PX + 20.0;
     // Fairway x to the right, y = 0 bank at the bottom.
@@ -49,7 +91,23 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
         width_m * scale
     );
     let b_m = scenario.reference.bank_clearance_m;
-    for y_m in [b_m, width_m - b_m] {
+    let mut clearance_y_m = vec![b_m, width_m - b_m];
+    if !scenario.traffic.is_one_way() {
+        // Each half's clearance from the divider, and the divider zone.
+        let d_m = scenario.traffic.divider_m();
+        clearance_y_m.extend([width_m / 2.0 - d_m - b_m, width_m / 2.0 + d_m + b_m]);
+        for y_m in [width_m / 2.0 - d_m, width_m / 2.0 + d_m] {
+            let _ = writeln!(
+                svg,
+                r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#8e44ad" stroke-dasharray="2 3"/>"##,
+                px(x0_m),
+                py(y_m),
+                px(x1_m),
+                py(y_m)
+            );
+        }
+    }
+    for y_m in clearance_y_m {
         let _ = writeln!(
             svg,
             r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#7f8c8d" stroke-dasharray="6 4"/>"##,
@@ -70,40 +128,67 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
             py(0.0)
         );
     }
-    for ship in ships
-        .iter()
-        .filter(|s| s.x_m >= x0_m && s.x_m - s.r_m <= x1_m)
-    {
-        let (bx, by) = (px(ship.x_m), py(ship.y_m));
-        let (rx, ry) = (ship.r_m * scale, ship.s_m * scale);
-        // Half ellipse behind the bow: from port end, round the back, to starboard.
-        let _ = writeln!(
-            svg,
-            r##"<path d="M {bx:.1} {:.1} A {rx:.1} {ry:.1} 0 0 0 {bx:.1} {:.1} Z" fill="#f5b041" fill-opacity="0.25" stroke="#d68910" stroke-width="0.8"/>"##,
-            by - ry,
-            by + ry
-        );
-        let _ = writeln!(
-            svg,
-            r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#1a5276"/>"##,
-            bx - ship.loa_m * scale,
-            by - ship.breadth_m * scale / 2.0,
-            (ship.loa_m * scale).max(1.0),
-            (ship.breadth_m * scale).max(1.0)
-        );
+    let length_m = scenario.fairway.length_m;
+    for &(direction, ships) in groups {
+        // Up ships: mirrored, their areas and hulls to +x of the bow.
+        let up = direction == Direction::Up;
+        for ship in ships {
+            let (x_m, y_m) = if up {
+                (length_m - ship.x_m, width_m - ship.y_m)
+            } else {
+                (ship.x_m, ship.y_m)
+            };
+            let seen = if up {
+                x_m <= x1_m && x_m + ship.r_m >= x0_m
+            } else {
+                x_m >= x0_m && x_m - ship.r_m <= x1_m
+            };
+            if !seen {
+                continue;
+            }
+            let (bx, by) = (px(x_m), py(y_m));
+            let (rx, ry) = (ship.r_m * scale, ship.s_m * scale);
+            // Half ellipse behind the bow: from port end, round the back, to starboard.
+            let _ = writeln!(
+                svg,
+                r##"<path d="M {bx:.1} {:.1} A {rx:.1} {ry:.1} 0 0 {} {bx:.1} {:.1} Z" fill="#f5b041" fill-opacity="0.25" stroke="#d68910" stroke-width="0.8"/>"##,
+                by - ry,
+                u8::from(up),
+                by + ry
+            );
+            let hull_px = ship.loa_m * scale;
+            let _ = writeln!(
+                svg,
+                r##"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#1a5276"/>"##,
+                if up { bx } else { bx - hull_px },
+                by - ship.breadth_m * scale / 2.0,
+                hull_px.max(1.0),
+                (ship.breadth_m * scale).max(1.0)
+            );
+        }
     }
     let _ = writeln!(
         svg,
-        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: x = {:.0}–{:.0} m of {:.0} m, width {:.0} m; blocking half-ellipses in orange, hulls in blue, gate in red, bank clearance dashed</text>"##,
+        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: x = {:.0}–{:.0} m of {:.0} m, width {:.0} m; blocking half-ellipses in orange, hulls in blue, gate in red, bank clearance dashed{}</text>"##,
         height_px - 8.0,
         scenario.name,
         x0_m,
         x1_m,
         scenario.fairway.length_m,
-        width_m
+        width_m,
+        two_way_caption(scenario)
     );
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The caption's note on a two-way fairway (empty on a one-way one).
+fn two_way_caption(scenario: &Scenario) -> &'static str {
+    if scenario.traffic.is_one_way() {
+        ""
+    } else {
+        "; two-way: each direction in its starboard half, divider zone dotted"
+    }
 }
 
 /// The stretch to draw: about twelve reference areas long, centred on the
@@ -121,7 +206,7 @@ pub fn snapshot_window_m(scenario: &Scenario) -> (f64, f64) {
 /// the water between the banks, the centreline, each ship's band at the
 /// reference clearance, hulls and areas turned to their headings, and the
 /// gates across the fairway.
-pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
+pub fn render_waterway(scenario: &Scenario, groups: &[(&Waterway, &[Ship])]) -> String {
     let waterway = &scenario.waterway;
     let banks = Banks::new(waterway.centreline(), waterway.width());
     let all = banks.port_m.iter().chain(&banks.starboard_m);
@@ -189,6 +274,21 @@ pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
             svg,
             r##"<polyline points="{edge}" fill="none" stroke="#7f8c8d" stroke-dasharray="6 4"/>"##
         );
+        if !scenario.traffic.is_one_way() {
+            // The divider zone, and each half's clearance from it.
+            let d_m = scenario.traffic.divider_m();
+            for (n_m, style) in [
+                (d_m, r##"stroke="#8e44ad" stroke-dasharray="2 3""##),
+                (d_m + c_m, r##"stroke="#7f8c8d" stroke-dasharray="6 4""##),
+            ] {
+                let line = polyline(
+                    &mut chainages
+                        .iter()
+                        .map(|&s| waterway.centreline().to_plane(s, side * n_m)),
+                );
+                let _ = writeln!(svg, r##"<polyline points="{line}" fill="none" {style}/>"##);
+            }
+        }
     }
     let gates: Vec<f64> = if scenario.gates_m.is_empty() {
         vec![scenario.measure.gate_x_m]
@@ -207,8 +307,11 @@ pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
             a.0, a.1, b.0, b.1
         );
     }
-    for ship in ships {
-        let (p, heading) = waterway.plane(ship.x_m, ship.y_m);
+    for (ship_waterway, ship) in groups
+        .iter()
+        .flat_map(|(w, ships)| ships.iter().map(move |s| (*w, s)))
+    {
+        let (p, heading) = ship_waterway.plane(ship.x_m, ship.y_m);
         let (bx, by) = px(p);
         // SVG turns clockwise with y down: the plane's heading, negated.
         let deg = -heading.sin.atan2(heading.cos).to_degrees();
@@ -227,12 +330,13 @@ pub fn render_waterway(scenario: &Scenario, ships: &[Ship]) -> String {
     let w = waterway.width();
     let _ = writeln!(
         svg,
-        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: {:.0} m along the centreline, {:.0}–{:.0} m wide, north up; blocking half-ellipses in orange, hulls in blue, gates in red, centreline and reference clearance dashed</text>"##,
+        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: {:.0} m along the centreline, {:.0}–{:.0} m wide, north up; blocking half-ellipses in orange, hulls in blue, gates in red, centreline and reference clearance dashed{}</text>"##,
         height_px - 8.0,
         scenario.name,
         waterway.length_m(),
         w.narrowest().1,
-        w.max_m()
+        w.max_m(),
+        two_way_caption(scenario)
     );
     svg.push_str("</svg>\n");
     svg

@@ -31,6 +31,9 @@ pub struct ScenarioFile {
     /// `[behaviour]`.
     #[serde(default)]
     pub behaviour: BehaviourFile,
+    /// `[traffic]`: one or two directions.
+    #[serde(default)]
+    pub traffic: TrafficFile,
     /// `[time]`.
     pub time: TimeFile,
     /// `[measure]`.
@@ -199,6 +202,19 @@ pub struct BehaviourFile {
     pub lateral_speed_mps: Option<Spanned<f64>>,
     /// `"kinematic"` (default) or `"nomoto"`.
     pub dynamics: Option<super::Dynamics>,
+}
+
+/// `[traffic]`.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrafficFile {
+    /// `"one-way"` (default) or `"two-way"`.
+    pub directions: Option<Spanned<super::Directions>>,
+    /// Two-way: the separation zone between the halves, m (default 0).
+    pub separation_m: Option<Spanned<f64>>,
+    /// Two-way: the least lateral distance between opposing hulls, m
+    /// (default 0).
+    pub passing_distance_m: Option<Spanned<f64>>,
 }
 
 /// `[time]`.

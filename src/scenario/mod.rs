@@ -28,9 +28,14 @@ use crate::model::wind::drift::{SteadyWind, WindEffect, wind_effect};
 
 pub use error::ScenarioError;
 pub use spec::{
-    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
-    MeasureSpec, ParticularsMode, PathSpec, TimeSpec,
+    DemandModel, Direction, Directions, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec,
+    InitialState, MeasureSpec, ParticularsMode, PathSpec, TimeSpec, TrafficSpec,
 };
+
+/// Added to the seed for the up direction of a two-way fairway, so that
+/// its ships are drawn from streams of their own (the golden ratio in 64
+/// bits, as in SplitMix64).
+pub const UP_SEED_OFFSET: u64 = 0x9E37_79B9_7F4A_7C15;
 
 /// The built-in default scenario: the Keihin canal, 250 m wide, 25 m ships.
 pub const DEFAULT_SCENARIO_TOML: &str = include_str!("../../scenarios/keihin-canal.toml");
@@ -62,6 +67,9 @@ pub struct Scenario {
     pub entry: EntrySpec,
     /// Largest lateral speed, m/s (0: no overtaking).
     pub lateral_speed_mps: f64,
+    /// One direction or two.
+    #[serde(skip_serializing_if = "TrafficSpec::is_one_way")]
+    pub traffic: TrafficSpec,
     /// Ship dynamics.
     pub dynamics: Dynamics,
     /// A steady wind, if any.
@@ -107,6 +115,20 @@ pub struct SectionTheory {
     pub strip_ships_per_h: f64,
     /// Lanes at the usable width, ships/h (0 where none fits).
     pub lanes_ships_per_h: f64,
+}
+
+impl SectionTheory {
+    /// The section of a two-way fairway from that of one of its two equal
+    /// halves: the widths and capacities of both.
+    pub fn both_directions(&self) -> Self {
+        Self {
+            width_m: 2.0 * self.width_m,
+            usable_width_m: 2.0 * self.usable_width_m,
+            strip_ships_per_h: 2.0 * self.strip_ships_per_h,
+            lanes_ships_per_h: 2.0 * self.lanes_ships_per_h,
+            ..*self
+        }
+    }
 }
 
 /// The reference ship for theory and for `lanes`/`lattice`: the fleet's
@@ -260,9 +282,62 @@ impl Scenario {
             .collect()
     }
 
-    /// The fairway's width at the entrance, m, where ships enter.
+    /// The width of the water ships enter at, m: the fairway's width at
+    /// the entrance, or one direction's half of it.
     pub fn entrance_width_m(&self) -> f64 {
-        self.waterway.width().at_m(0.0)
+        self.waterway.lane_width_m(0.0)
+    }
+
+    /// The one-way scenario of `direction` on a two-way fairway
+    /// (`docs/simulator.md` §7.6): its starboard half, with the theory at
+    /// that half's width; for `Up`, the waterway sailed the other way (gates,
+    /// region and wind mirrored) and the seed plus [`UP_SEED_OFFSET`].
+    pub fn direction(&self, direction: Direction) -> Scenario {
+        let divider_m = self.traffic.divider_m();
+        let l_m = self.fairway.length_m;
+        let mut out = self.clone();
+        out.traffic = TrafficSpec::ONE_WAY;
+        if direction == Direction::Up {
+            out.waterway = self.waterway.reversed();
+            out.seed = self.seed.wrapping_add(UP_SEED_OFFSET);
+            let m = &mut out.measure;
+            m.gate_x_m = l_m - self.measure.gate_x_m;
+            (m.region_x0_m, m.region_x1_m) = (
+                l_m - self.measure.region_x1_m,
+                l_m - self.measure.region_x0_m,
+            );
+            out.gates_m = self.gates_m.iter().map(|g| l_m - g).collect();
+            if let Some(w) = out.wind.as_mut() {
+                // The axis turns by 180°: from_deg stays within ±360.
+                w.from_deg += if w.from_deg < 0.0 { 180.0 } else { -180.0 };
+            }
+        }
+        out.waterway = out.waterway.starboard_half(divider_m);
+        out.fairway.width_m = if out.waterway.is_uniform_straight() {
+            out.waterway.lane_width_m(0.0)
+        } else {
+            resolve::bottleneck_width_m(&out.waterway, self.reference.lpp_m)
+        };
+        out.reference =
+            ReferenceShip::new(&out.fleet, &out.fairway, &out.blocking, out.wind.as_ref());
+        // Checked when the scenario was resolved.
+        (out.theory, out.possible_theory) = out
+            .reference
+            .theories(&out.fleet, &out.fairway, &out.blocking)
+            .expect("each direction's half was checked to hold the reference ship");
+        out
+    }
+
+    /// The one-way scenarios this scenario runs: itself, or on a two-way
+    /// fairway its two directions.
+    pub fn directions(&self) -> Vec<(Direction, Scenario)> {
+        if self.traffic.is_one_way() {
+            return vec![(Direction::Down, self.clone())];
+        }
+        [Direction::Down, Direction::Up]
+            .into_iter()
+            .map(|d| (d, self.direction(d)))
+            .collect()
     }
 
     /// The ship-updates (ships × steps) a run costs at most, to refuse an

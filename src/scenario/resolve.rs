@@ -7,8 +7,9 @@ use toml::Spanned;
 
 use super::file::{DemandFile, GateChainages, LengthFile, ScenarioFile, SpeedFile};
 use super::{
-    DemandModel, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec, InitialState,
-    MeasureSpec, ParticularsMode, PathSpec, ReferenceShip, Scenario, ScenarioError, TimeSpec,
+    DemandModel, Directions, Dynamics, EntryPolicy, EntrySpec, FairwaySpec, FleetSpec,
+    InitialState, MeasureSpec, ParticularsMode, PathSpec, ReferenceShip, Scenario, ScenarioError,
+    TimeSpec, TrafficSpec,
 };
 use crate::fleet::length::LengthDistribution;
 use crate::fleet::speed::SpeedModel;
@@ -135,6 +136,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         demand,
         entry,
         lateral_speed_mps,
+        traffic: traffic(file, ctx)?,
         dynamics,
         wind,
         time,
@@ -145,6 +147,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     check_size(&scenario, file, ctx)?;
     check_fit(&scenario, file, ctx)?;
     check_path(&scenario, file, ctx)?;
+    check_two_way(&scenario, file, ctx)?;
     Ok(scenario)
 }
 
@@ -291,42 +294,42 @@ fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(),
              entry policy and an empty start on a fairway that bends or narrows",
         ));
     }
-    let (max_r_m, max_s_m, _) = scenario.factory().extremes();
-    if let Some(first) = waterway.centreline().corners().first() {
+    let (max_r_m, _, _) = scenario.factory().extremes();
+    let corners = waterway.centreline().corners();
+    // Ships enter at chainage 0, and on a two-way fairway also at the end.
+    let mut entrances = Vec::new();
+    if let Some(first) = corners.first() {
+        entrances.push(("first", "the entrance", first.point, first.start_m));
+    }
+    if let (Some(last), false) = (corners.last(), scenario.traffic.is_one_way()) {
+        entrances.push((
+            "last",
+            "the up entrance (the far end)",
+            last.point,
+            waterway.length_m() - last.end_m,
+        ));
+    }
+    for (which, entrance, point, leg_m) in entrances {
         let r_m = waterway
             .centreline()
             .bend_radius_m()
             .expect("a corner has a radius");
         let needed_m =
             STRAIGHT_ENTRANCE_IN_R * max_r_m * r_m / (r_m - 0.5 * waterway.width().max_m());
-        if first.start_m < needed_m {
+        if leg_m < needed_m {
             return Err(ctx.err(
                 path_span(),
                 "fairway.centreline_m",
                 format!(
-                    "the first bend (corner {}) starts {:.1} m from the entrance; ships enter on \
-                     a straight leg of at least {needed_m:.1} m ({STRAIGHT_ENTRANCE_IN_R} times \
-                     the largest blocking area r = {max_r_m:.1} m, widened for the bend)",
-                    first.point, first.start_m
+                    "the {which} bend (corner {point}) is {leg_m:.1} m from {entrance}; ships \
+                     enter on a straight leg of at least {needed_m:.1} m ({STRAIGHT_ENTRANCE_IN_R} \
+                     times the largest blocking area r = {max_r_m:.1} m, widened for the bend)"
                 ),
             ));
         }
     }
-    // The widest clearance a ship of the fleet keeps: its s/2 (or the given
-    // clearance), with the wind's widening, at least half its breadth.
-    let clearance_m = scenario
-        .fairway
-        .bank_clearance_m
-        .map_or(max_s_m / 2.0, |b| {
-            b + (max_s_m - scenario.reference.area.s_m).max(0.0) / 2.0
-        });
     let (narrow_at_m, narrow_m) = waterway.width().narrowest();
-    let loa_m = crate::model::traffic::loa::loa_from_lpp(scenario.fleet.length.max_lpp_m());
-    let sag_m = if waterway.has_bends() {
-        waterway.bend_sagitta_m(loa_m).unwrap_or(f64::INFINITY)
-    } else {
-        0.0
-    };
+    let (clearance_m, sag_m) = largest_clearance_m(scenario);
     if 2.0 * (clearance_m + sag_m) >= narrow_m {
         return Err(ctx.err(
             path_span(),
@@ -562,8 +565,124 @@ fn geojson_centreline(
 /// `lpp_m`).
 pub fn bottleneck_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
     let loa_m = crate::model::traffic::loa::loa_from_lpp(lpp_m);
-    let (_, narrowest_m) = waterway.width().narrowest();
+    let (at_m, _) = waterway.width().narrowest();
+    let narrowest_m = waterway.lane_width_m(at_m);
     narrowest_m - 2.0 * waterway.bend_sagitta_m(loa_m).unwrap_or(narrowest_m)
+}
+
+/// `[traffic]`: each distance within its range, and only with two-way.
+fn traffic(file: &ScenarioFile, ctx: &Ctx) -> Result<TrafficSpec, ScenarioError> {
+    let t = &file.traffic;
+    let directions = t
+        .directions
+        .as_ref()
+        .map_or(Directions::OneWay, |d| *d.get_ref());
+    let distance = |v: &Option<Spanned<f64>>, key: &str, bounds| {
+        v.as_ref()
+            .map(|v| {
+                if directions == Directions::OneWay {
+                    return Err(ctx.err(
+                        v.span(),
+                        key,
+                        "applies to two-way traffic only; set traffic.directions = \"two-way\"",
+                    ));
+                }
+                ctx.within(v, key, bounds)
+            })
+            .transpose()
+            .map(|v| v.unwrap_or(0.0))
+    };
+    Ok(TrafficSpec {
+        directions,
+        separation_m: distance(
+            &t.separation_m,
+            "traffic.separation_m",
+            domain::SEPARATION_M,
+        )?,
+        passing_distance_m: distance(
+            &t.passing_distance_m,
+            "traffic.passing_distance_m",
+            domain::PASSING_DISTANCE_M,
+        )?,
+    })
+}
+
+/// Two-way: each half, from its bank to the divider, must hold the fleet's
+/// largest ship where the fairway is narrowest, and the reference ship's
+/// theory.
+fn check_two_way(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
+    if scenario.traffic.is_one_way() {
+        return Ok(());
+    }
+    let t = &file.traffic;
+    let (span, key) = match (&t.passing_distance_m, &t.separation_m) {
+        (Some(p), _) if scenario.traffic.passing_distance_m >= scenario.traffic.separation_m => {
+            (p.span(), "traffic.passing_distance_m")
+        }
+        (_, Some(s)) => (s.span(), "traffic.separation_m"),
+        _ => (
+            t.directions.as_ref().map_or(0..0, Spanned::span),
+            "traffic.directions",
+        ),
+    };
+    let half = scenario
+        .waterway
+        .starboard_half(scenario.traffic.divider_m());
+    let (narrow_at_m, narrow_m) = scenario.waterway.width().narrowest();
+    let lane_m = half.lane_width_m(narrow_at_m);
+    let (clearance_m, sag_m) = largest_clearance_m(scenario);
+    let needed_m = 2.0 * (clearance_m + sag_m);
+    if lane_m <= needed_m {
+        return Err(ctx.err(
+            span,
+            key,
+            format!(
+                "a separation of {} m and a passing distance of {} m leave each direction \
+                 {lane_m:.1} m of the {narrow_m} m {}; the fleet's largest ship needs {needed_m:.1} m",
+                scenario.traffic.separation_m,
+                scenario.traffic.passing_distance_m,
+                if scenario.waterway.width().is_constant() {
+                    "fairway".to_string()
+                } else {
+                    format!("at chainage {narrow_at_m} m")
+                }
+            ),
+        ));
+    }
+    let mut fairway = scenario.fairway;
+    fairway.width_m = if half.is_uniform_straight() {
+        lane_m
+    } else {
+        bottleneck_width_m(&half, scenario.reference.lpp_m)
+    };
+    scenario
+        .reference
+        .theories(&scenario.fleet, &fairway, &scenario.blocking)
+        .map_err(|e| ctx.err(span, key, format!("in each direction's half: {e}")))?;
+    Ok(())
+}
+
+/// The widest clearance, m, a ship of the fleet keeps from a bank: its
+/// `s/2` (or the given clearance) with the wind's widening; and the
+/// sagitta its hull sweeps in the bends, m.
+fn largest_clearance_m(scenario: &Scenario) -> (f64, f64) {
+    let (_, max_s_m, _) = scenario.factory().extremes();
+    let clearance_m = scenario
+        .fairway
+        .bank_clearance_m
+        .map_or(max_s_m / 2.0, |b| {
+            b + (max_s_m - scenario.reference.area.s_m).max(0.0) / 2.0
+        });
+    let loa_m = crate::model::traffic::loa::loa_from_lpp(scenario.fleet.length.max_lpp_m());
+    let sag_m = if scenario.waterway.has_bends() {
+        scenario
+            .waterway
+            .bend_sagitta_m(loa_m)
+            .unwrap_or(f64::INFINITY)
+    } else {
+        0.0
+    };
+    (clearance_m, sag_m)
 }
 
 /// Every bend must be one the fleet can steer: the inner bank's radius at

@@ -152,6 +152,67 @@ pub struct TimeSpec {
     pub initial: InitialState,
 }
 
+/// One direction or two (`docs/simulator.md` §7.6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Directions {
+    /// Every ship sails down, with increasing chainage (default).
+    OneWay,
+    /// Ships sail down in the starboard half and up in the other.
+    TwoWay,
+}
+
+/// A direction of travel along the centreline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Direction {
+    /// With increasing chainage.
+    Down,
+    /// With decreasing chainage.
+    Up,
+}
+
+impl Direction {
+    /// `"down"` or `"up"`, as in `summary.json` and `gates.csv`.
+    pub fn label(self) -> &'static str {
+        match self {
+            Direction::Down => "down",
+            Direction::Up => "up",
+        }
+    }
+}
+
+/// The traffic's directions and how far apart the two keep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrafficSpec {
+    /// One-way or two-way.
+    pub directions: Directions,
+    /// Separation zone between the two halves, m.
+    pub separation_m: f64,
+    /// Least lateral distance between opposing hulls, m.
+    pub passing_distance_m: f64,
+}
+
+impl TrafficSpec {
+    /// One-way traffic, as every fairway had before two-way.
+    pub const ONE_WAY: TrafficSpec = TrafficSpec {
+        directions: Directions::OneWay,
+        separation_m: 0.0,
+        passing_distance_m: 0.0,
+    };
+
+    /// Whether all ships sail one way (the summary then has no directions).
+    pub fn is_one_way(&self) -> bool {
+        self.directions == Directions::OneWay
+    }
+
+    /// Offset of each direction's divider from the centreline, m: half the
+    /// separation plus half the passing distance.
+    pub fn divider_m(&self) -> f64 {
+        0.5 * (self.separation_m + self.passing_distance_m)
+    }
+}
+
 /// How ships move (`docs/simulator.md` §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::fleet::ship::Ship;
 use crate::model::traffic::theory::CapacityTheory;
-use crate::scenario::Scenario;
+use crate::scenario::{Direction, Scenario, SectionTheory};
 use crate::sim::engine::Simulation;
 use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::relative::RelativePosition;
@@ -37,6 +37,24 @@ pub struct TheoryAlongside {
     pub lanes: u32,
     /// Hexagonal packing number `2/√3`.
     pub hex_packing_rs: f64,
+}
+
+impl TheoryAlongside {
+    /// The theory of a two-way fairway from that of each of its two equal
+    /// halves: twice the capacities, rows and lanes; the same packing.
+    pub fn both_directions(&self) -> Self {
+        Self {
+            eq10_ships_per_h: 2.0 * self.eq10_ships_per_h,
+            eq10_low_ships_per_h: 2.0 * self.eq10_low_ships_per_h,
+            eq10_high_ships_per_h: 2.0 * self.eq10_high_ships_per_h,
+            strip_ships_per_h: 2.0 * self.strip_ships_per_h,
+            strip_rows: 2 * self.strip_rows,
+            strip_upper_bound_ships_per_h: 2.0 * self.strip_upper_bound_ships_per_h,
+            lanes_ships_per_h: 2.0 * self.lanes_ships_per_h,
+            lanes: 2 * self.lanes,
+            ..*self
+        }
+    }
 }
 
 impl From<&CapacityTheory> for TheoryAlongside {
@@ -148,12 +166,30 @@ pub struct RunSummary {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sections: Vec<crate::scenario::SectionTheory>,
     /// Every gate, with its flow and the theory where it stands, when gates
-    /// are given by chainage or the fairway bends or narrows.
+    /// are given by chainage or the fairway bends or narrows; on a two-way
+    /// fairway always, for each direction and for both.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub gates: Vec<GateSummary>,
+    /// On a two-way fairway, each direction's own summary, with the theory
+    /// at its half's width (the fields above are then the totals, beside
+    /// the theory of both halves).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub directions: Vec<DirectionSummary>,
     /// Wall-clock time of the simulation, s (the only field that is not
     /// reproducible).
     pub wall_s: f64,
+}
+
+/// One direction of a two-way run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DirectionSummary {
+    /// `"down"` (with increasing chainage, in the starboard half) or `"up"`.
+    pub direction: &'static str,
+    /// Width of its half at the entrance, from its bank to the divider, m.
+    pub lane_width_m: f64,
+    /// Its run, as a one-way run of its half: chainages, gates and region
+    /// are its own, from its entrance (the fairway's far end for `"up"`).
+    pub summary: RunSummary,
 }
 
 /// One gate of a run.
@@ -161,7 +197,8 @@ pub struct RunSummary {
 pub struct GateSummary {
     /// Chainage, m.
     pub chainage_m: f64,
-    /// The ships counted: `"down"` (the one direction of a one-way fairway).
+    /// The ships counted: `"down"`, `"up"` or `"both"` (a one-way fairway's
+    /// one direction is `"down"`).
     pub direction: &'static str,
     /// Crossings per hour of window.
     pub flow_ships_per_h: f64,
@@ -193,25 +230,212 @@ pub struct RunOutput {
     pub crossings: Vec<Crossing>,
     /// Relative positions sampled in the window.
     pub relative_positions: Vec<RelativePosition>,
-    /// Ships in the fairway at the end, front to back.
+    /// Ships in the fairway at the end, front to back (on a two-way
+    /// fairway, in `directions`).
+    pub final_ships: Vec<Ship>,
+    /// On a two-way fairway, each direction's run.
+    pub directions: Vec<DirectionOutput>,
+}
+
+/// One direction's run on a two-way fairway.
+#[derive(Debug, Clone)]
+pub struct DirectionOutput {
+    /// The direction.
+    pub direction: Direction,
+    /// Its one-way scenario ([`Scenario::direction`]).
+    pub scenario: Scenario,
+    /// Its gate crossings, in time order.
+    pub crossings: Vec<Crossing>,
+    /// Its ships at the end, in its own coordinates.
     pub final_ships: Vec<Ship>,
 }
 
 /// Runs `scenario` to the end of its window. `progress(done, total)` is
-/// called every few hundred steps.
+/// called every few hundred steps. A two-way fairway runs its two
+/// directions side by side, step by step.
 pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(u64, u64)) -> RunOutput {
     let started = Instant::now();
-    let mut sim = Simulation::new(scenario);
+    let directions = scenario.directions();
+    let mut sims: Vec<Simulation> = directions.iter().map(|(_, s)| Simulation::new(s)).collect();
     let steps = scenario.steps();
     for step in 0..steps {
-        sim.step();
+        for sim in &mut sims {
+            sim.step();
+        }
         if step % 256 == 255 {
             progress(step + 1, steps);
         }
     }
     progress(steps, steps);
     let wall_s = started.elapsed().as_secs_f64();
-    finish(&sim, steps, wall_s)
+    if scenario.traffic.is_one_way() {
+        return finish(&sims[0], steps, wall_s, false);
+    }
+    let mut outs: Vec<RunOutput> = sims
+        .iter()
+        .map(|s| finish(s, steps, wall_s, true))
+        .collect();
+    let up = outs.pop().expect("two directions");
+    let down = outs.pop().expect("two directions");
+    both_directions(scenario, [(&directions[0].1, down), (&directions[1].1, up)])
+}
+
+/// The water area and mean width of `scenario`'s density region.
+fn region_area_m2(scenario: &Scenario) -> (f64, f64) {
+    let spec = scenario.measure;
+    let region_length_m = spec.region_x1_m - spec.region_x0_m;
+    if scenario.waterway.is_uniform_straight() {
+        (
+            region_length_m * scenario.fairway.width_m,
+            scenario.fairway.width_m,
+        )
+    } else {
+        let area_m2 = scenario
+            .waterway
+            .area_m2(spec.region_x0_m, spec.region_x1_m);
+        (area_m2, area_m2 / region_length_m)
+    }
+}
+
+/// The run of a two-way fairway from its two directions' runs: totals at
+/// the fairway's own gates and region, beside the theory of both halves.
+fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunOutput {
+    let [(down_scenario, down), (up_scenario, up)] = parts;
+    let spec = whole.measure;
+    let mut merged: Vec<Crossing> = down
+        .crossings
+        .iter()
+        .chain(&up.crossings)
+        .copied()
+        .collect();
+    merged.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let gate = gate_flow(&merged, spec.window_start_s, spec.window_end_s);
+    let flow = gate.flow_ships_per_h;
+    let (d, u) = (&down.summary, &up.summary);
+    // Region totals: bows (density × area) add up over the two halves.
+    let (area_d_m2, _) = region_area_m2(down_scenario);
+    let (area_u_m2, _) = region_area_m2(up_scenario);
+    let (whole_area_m2, whole_width_m) = region_area_m2(whole);
+    let bows_d = d.density_per_km2 * area_d_m2;
+    let bows_u = u.density_per_km2 * area_u_m2;
+    let density_per_km2 = (bows_d + bows_u) / whole_area_m2;
+    let packing_rs = (d.packing_rs * area_d_m2 + u.packing_rs * area_u_m2) / whole_area_m2;
+    let weighted = |v: f64, w: f64| if w > 0.0 { v * w } else { 0.0 };
+    let space_mean_speed_kn = (weighted(d.space_mean_speed_kn, bows_d)
+        + weighted(u.space_mean_speed_kn, bows_u))
+        / (bows_d + bows_u);
+    let kv_ships_per_h = density_per_km2 / 1e6
+        * whole_width_m
+        * crate::model::units::kn_to_mps(space_mean_speed_kn)
+        * 3600.0;
+    let theory = d.theory.both_directions();
+    let mut warnings = Vec::new();
+    for (label, s) in [("down", d), ("up", u)] {
+        warnings.extend(s.warnings.iter().map(|w| format!("{label}: {w}")));
+    }
+    let l_m = whole.fairway.length_m;
+    let gates = d
+        .gates
+        .iter()
+        .zip(&u.gates)
+        .flat_map(|(gd, gu)| {
+            let up_gate = GateSummary {
+                chainage_m: l_m - gu.chainage_m,
+                direction: "up",
+                ..gu.clone()
+            };
+            let both = GateSummary {
+                chainage_m: gd.chainage_m,
+                direction: "both",
+                flow_ships_per_h: gd.flow_ships_per_h + gu.flow_ships_per_h,
+                crossings: gd.crossings + gu.crossings,
+                theory_ships_per_h: gd.theory_ships_per_h + gu.theory_ships_per_h,
+            };
+            [gd.clone(), up_gate, both]
+        })
+        .collect();
+    let summary = RunSummary {
+        name: whole.name.clone(),
+        seed: whole.seed,
+        flow_ships_per_h: flow,
+        crossings: gate.crossings,
+        headway_mean_s: gate.headway_mean_s,
+        headway_cv: gate.headway_cv,
+        density_per_km2,
+        packing_rs,
+        space_mean_speed_kn,
+        flow_over_kv: flow / kv_ships_per_h,
+        saturated: d.saturated && u.saturated,
+        ships_entered: d.ships_entered + u.ships_entered,
+        ships_exited: d.ships_exited + u.ships_exited,
+        ships_present: d.ships_present + u.ships_present,
+        intrusions: d.intrusions + u.intrusions,
+        clearance_violations: d.clearance_violations + u.clearance_violations,
+        conservation_failures: d.conservation_failures + u.conservation_failures,
+        theory,
+        ratio_to_eq10: flow / theory.eq10_ships_per_h,
+        ratio_to_strip: flow / theory.strip_ships_per_h,
+        ratio_to_lanes: flow / theory.lanes_ships_per_h,
+        packing_over_strip: packing_rs / theory.strip_packing_rs,
+        wind: d.wind.map(|w| WindSummary {
+            possible_strip_ships_per_h: 2.0 * w.possible_strip_ships_per_h,
+            possible_lanes_ships_per_h: 2.0 * w.possible_lanes_ships_per_h,
+            ratio_to_possible_strip: flow / (2.0 * w.possible_strip_ships_per_h),
+            ..w
+        }),
+        relative_samples: d.relative_samples + u.relative_samples,
+        warnings,
+        measured_nothing: d.measured_nothing || u.measured_nothing,
+        steps: d.steps,
+        ship_updates: d.ship_updates + u.ship_updates,
+        fairway_length_m: d.fairway_length_m,
+        bottleneck: d.bottleneck.map(|b| Bottleneck {
+            width_m: 2.0 * b.width_m,
+            strip_ships_per_h: 2.0 * b.strip_ships_per_h,
+            ..b
+        }),
+        sections: d
+            .sections
+            .iter()
+            .map(SectionTheory::both_directions)
+            .collect(),
+        gates,
+        directions: [
+            (Direction::Down, down_scenario, d),
+            (Direction::Up, up_scenario, u),
+        ]
+        .into_iter()
+        .map(|(dir, s, summary)| DirectionSummary {
+            direction: dir.label(),
+            lane_width_m: s.entrance_width_m(),
+            summary: summary.clone(),
+        })
+        .collect(),
+        wall_s: d.wall_s,
+    };
+    let mut relative_positions = down.relative_positions;
+    relative_positions.extend(up.relative_positions);
+    RunOutput {
+        summary,
+        theory: whole.theory.clone(),
+        crossings: merged,
+        relative_positions,
+        final_ships: Vec::new(),
+        directions: vec![
+            DirectionOutput {
+                direction: Direction::Down,
+                scenario: down_scenario.clone(),
+                crossings: down.crossings,
+                final_ships: down.final_ships,
+            },
+            DirectionOutput {
+                direction: Direction::Up,
+                scenario: up_scenario.clone(),
+                crossings: up.crossings,
+                final_ships: up.final_ships,
+            },
+        ],
+    }
 }
 
 fn wind_summary(scenario: &Scenario, flow: f64) -> Option<WindSummary> {
@@ -293,9 +517,10 @@ fn gate_summaries(
     sections: &[crate::scenario::SectionTheory],
     first_flow: f64,
     first_crossings: u64,
+    always: bool,
 ) -> Vec<GateSummary> {
     let gates_m: Vec<f64> = if scenario.gates_m.is_empty() {
-        if sections.is_empty() {
+        if sections.is_empty() && !always {
             return Vec::new();
         }
         vec![scenario.measure.gate_x_m]
@@ -334,23 +559,15 @@ fn gate_summaries(
         .collect()
 }
 
-fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
+/// The run of one simulation; `all_gates`: list the gates even on a
+/// straight fairway of one width without a gate list (one direction of a
+/// two-way run).
+fn finish(sim: &Simulation, steps: u64, wall_s: f64, all_gates: bool) -> RunOutput {
     let scenario = sim.scenario();
     let theory = scenario.theory.clone();
     let spec = scenario.measure;
     let gate = gate_flow(sim.crossings(), spec.window_start_s, spec.window_end_s);
-    let region_length_m = spec.region_x1_m - spec.region_x0_m;
-    let (region_area_m2, region_width_m) = if scenario.waterway.is_uniform_straight() {
-        (
-            region_length_m * scenario.fairway.width_m,
-            scenario.fairway.width_m,
-        )
-    } else {
-        let area_m2 = scenario
-            .waterway
-            .area_m2(spec.region_x0_m, spec.region_x1_m);
-        (area_m2, area_m2 / region_length_m)
-    };
+    let (region_area_m2, region_width_m) = region_area_m2(scenario);
     let region = sim.region().stats(region_area_m2);
     let counters = *sim.counters();
     let alongside = TheoryAlongside::from(&theory);
@@ -402,8 +619,9 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
                 width_m: s.usable_width_m,
                 strip_ships_per_h: s.strip_ships_per_h,
             }),
-        gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings),
+        gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings, all_gates),
         sections,
+        directions: Vec::new(),
         relative_samples: sim.relative_positions().len() as u64,
         warnings: run_warnings(
             scenario,
@@ -423,5 +641,6 @@ fn finish(sim: &Simulation, steps: u64, wall_s: f64) -> RunOutput {
         crossings: sim.crossings().to_vec(),
         relative_positions: sim.relative_positions().to_vec(),
         final_ships: sim.ships().to_vec(),
+        directions: Vec::new(),
     }
 }

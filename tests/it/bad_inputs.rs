@@ -92,6 +92,18 @@ fn huge_or_tiny_scenario_values_are_refused_with_their_key() {
         &["demand.ships_per_h", "10000 ships/h"],
     );
     run_with("time.dt_s=1e-9", &["time.dt_s", "steps"]);
+    // Two-way settings on a one-way fairway, and halves too narrow.
+    run_with(
+        "traffic.separation_m=10",
+        &["traffic.separation_m", "two-way traffic only"],
+    );
+    run_with_all(
+        &[
+            "traffic.directions=\"two-way\"",
+            "traffic.passing_distance_m=200",
+        ],
+        &["traffic.passing_distance_m", "leave each direction 25.0 m"],
+    );
 }
 
 #[test]

@@ -21,5 +21,6 @@ mod scenario_resolve;
 mod strip_properties;
 mod sweep_shards;
 mod sweep_status;
+mod two_way;
 mod waterways;
 mod wind_in_runs;
