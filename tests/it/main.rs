@@ -10,6 +10,7 @@ mod cli_run;
 mod cli_wind;
 mod common;
 mod engine_invariants;
+mod entry_policies;
 mod flow_vs_theory;
 mod golden_keihin;
 mod layers;

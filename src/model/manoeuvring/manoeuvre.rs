@@ -275,6 +275,32 @@ mod tests {
     }
 
     #[test]
+    fn the_first_zigzag_switch_comes_when_the_closed_form_heading_reaches_it() {
+        // K′ = 2, T′ = 1, L = 100 m, V = 6 m/s: K = 0.12 /s, T = 16.667 s;
+        // the rudder reaches 10° after 10/2.32 = 4.310 s and holds. The
+        // heading then follows `heading_after_ramp_rad` (first order: T2 =
+        // T3 = 0); the switch is the first 0.02 s step at or past 10°.
+        let sh = ship(2.0, 1.0);
+        let model = sh.model().as_second_order();
+        let (rudder, switch) = (10f64.to_radians(), 10f64.to_radians());
+        let ramp_s = 10.0 / sh.rudder_rate_deg_per_s;
+        let (mut lo, mut hi) = (ramp_s, 200.0);
+        assert!(model.heading_after_ramp_rad(rudder, ramp_s, lo) < switch);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if model.heading_after_ramp_rad(rudder, ramp_s, mid) < switch {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let z = zigzag(&sh, 10.0, 10.0);
+        let t = z.time_to_first_switch_s;
+        assert!(t >= lo - 1e-3 && t < lo + DT_S + 1e-3, "{t} vs {lo}");
+        assert!((lo - 23.0).abs() < 3.0, "{lo}");
+    }
+
+    #[test]
     fn larger_lag_means_larger_advance_and_overshoot() {
         let quick = ship(2.0, 1.0);
         let slow = ship(2.0, 3.0);

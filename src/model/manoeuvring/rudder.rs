@@ -102,7 +102,9 @@ pub fn nk_eq9_ae_over_ld(h: &Hull, speed_kn: f64, t_s: f64) -> f64 {
 /// The NK proposal's rudder-area ratio `A_R/(L d)` for the rule's steering
 /// time `t_s` (28 s): eq. 4 solved for `A_e` (by bisection, whichever of
 /// eq. 6 or 7 governs), then eq. 5 from `A_e` to `A_R`. `None` when no area
-/// allows `t_s` (`7.22 L/V ≤ t_s`: the ship is too short or too fast).
+/// allows `t_s` (`7.22 L/V ≤ t_s`: the ship is too short or too fast), or
+/// only an effective area above the hull's lateral plane (`A_e/(L d) > 1`)
+/// would.
 pub fn nk(h: &Hull, nk: &NkInputs, t_s: f64) -> Option<f64> {
     let time = |ae: f64| nk_steering_time_s(h, nk.speed_kn, ae);
     // Eq. 4 holds for R/L < 13.3, i.e. above A_e/(L d) = (R/L · A_e/(L d))/13.3;
@@ -196,6 +198,32 @@ mod tests {
         };
         let ar = nk(&h, &inputs, 28.0).unwrap();
         assert!((ar * effective_area_factor(&inputs) - ae9).abs() < 1e-9);
+    }
+
+    #[test]
+    fn nk_refuses_a_rudder_larger_than_the_lateral_plane() {
+        // L = 100, B = 15, d = 6, C_B = 0.7 at 25.65 kn: 7.22 L/V = 28.148 s,
+        // just above the 28 s rule. B C_B/L = 0.105 and R/L = 0.0248 at
+        // A_e/(L d) = 1, so eq. 4 allows 28.148 (1 − 0.105/13.275) = 27.925
+        // s there: only an area about 1.5 times the lateral plane would do.
+        let h = Hull {
+            lpp_m: 100.0,
+            beam_m: 15.0,
+            draught_m: 6.0,
+            cb: 0.7,
+        };
+        let speed_kn = 25.65;
+        assert!((nk_steering_time_s(&h, speed_kn, 1.0) - 27.925).abs() < 1e-3);
+        assert!(nk_steering_time_s(&h, speed_kn, 2.0) > 28.0);
+        let inputs = NkInputs {
+            speed_kn,
+            propeller_diameter_m: 3.0,
+            rudder_height_m: 4.0,
+            aspect_ratio: 1.6,
+        };
+        assert_eq!(nk(&h, &inputs, 28.0), None);
+        // A little slower, 27.5 s is allowed by a real rudder.
+        assert!(nk(&h, &inputs, 27.5).is_some_and(|a| a > 0.0 && a < 1.0));
     }
 
     #[test]
