@@ -17,7 +17,12 @@ use parry2d::query::PointQuery;
 use proptest::prelude::*;
 
 fn scenario(fairway: &str, time: &str) -> Scenario {
-    let text = format!(
+    let text = scenario_text(fairway, time);
+    parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn scenario_text(fairway: &str, time: &str) -> String {
+    format!(
         r#"name = "waterway"
 seed = 7
 [fairway]
@@ -32,8 +37,7 @@ lateral_speed_mps = 0.5
 [time]
 {time}
 "#
-    );
-    parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}"))
+    )
 }
 
 /// Runs `steps` steps and checks, at every step, that every bow keeps its
@@ -88,6 +92,21 @@ fn a_narrowing_is_passed_without_intrusions_or_grounding() {
     assert_eq!(s.fairway.width_m, 250.0);
     let sim = run_checked(&s, 3000);
     assert!(sim.counters().exited > 20, "{:?}", sim.counters());
+}
+
+#[test]
+fn ships_held_at_a_taper_at_two_second_steps_stop_inside_their_band() {
+    // Shifting across at only 0.05 m/s, ships from the wide part cannot
+    // merge in time: the bank bound holds them at the taper, one step of
+    // 2 s looked ahead (v dt, not v or v/dt).
+    let text = scenario_text(
+        "length_m = 6000.0\nwidth_profile = [[0.0, 1000.0], [1500.0, 1000.0], [2000.0, 250.0]]",
+        "dt_s = 2.0\nwarmup_h = 0.5\nmeasure_h = 0.5",
+    )
+    .replace("lateral_speed_mps = 0.5", "lateral_speed_mps = 0.05");
+    let s = parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    let sim = run_checked(&s, 1500);
+    assert!(sim.counters().entered > 20, "{:?}", sim.counters());
 }
 
 #[test]

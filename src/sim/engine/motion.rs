@@ -560,6 +560,28 @@ mod tests {
     }
 
     #[test]
+    fn at_half_second_steps_the_rule_caps_the_step_and_braking_sheds_a_dt() {
+        // The leader at 2 m/s, its area's edge at 800 m; the follower 1 m
+        // short at 2 m/s, dt = 0.5 s. Gipps allows √(2² + 2·0.5·1) = 2.236
+        // m/s, the rule only (1 m − 1e-6)/0.5 s = 2 m/s, within the ±0.25
+        // m/s a step allows: the step ends on the edge.
+        let p = MotionParams {
+            dt_s: 0.5,
+            ..params(0.0)
+        };
+        let ships = [ship(0, 1000.0, 2.0), ship(1, 799.0, 2.0)];
+        let m = steered_move(&ships, &grid(&ships), &p, 1);
+        assert!((m.speed_mps - (2.0 - 2e-6)).abs() < 1e-9, "{}", m.speed_mps);
+        assert!((m.advance_m - (1.0 - 1e-6)).abs() < 1e-9);
+        // Half a metre short of a stopped leader's edge at 4 m/s: it would
+        // stop, but sheds only 0.5 m/s² × 0.5 s.
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 799.5, 4.0)];
+        let m = steered_move(&ships, &grid(&ships), &p, 1);
+        assert!((m.speed_mps - 3.75).abs() < 1e-12, "{}", m.speed_mps);
+        assert!((m.advance_m - 1.875).abs() < 1e-12);
+    }
+
+    #[test]
     fn the_speed_changes_by_a_dt_of_acceleration_at_any_step() {
         // dt = 0.5 s at 0.5 m/s²: from 2 m/s to 2.25 m/s, not 2.5 or 3.
         let ships = [ship(0, 500.0, 2.0)];
