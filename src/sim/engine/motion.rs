@@ -582,6 +582,20 @@ mod tests {
     }
 
     #[test]
+    fn the_leader_ahead_is_found_at_steps_shorter_than_a_metre() {
+        // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
+        // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
+        // 800 m; the bow 0.2 m short of it may go to the edge, no further.
+        let p = MotionParams {
+            dt_s: 0.1,
+            ..params(0.0)
+        };
+        let ships = [ship(0, 1000.0, 5.0), ship(1, 799.8, 5.0)];
+        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        assert!((bound - 800.0).abs() < 1e-5, "{bound}");
+    }
+
+    #[test]
     fn the_speed_changes_by_a_dt_of_acceleration_at_any_step() {
         // dt = 0.5 s at 0.5 m/s²: from 2 m/s to 2.25 m/s, not 2.5 or 3.
         let ships = [ship(0, 500.0, 2.0)];
