@@ -15,6 +15,11 @@ const WIDTH_PX: f64 = 1400.0;
 /// Margin around the fairway, px.
 const MARGIN_PX: f64 = 30.0;
 
+/// A clearance line: grey, dashed.
+const BANK_CLEARANCE_STYLE: &str = r##"stroke="#7f8c8d" stroke-dasharray="6 4""##;
+/// The edge of a two-way fairway's divider zone: purple, dotted.
+const DIVIDER_STYLE: &str = r##"stroke="#8e44ad" stroke-dasharray="2 3""##;
+
 /// The opening of a picture `height_px` tall, on white.
 fn svg_open(height_px: f64) -> String {
     let mut svg = String::new();
@@ -91,26 +96,26 @@ fn render_window(
         width_m * scale
     );
     let b_m = scenario.reference.bank_clearance_m;
-    let mut clearance_y_m = vec![b_m, width_m - b_m];
+    let mut lines = vec![
+        (b_m, BANK_CLEARANCE_STYLE),
+        (width_m - b_m, BANK_CLEARANCE_STYLE),
+    ];
     if !scenario.traffic.is_one_way() {
         // Each half's clearance from the divider, and the divider zone.
         let d_m = scenario.traffic.divider_m();
-        clearance_y_m.extend([width_m / 2.0 - d_m - b_m, width_m / 2.0 + d_m + b_m]);
-        for y_m in [width_m / 2.0 - d_m, width_m / 2.0 + d_m] {
-            let _ = writeln!(
-                svg,
-                r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#8e44ad" stroke-dasharray="2 3"/>"##,
-                px(x0_m),
-                py(y_m),
-                px(x1_m),
-                py(y_m)
-            );
-        }
+        lines = vec![
+            (width_m / 2.0 - d_m, DIVIDER_STYLE),
+            (width_m / 2.0 + d_m, DIVIDER_STYLE),
+            (b_m, BANK_CLEARANCE_STYLE),
+            (width_m - b_m, BANK_CLEARANCE_STYLE),
+            (width_m / 2.0 - d_m - b_m, BANK_CLEARANCE_STYLE),
+            (width_m / 2.0 + d_m + b_m, BANK_CLEARANCE_STYLE),
+        ];
     }
-    for y_m in clearance_y_m {
+    for (y_m, style) in lines {
         let _ = writeln!(
             svg,
-            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" stroke="#7f8c8d" stroke-dasharray="6 4"/>"##,
+            r##"<line x1="{:.1}" y1="{:.1}" x2="{:.1}" y2="{:.1}" {style}/>"##,
             px(x0_m),
             py(y_m),
             px(x1_m),
@@ -272,15 +277,12 @@ pub fn render_waterway(scenario: &Scenario, groups: &[(&Waterway, &[Ship])]) -> 
         }));
         let _ = writeln!(
             svg,
-            r##"<polyline points="{edge}" fill="none" stroke="#7f8c8d" stroke-dasharray="6 4"/>"##
+            r##"<polyline points="{edge}" fill="none" {BANK_CLEARANCE_STYLE}/>"##
         );
         if !scenario.traffic.is_one_way() {
             // The divider zone, and each half's clearance from it.
             let d_m = scenario.traffic.divider_m();
-            for (n_m, style) in [
-                (d_m, r##"stroke="#8e44ad" stroke-dasharray="2 3""##),
-                (d_m + c_m, r##"stroke="#7f8c8d" stroke-dasharray="6 4""##),
-            ] {
+            for (n_m, style) in [(d_m, DIVIDER_STYLE), (d_m + c_m, BANK_CLEARANCE_STYLE)] {
                 let line = polyline(
                     &mut chainages
                         .iter()
