@@ -158,6 +158,27 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_relative_wind_adds_the_ships_own_speed_by_hand() {
+        // 10 m/s on a ship at 5 m/s. From ahead: 15 m/s at 0°. From astern:
+        // 5 m/s at 180°. From 60° off the bow: the air moves by
+        // (−10 cos 60° − 5, −10 sin 60°) = (−10, −8.6603) relative to the
+        // ship, 13.2288 m/s from atan2(8.6603, 10) = 40.893° off the bow.
+        let (u, theta) = relative_wind(10.0, 0.0, 5.0);
+        assert!(
+            (u - 15.0).abs() < 1e-12 && theta.abs() < 1e-9,
+            "{u} {theta}"
+        );
+        let (u, theta) = relative_wind(10.0, 180.0, 5.0);
+        assert!(
+            (u - 5.0).abs() < 1e-12 && (theta - 180.0).abs() < 1e-9,
+            "{u} {theta}"
+        );
+        let (u, theta) = relative_wind(10.0, 60.0, 5.0);
+        assert!((u - 13.228_757).abs() < 1e-6, "{u}");
+        assert!((theta - 40.893_395).abs() < 1e-6, "{theta}");
+    }
+
+    #[test]
     fn a_beam_wind_widens_a_cargo_ship_by_hand_worked_numbers() {
         // Wind 15 m/s from the beam on a ship at 5 m/s: relative wind
         // √(15² + 5²) = 15.8114 m/s at atan2(15, 5) = 71.565° off the bow,

@@ -365,4 +365,103 @@ mod tests {
         let ys = boundary_crossings(&a, &b, 110.0);
         assert!((ys[0] - 75.0).abs() < 1e-9, "{ys:?}");
     }
+
+    fn entering(s_m: f64) -> Ship {
+        Ship {
+            id: 9,
+            x_m: 0.0,
+            y_m: 50.0,
+            speed_mps: 5.0,
+            desired_speed_mps: 5.0,
+            lpp_m: 25.0,
+            loa_m: 26.0,
+            breadth_m: 5.0,
+            r_m: 200.0,
+            s_m,
+            y_min_m: 50.0,
+            y_max_m: 450.0,
+            bank_clearance_m: 50.0,
+            merge_y_m: None,
+            entered_s: 0.0,
+            steering: crate::fleet::ship::Steering::default(),
+        }
+    }
+
+    fn near(x_m: f64, y_m: f64) -> NearShip {
+        NearShip {
+            area: PlacedArea {
+                x_m,
+                y_m,
+                r_m: 200.0,
+                s_m: 100.0,
+            },
+            speed_mps: 5.0,
+        }
+    }
+
+    #[test]
+    fn earliest_breaks_a_tie_in_time_towards_the_nearer_bank() {
+        // 500 m wide, bands 50–450 m, s = 100 m. Three ships 10 m in, at
+        // 5 m/s: at the starboard clearance (50), at 330 and at the port
+        // clearance (450), so both band edges are taken. 150 m and 230 m,
+        // exactly s from a bow (on its area's edge, which does not hold a
+        // bow abreast), are both free already, a tie; 150 m lies nearer a
+        // bank (150 against 230 m), although 230 m is found first.
+        let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
+        let ships = [near(10.0, 330.0), near(10.0, 50.0), near(10.0, 450.0)];
+        let (y_m, open) = planner.earliest(&entering(100.0), &ships, 60.0);
+        assert_eq!(y_m, 150.0);
+        assert_eq!(open.free_since_s, f64::NEG_INFINITY);
+    }
+
+    #[test]
+    fn random_entry_draws_only_where_the_band_leaves_a_choice() {
+        // A band of one y (a ship as wide as the fairway allows) enters
+        // there without a draw; a band with room draws once.
+        use rand::{RngExt, SeedableRng};
+        let mut planner = EntryPlanner::new(EntryPolicy::Random, 500.0, Vec::new(), None);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut untouched = rng.clone();
+        let one_y = Ship {
+            y_min_m: 250.0,
+            y_max_m: 250.0,
+            ..entering(100.0)
+        };
+        let placed = planner.try_enter(&one_y, &[], 0.0, (0.0, 1.0), &mut rng);
+        assert_eq!(placed.map(|p| p.y_m), Some(250.0));
+        assert_eq!(rng.random::<u64>(), untouched.random::<u64>());
+        let roomy = Ship {
+            id: 10,
+            ..entering(100.0)
+        };
+        let placed = planner
+            .try_enter(&roomy, &[], 0.0, (1.0, 2.0), &mut rng)
+            .expect("an empty entrance");
+        assert!((50.0..=450.0).contains(&placed.y_m));
+        assert_ne!(rng.random::<u64>(), untouched.random::<u64>());
+    }
+
+    #[test]
+    fn lattice_slots_come_in_time_order_ties_to_the_lower_row() {
+        // Three rows, a slot every 10 s, odd rows half a period later: rows
+        // 0 and 2 tie at 0 s, then row 1 at 5 s.
+        let mut slots = LatticeSlots::new(vec![50.0, 150.0, 250.0], 10.0);
+        let mut order = Vec::new();
+        for _ in 0..6 {
+            let (row, t_s) = slots.next();
+            order.push((row, t_s));
+            slots.next_index[row] += 1;
+        }
+        assert_eq!(
+            order,
+            [
+                (0, 0.0),
+                (2, 0.0),
+                (1, 5.0),
+                (0, 10.0),
+                (2, 10.0),
+                (1, 15.0)
+            ]
+        );
+    }
 }
