@@ -201,6 +201,19 @@ mod tests {
     }
 
     #[test]
+    fn the_effective_area_factor_by_hand() {
+        // Eq. 5: D = 8 m, h = 10 m, Λ = 1.6: (0.6 + 0.4·0.8)/(0.45 +
+        // 0.675/1.6) = 0.92/0.871875 = 1.055197.
+        let inputs = NkInputs {
+            speed_kn: 15.0,
+            propeller_diameter_m: 8.0,
+            rudder_height_m: 10.0,
+            aspect_ratio: 1.6,
+        };
+        assert!((effective_area_factor(&inputs) - 1.055_197).abs() < 1e-6);
+    }
+
+    #[test]
     fn nk_refuses_a_rudder_larger_than_the_lateral_plane() {
         // L = 100, B = 15, d = 6, C_B = 0.7 at 25.65 kn: 7.22 L/V = 28.148 s,
         // just above the 28 s rule. B C_B/L = 0.105 and R/L = 0.0248 at

@@ -88,3 +88,20 @@ pub fn isherwood(p: &ShipParameters, angle_deg: f64, term: SeTerm) -> Coefficien
         cn: sign * (n0 + f * (n1 - n0)),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_absmax_se_term_moves_a_coefficient_away_from_zero() {
+        // 1.96 · 0.1 = 0.196: 0.3 becomes 0.496 and −0.5 becomes −0.696
+        // (not −0.304); at 0 both are as large, and + is taken.
+        assert!((with_se(0.3, 0.1, SeTerm::AbsMax) - 0.496).abs() < 1e-12);
+        assert!((with_se(-0.5, 0.1, SeTerm::AbsMax) + 0.696).abs() < 1e-12);
+        assert!((with_se(0.0, 0.1, SeTerm::AbsMax) - 0.196).abs() < 1e-12);
+        assert!((with_se(-0.5, 0.1, SeTerm::Plus) + 0.304).abs() < 1e-12);
+        assert!((with_se(-0.5, 0.1, SeTerm::Minus) + 0.696).abs() < 1e-12);
+        assert_eq!(with_se(-0.5, 0.1, SeTerm::Zero), -0.5);
+    }
+}

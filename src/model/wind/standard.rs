@@ -78,6 +78,17 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_cargo_coefficient_by_hand() {
+        // Eq. 5: 1.325 − 0.050 cos 2θ − 0.350 cos 4θ − 0.175 cos 6θ.
+        // θ = 0: 1.325 − 0.575 = 0.75; θ = 30°: 1.325 − 0.025 + 0.175 +
+        // 0.175 = 1.65; θ = 90°: 1.325 + 0.050 − 0.350 + 0.175 = 1.2.
+        for (angle_deg, cw) in [(0.0, 0.75), (30.0, 1.65), (90.0, 1.2)] {
+            let got = standard_cw(StandardClass::Cargo, angle_deg);
+            assert!((got - cw).abs() < 1e-12, "{angle_deg}: {got}");
+        }
+    }
+
+    #[test]
     fn iwai_direction_by_hand() {
         // θ = 45°: u = 0.5, φ = (1 − 0.075 − 0.2) · 90 = 65.25°; mirrored
         // about 90° at 135°: 114.75°.

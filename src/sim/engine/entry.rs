@@ -464,4 +464,43 @@ mod tests {
             ]
         );
     }
+
+    #[test]
+    fn an_area_edge_meets_the_level_limit_of_a_narrower_ship_behind() {
+        // Edge area at x = 100 (r 200, s 100), a ship of s 80 50 m behind
+        // it: 50 m into the area its edge is s √(1 − (50/200)²) = 96.825 m
+        // to each side of its centre line, where the entering ship (s 100)
+        // meets the other's "not level with" limit.
+        let edge = PlacedArea {
+            x_m: 100.0,
+            y_m: 200.0,
+            r_m: 200.0,
+            s_m: 100.0,
+        };
+        let level = PlacedArea {
+            x_m: 50.0,
+            y_m: 400.0,
+            r_m: 160.0,
+            s_m: 80.0,
+        };
+        let eta = 100.0 * (1.0f64 - 0.0625).sqrt();
+        for (a, b) in [(edge, level), (level, edge)] {
+            let ys = boundary_crossings(&a, &b, 100.0);
+            assert_eq!(ys.len(), 2, "{ys:?}");
+            assert!((ys[0] - (200.0 - eta)).abs() < 1e-9, "{ys:?}");
+            assert!((ys[1] - (200.0 + eta)).abs() < 1e-9, "{ys:?}");
+        }
+        // A ship behind as wide as the entering one sets no such limit.
+        assert!(
+            boundary_crossings(
+                &edge,
+                &PlacedArea {
+                    s_m: 100.0,
+                    ..level
+                },
+                100.0
+            )
+            .is_empty()
+        );
+    }
 }

@@ -582,6 +582,23 @@ mod tests {
     }
 
     #[test]
+    fn a_follower_is_found_behind_a_shift_at_steps_shorter_than_a_metre() {
+        // dt = 0.1 s: shifting to y = 150 with the bow at 1000.5 m would put
+        // the ship at 900 m, 100 m behind on that line, inside its area.
+        let p = MotionParams {
+            dt_s: 0.1,
+            ..params(0.5)
+        };
+        let mut behind = ship(1, 900.0, 5.0);
+        behind.y_m = 150.0;
+        let ships = [ship(0, 1000.0, 5.0), behind];
+        let g = grid(&ships);
+        assert!(!followers_clear(&ships, &g, &p, 0, 1000.5, 150.0));
+        // To y = 40 it would be 110 m across, more than s = 100 m: clear.
+        assert!(followers_clear(&ships, &g, &p, 0, 1000.5, 40.0));
+    }
+
+    #[test]
     fn the_leader_ahead_is_found_at_steps_shorter_than_a_metre() {
         // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
         // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
