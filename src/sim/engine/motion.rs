@@ -599,6 +599,19 @@ mod tests {
     }
 
     #[test]
+    fn the_leader_ahead_is_found_at_two_second_steps() {
+        // dt = 2 s at 5 m/s: a step is 10 m, so a leader whose area ends 8 m
+        // ahead (its bow 208 m ahead) is within reach and must be found.
+        let p = MotionParams {
+            dt_s: 2.0,
+            ..params(0.0)
+        };
+        let ships = [ship(0, 1000.0, 5.0), ship(1, 792.0, 5.0)];
+        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        assert!((bound - 800.0).abs() < 1e-5, "{bound}");
+    }
+
+    #[test]
     fn the_leader_ahead_is_found_at_steps_shorter_than_a_metre() {
         // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
         // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
