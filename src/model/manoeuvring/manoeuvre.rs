@@ -301,6 +301,41 @@ mod tests {
     }
 
     #[test]
+    fn the_first_overshoot_follows_the_closed_form_by_superposition() {
+        // The K–T model is linear: after the switch at t_w the rudder ramps
+        // from +10° to −10°, i.e. a ramp of −20° over twice the time added to
+        // the first. The heading is the first ramp's closed form less that of
+        // a 20° ramp started at t_w; the overshoot is its largest excess over
+        // 10° (found on a 0.01 s grid once the second ramp is over): 7.5007°.
+        let sh = ship(2.0, 1.0);
+        let model = sh.model().as_second_order();
+        let (rudder, switch) = (10f64.to_radians(), 10f64.to_radians());
+        let ramp_s = 10.0 / sh.rudder_rate_deg_per_s;
+        let z = zigzag(&sh, 10.0, 10.0);
+        let t_w = z.time_to_first_switch_s;
+        let heading = |t: f64| {
+            model.heading_after_ramp_rad(rudder, ramp_s, t)
+                - model.heading_after_ramp_rad(2.0 * rudder, 2.0 * ramp_s, t - t_w)
+        };
+        let start = t_w + 2.0 * ramp_s;
+        let (peak_t, peak) = (0..20_000)
+            .map(|k| start + 0.01 * f64::from(k))
+            .map(|t| (t, heading(t)))
+            .fold((start, f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+        assert!(
+            peak_t > start + 1.0,
+            "the peak lies inside the second ramp: {peak_t}"
+        );
+        let overshoot_deg = (peak - switch).to_degrees();
+        assert!(
+            (z.first_overshoot_deg - overshoot_deg).abs() < 1e-3,
+            "{} vs {overshoot_deg}",
+            z.first_overshoot_deg
+        );
+        assert!(overshoot_deg > 1.0, "{overshoot_deg}");
+    }
+
+    #[test]
     fn larger_lag_means_larger_advance_and_overshoot() {
         let quick = ship(2.0, 1.0);
         let slow = ship(2.0, 3.0);

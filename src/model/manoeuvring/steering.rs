@@ -32,3 +32,18 @@ pub fn steering_time_s(rudder_deg: f64, rate_deg_per_s: f64) -> f64 {
 pub fn yamamoto_steering_time_s(lag_t_s: f64) -> f64 {
     0.96 * lag_t_s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steering_times_by_hand() {
+        // 35° at the rule's 65/28 °/s: 35 · 28/65 = 15.0769 s; either side.
+        let rate = rule_rate_deg_per_s();
+        assert!((steering_time_s(35.0, rate) - 15.076_923).abs() < 1e-6);
+        assert_eq!(steering_time_s(-35.0, rate), steering_time_s(35.0, rate));
+        // Yamamoto: 0.96 T, 24 s for T = 25 s.
+        assert!((yamamoto_steering_time_s(25.0) - 24.0).abs() < 1e-12);
+    }
+}
