@@ -128,6 +128,37 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_turning_track_is_the_integral_of_its_heading() {
+        // Independently of the stepper: Simpson's rule over the track's own
+        // headings, x = V ∫ cos ψ dt and y = V ∫ sin ψ dt, after 60 s of a
+        // 35° turn (K = 0.1 /s, T = 10 s, 5 m/s). A heading taken half a
+        // step late would put the bow about 0.1 m off.
+        let model = FirstOrder {
+            k_per_s: 0.1,
+            t_s: 10.0,
+        };
+        let track = turning_track(&model, 5.0, 35.0, 60.0);
+        let n = (60.0 / DT_S).round() as usize;
+        assert_eq!(n % 2, 0);
+        let simpson = |f: &dyn Fn(f64) -> f64| {
+            let w = |k: usize| {
+                if k == 0 || k == n {
+                    1.0
+                } else if k % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                }
+            };
+            (0..=n).map(|k| w(k) * f(track[k].2)).sum::<f64>() * DT_S / 3.0 * 5.0
+        };
+        let (x, y) = (simpson(&|p| p.cos()), simpson(&|p| p.sin()));
+        assert!(track[n].2 > 1.5, "turned {} rad", track[n].2);
+        assert!((track[n].0 - x).abs() < 1e-3, "{} vs {x}", track[n].0);
+        assert!((track[n].1 - y).abs() < 1e-3, "{} vs {y}", track[n].1);
+    }
+
+    #[test]
     fn the_turning_track_follows_the_ramped_rudder_in_closed_form() {
         // K = 0.05 /s, T = 10 s, 10° of rudder ramped at the gear rate
         // (t1 = 10 / 2.3214 = 4.308 s): at 60 s the heading is the closed

@@ -596,6 +596,11 @@ mod tests {
         assert!(!followers_clear(&ships, &g, &p, 0, 1000.5, 150.0));
         // To y = 40 it would be 110 m across, more than s = 100 m: clear.
         assert!(followers_clear(&ships, &g, &p, 0, 1000.5, 40.0));
+        // A follower on the bank itself (y = 0), 50 m across from y = 50.
+        let mut on_bank = ship(1, 900.0, 5.0);
+        on_bank.y_m = 0.0;
+        let ships = [ship(0, 1000.0, 5.0), on_bank];
+        assert!(!followers_clear(&ships, &grid(&ships), &p, 0, 1000.5, 50.0));
     }
 
     #[test]
