@@ -2,8 +2,7 @@
 //! Fujii Table 3).
 //!
 //! `Lpp = factor × LOA`, with the factor constant on bands of LOA. The table
-//! covers LOA from 10 m to 320 m; outside it the end factors are extended,
-//! and [`table3_covers_loa`] tells the caller so.
+//! covers LOA from 10 m to 320 m; outside it the end factors are extended.
 //!
 //! # References
 //! Fujii (`docs/models.md` References 1), §1.4, Table 3.
@@ -17,11 +16,6 @@ pub const TABLE_3: [(f64, f64); 5] = [
     (160.0, 0.93),
     (320.0, 0.95),
 ];
-
-/// Smallest LOA (m) that Table 3 covers.
-pub const TABLE_3_LOA_MIN_M: f64 = 10.0;
-/// Largest LOA (m) that Table 3 covers.
-pub const TABLE_3_LOA_MAX_M: f64 = 320.0;
 
 /// The Table 3 factor `Lpp / LOA` for a ship of overall length `loa_m`.
 ///
@@ -63,11 +57,6 @@ pub fn loa_from_lpp(lpp_m: f64) -> f64 {
         lower_m = upper_m;
     }
     lpp_m / TABLE_3[TABLE_3.len() - 1].1
-}
-
-/// Whether `loa_m` is inside the 10–320 m range of Table 3.
-pub fn table3_covers_loa(loa_m: f64) -> bool {
-    (TABLE_3_LOA_MIN_M..=TABLE_3_LOA_MAX_M).contains(&loa_m)
 }
 
 #[cfg(test)]
