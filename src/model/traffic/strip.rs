@@ -202,6 +202,20 @@ mod tests {
     use super::*;
 
     #[test]
+    fn rows_exactly_on_the_feasibility_boundary_are_kept() {
+        // Band 1.5 d: four rows are v = d/2 apart, so rows two apart are
+        // exactly d apart (2v = d), pitch √3 d: 4/√3 = 2.3094 per d. Three
+        // rows (v = 3d/4, pitch 2√(1 − 9/16) d = 1.3229 d) give only 2.2678.
+        let best = best_staggered(1.5, 1.0);
+        assert_eq!(best.rows, 4);
+        assert!((best.linear_density_per_m() - 4.0 / 3f64.sqrt()).abs() < 1e-12);
+        let three = staggered(3, 1.5, 1.0).unwrap();
+        assert!(
+            (three.linear_density_per_m() - 3.0 / (2.0 * (1.0f64 - 0.5625).sqrt())).abs() < 1e-12
+        );
+    }
+
+    #[test]
     fn one_row_when_there_is_no_band() {
         let best = best_staggered(0.0, 2.0);
         assert_eq!(best.rows, 1);
