@@ -202,6 +202,13 @@ mod tests {
     use super::*;
 
     #[test]
+    fn no_rows_is_no_arrangement() {
+        assert_eq!(staggered(0, 1.0, 1.0), None);
+        assert_eq!(staggered(2, 0.0, 1.0), None);
+        assert_eq!(staggered(1, 0.0, 1.0).map(|s| s.pitch), Some(1.0));
+    }
+
+    #[test]
     fn rows_exactly_on_the_feasibility_boundary_are_kept() {
         // Band 1.5 d: four rows are v = d/2 apart, so rows two apart are
         // exactly d apart (2v = d), pitch √3 d: 4/√3 = 2.3094 per d. Three

@@ -412,6 +412,11 @@ mod tests {
         let (y_m, open) = planner.earliest(&entering(100.0), &ships, 60.0);
         assert_eq!(y_m, 150.0);
         assert_eq!(open.free_since_s, f64::NEG_INFINITY);
+        // The mirror image (y → 500 − y) enters at the mirror image, 350 m:
+        // now a place s below a bow.
+        let mirrored = [near(10.0, 170.0), near(10.0, 450.0), near(10.0, 50.0)];
+        let (y_m, _) = planner.earliest(&entering(100.0), &mirrored, 60.0);
+        assert_eq!(y_m, 350.0);
     }
 
     #[test]
