@@ -301,11 +301,17 @@ mod tests {
         assert!((c.cn - 0.013_78).abs() < 1e-9, "{}", c.cn);
         // SE +: C_N + 1.96·0.0141 = 0.041416.
         assert!((isherwood(&p, 90.0, SeTerm::Plus).cn - 0.041_416).abs() < 1e-9);
-        // Halfway between 40° and 50° is the mean of the two rows.
-        let mid = isherwood(&p, 45.0, SeTerm::Zero).cx;
-        let ends =
-            (isherwood(&p, 40.0, SeTerm::Zero).cx + isherwood(&p, 50.0, SeTerm::Zero).cx) / 2.0;
-        assert!((mid - ends).abs() < 1e-12);
+        // Between rows the coefficients are linear in the angle: at 43° each
+        // is 0.7 of the 40° row and 0.3 of the 50° row.
+        let (a, b, m) = (
+            isherwood(&p, 40.0, SeTerm::Zero),
+            isherwood(&p, 50.0, SeTerm::Zero),
+            isherwood(&p, 43.0, SeTerm::Zero),
+        );
+        assert!((m.cx - (0.7 * a.cx + 0.3 * b.cx)).abs() < 1e-12);
+        assert!((m.cy - (0.7 * a.cy + 0.3 * b.cy)).abs() < 1e-12);
+        assert!((m.cn - (0.7 * a.cn + 0.3 * b.cn)).abs() < 1e-12);
+        assert!(a.cy != b.cy && a.cn != b.cn);
     }
 
     #[test]

@@ -604,6 +604,25 @@ mod tests {
     }
 
     #[test]
+    fn ships_are_sorted_front_to_back_even_when_one_passes_several() {
+        // The last ship has passed both others (in one long step).
+        let mut ships = [
+            ship(0, 100.0, 0.0),
+            ship(1, 200.0, 0.0),
+            ship(2, 300.0, 0.0),
+        ];
+        sort_front_to_back(&mut ships);
+        assert_eq!(ships.map(|s| s.id), [2, 1, 0]);
+        let mut ships = [
+            ship(0, 300.0, 0.0),
+            ship(1, 200.0, 0.0),
+            ship(2, 400.0, 0.0),
+        ];
+        sort_front_to_back(&mut ships);
+        assert_eq!(ships.map(|s| s.id), [2, 0, 1]);
+    }
+
+    #[test]
     fn the_leader_ahead_is_found_at_two_second_steps() {
         // dt = 2 s at 5 m/s: a step is 10 m, so a leader whose area ends 8 m
         // ahead (its bow 208 m ahead) is within reach and must be found.
