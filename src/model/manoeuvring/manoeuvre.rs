@@ -245,6 +245,22 @@ mod tests {
             ..State::default()
         };
         assert_eq!(at_heading(&a, &b, 0.25), (102.5, 15.0));
+        // From 1.0 to 1.5 rad: 1.2 rad is 0.4 of the way.
+        let (a, b) = (
+            State {
+                heading_rad: 1.0,
+                ..a
+            },
+            State {
+                heading_rad: 1.5,
+                ..b
+            },
+        );
+        let (x, y) = at_heading(&a, &b, 1.2);
+        assert!(
+            (x - 104.0).abs() < 1e-12 && (y - 18.0).abs() < 1e-12,
+            "{x} {y}"
+        );
     }
 
     fn ship(k_prime: f64, t_prime: f64) -> ManoeuvreShip {
