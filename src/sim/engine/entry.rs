@@ -417,6 +417,11 @@ mod tests {
         let mirrored = [near(10.0, 170.0), near(10.0, 450.0), near(10.0, 50.0)];
         let (y_m, _) = planner.earliest(&entering(100.0), &mirrored, 60.0);
         assert_eq!(y_m, 350.0);
+        // Equally near a bank and free as long: the lower y, 150 m, though
+        // 350 m is found first (s below the ship at the port clearance).
+        let level = [near(10.0, 450.0), near(10.0, 250.0), near(10.0, 50.0)];
+        let (y_m, _) = planner.earliest(&entering(100.0), &level, 60.0);
+        assert_eq!(y_m, 150.0);
     }
 
     #[test]
