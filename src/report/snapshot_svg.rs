@@ -40,13 +40,7 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
     if !scenario.waterway.is_uniform_straight() {
         return render_waterway(scenario, &[(&scenario.waterway, ships)]);
     }
-    render_window(
-        scenario,
-        &[(Direction::Down, ships)],
-        x0_m,
-        x1_m,
-        scenario.fairway.width_m,
-    )
+    render_window(scenario, &[(Direction::Down, ships)], x0_m, x1_m)
 }
 
 /// The snapshot of a two-way run: both directions' ships, each half's
@@ -68,10 +62,10 @@ pub fn render_two_way_snapshot(
         .iter()
         .map(|p| (p.direction, p.final_ships.as_slice()))
         .collect();
-    render_window(scenario, &groups, x0_m, x1_m, scenario.fairway.width_m)
+    render_window(scenario, &groups, x0_m, x1_m)
 }
 
-/// The stretch `[x0_m, x1_m]` of a straight fairway `width_m` wide, with
+/// The stretch `[x0_m, x1_m]` of a straight fairway of one width, with
 /// each group of ships sailing its direction (an `Up` ship at `(x, y)` of
 /// its own half is at `(L − x, W − y)` here).
 fn render_window(
@@ -79,8 +73,8 @@ fn render_window(
     groups: &[(Direction, &[Ship])],
     x0_m: f64,
     x1_m: f64,
-    width_m: f64,
 ) -> String {
+    let width_m = scenario.fairway.width_m;
     let scale = (WIDTH_PX - 2.0 * MARGIN_PX) / (x1_m - x0_m);
     let height_px = width_m * scale + 2.0 * MARGIN_PX + 20.0;
     // Fairway x to the right, y = 0 bank at the bottom.

@@ -313,11 +313,7 @@ impl Scenario {
             }
         }
         out.waterway = out.waterway.starboard_half(divider_m);
-        out.fairway.width_m = if out.waterway.is_uniform_straight() {
-            out.waterway.lane_width_m(0.0)
-        } else {
-            resolve::bottleneck_width_m(&out.waterway, self.reference.lpp_m)
-        };
+        out.fairway.width_m = resolve::theory_width_m(&out.waterway, self.reference.lpp_m);
         out.reference =
             ReferenceShip::new(&out.fleet, &out.fairway, &out.blocking, out.wind.as_ref());
         // Checked when the scenario was resolved.

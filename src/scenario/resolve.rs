@@ -502,10 +502,7 @@ fn fairway(
         bend_radius_m,
         width_profile: f.width_profile.as_ref().map(|v| v.get_ref().clone()),
     });
-    let width_m = match width_m {
-        Some(w) if waterway.is_uniform_straight() => w,
-        _ => bottleneck_width_m(&waterway, lpp_m),
-    };
+    let width_m = theory_width_m(&waterway, lpp_m);
     Ok(ResolvedFairway {
         spec: FairwaySpec {
             width_m,
@@ -558,6 +555,17 @@ fn geojson_centreline(
         },
         v.span(),
     )))
+}
+
+/// The width the theory of a fairway is evaluated at: its width (or one
+/// direction's half) on a straight fairway of one width, else the
+/// bottleneck's ([`bottleneck_width_m`]).
+pub fn theory_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
+    if waterway.is_uniform_straight() {
+        waterway.lane_width_m(0.0)
+    } else {
+        bottleneck_width_m(waterway, lpp_m)
+    }
 }
 
 /// The width left at the narrowest place: its width, less the reference
@@ -650,11 +658,7 @@ fn check_two_way(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<
         ));
     }
     let mut fairway = scenario.fairway;
-    fairway.width_m = if half.is_uniform_straight() {
-        lane_m
-    } else {
-        bottleneck_width_m(&half, scenario.reference.lpp_m)
-    };
+    fairway.width_m = theory_width_m(&half, scenario.reference.lpp_m);
     scenario
         .reference
         .theories(&scenario.fleet, &fairway, &scenario.blocking)

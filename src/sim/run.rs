@@ -330,7 +330,8 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
         * 3600.0;
     let theory = d.theory.both_directions();
     let mut warnings = Vec::new();
-    for (label, s) in [("down", d), ("up", u)] {
+    for (direction, s) in [(Direction::Down, d), (Direction::Up, u)] {
+        let label = direction.label();
         warnings.extend(s.warnings.iter().map(|w| format!("{label}: {w}")));
     }
     let l_m = whole.fairway.length_m;
@@ -341,7 +342,7 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
         .flat_map(|(gd, gu)| {
             let up_gate = GateSummary {
                 chainage_m: l_m - gu.chainage_m,
-                direction: "up",
+                direction: Direction::Up.label(),
                 ..gu.clone()
             };
             let both = GateSummary {
