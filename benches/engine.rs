@@ -1,5 +1,6 @@
 //! Engine cost on one thread: one step of saturated fairways with
-//! about 100, 1 000, 10 000 and 100 000 ships present, the blocking test
+//! about 100, 1 000, 10 000 and 100 000 ships present, and of 20 km long
+//! saturated fairways 1, 2, 5 and 10 km wide, the blocking test
 //! (analytic fast path against the parry query), a full Keihin run, and a
 //! step of a fairway with a bend against the same fairway straight.
 //! Throughput is in ship-updates (ship-steps), so criterion's "elem/s" is
@@ -37,6 +38,42 @@ fn saturated(ships: u64) -> Simulation {
         sim.step();
     }
     sim
+}
+
+/// A saturated fairway 20 km long and `width_m` wide, of 25 m ships,
+/// warm-started on the strip lattice and stepped until its entrance has
+/// filled: the cost per ship-update against the width (entry searches grow
+/// with the number of ships abreast at the entrance).
+fn saturated_wide(width_m: f64) -> Simulation {
+    let text = overrides::apply(
+        DEFAULT_SCENARIO_TOML,
+        &[
+            format!("fairway.width_m={width_m}"),
+            "fairway.length_m=20000".into(),
+            "time.initial=\"lattice\"".into(),
+        ],
+    )
+    .unwrap();
+    let scenario = resolve::parse("bench", &text).unwrap();
+    let mut sim = Simulation::new(&scenario);
+    for _ in 0..200 {
+        sim.step();
+    }
+    sim
+}
+
+fn steps_by_width(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine/step_20km_by_width");
+    group.sample_size(20);
+    for width_km in [1, 2, 5, 10] {
+        let mut sim = saturated_wide(width_km as f64 * 1000.0);
+        let present = sim.ships().len() as u64;
+        group.throughput(Throughput::Elements(present));
+        group.bench_function(format!("{width_km}km_{present}_ships"), |b| {
+            b.iter(|| sim.step())
+        });
+    }
+    group.finish();
 }
 
 fn steps(c: &mut Criterion) {
@@ -141,5 +178,12 @@ fn bend_vs_straight(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, steps, blocking_test, keihin_run, bend_vs_straight);
+criterion_group!(
+    benches,
+    steps,
+    steps_by_width,
+    blocking_test,
+    keihin_run,
+    bend_vs_straight
+);
 criterion_main!(benches);

@@ -47,8 +47,68 @@ pub fn binding(near: &[NearShip], y_m: f64, own_s_m: f64) -> (f64, f64) {
     (bound_m, speed_mps)
 }
 
+/// The ships near the entrance sorted across the fairway, so that the bound
+/// at a lateral position reads only the ships whose areas or level limits
+/// reach it: `O(log k)` plus those few, instead of all `k`. It finds the
+/// same binding ship as [`binding`], bit for bit: the smallest bound, ties to
+/// the ship first in `near`.
+struct NearIndex<'a> {
+    near: &'a [NearShip],
+    /// Indices into `near`, in order of `y` (stable: ties keep `near`'s order).
+    by_y: Vec<usize>,
+    /// `near[by_y[i]].area.y_m`.
+    ys_m: Vec<f64>,
+    /// The widest lateral reach of any ship's bound, for an entering ship
+    /// of semi-axis `own_s_m`, widened past rounding: a ship farther than
+    /// this across cannot bind.
+    window_m: f64,
+}
+
+impl<'a> NearIndex<'a> {
+    fn new(near: &'a [NearShip], own_s_m: f64) -> Self {
+        let mut by_y: Vec<usize> = (0..near.len()).collect();
+        by_y.sort_by(|&a, &b| near[a].area.y_m.total_cmp(&near[b].area.y_m));
+        let ys_m = by_y.iter().map(|&i| near[i].area.y_m).collect();
+        let reach_m = near.iter().map(|n| n.area.s_m).fold(own_s_m, f64::max);
+        Self {
+            near,
+            by_y,
+            ys_m,
+            window_m: reach_m * (1.0 + 1e-9) + 1e-6,
+        }
+    }
+
+    /// [`binding`] over the ships within the window of `y_m`.
+    fn binding(&self, y_m: f64, own_s_m: f64) -> (f64, f64) {
+        let from = self.ys_m.partition_point(|&y| y < y_m - self.window_m);
+        let to = self.ys_m.partition_point(|&y| y <= y_m + self.window_m);
+        let mut bound_m = f64::INFINITY;
+        let mut first = usize::MAX;
+        let mut speed_mps = 0.0;
+        for &i in &self.by_y[from..to] {
+            let ship = &self.near[i];
+            let b = ship.area.max_follower_bow_x_m(y_m, own_s_m);
+            if b < bound_m || (b == bound_m && b < f64::INFINITY && i < first) {
+                bound_m = b;
+                first = i;
+                speed_mps = ship.speed_mps;
+            }
+        }
+        (bound_m, speed_mps)
+    }
+
+    /// The areas in order of `y`.
+    fn areas_by_y(&self) -> impl Iterator<Item = &'a PlacedArea> + '_ {
+        self.by_y.iter().map(|&i| &self.near[i].area)
+    }
+}
+
 fn opening(near: &[NearShip], y_m: f64, own_s_m: f64, t1_s: f64) -> Opening {
-    let (bound_m, binding_speed_mps) = binding(near, y_m, own_s_m);
+    opening_from(binding(near, y_m, own_s_m), t1_s)
+}
+
+/// The opening left by a bound and the speed of the ship that sets it.
+fn opening_from((bound_m, binding_speed_mps): (f64, f64), t1_s: f64) -> Opening {
     let free_since_s = if bound_m.is_finite() && binding_speed_mps > 0.0 {
         t1_s - bound_m / binding_speed_mps
     } else {
@@ -174,7 +234,10 @@ impl EntryPlanner {
         let start_s = available_s.max(t0_s);
         match self.policy {
             EntryPolicy::Earliest => {
-                let (y_m, open) = self.earliest(ship, near, t1_s);
+                let index = NearIndex::new(near, ship.s_m);
+                let (y_m, open) = self.earliest(ship, &index, |y_m| {
+                    opening_from(index.binding(y_m, ship.s_m), t1_s)
+                });
                 place(ship, y_m, open, start_s, t1_s)
             }
             EntryPolicy::Random => {
@@ -237,12 +300,18 @@ impl EntryPlanner {
     /// The earliest-free position: candidates are the band ends, the edges of
     /// each nearby area, and the crossings of neighbouring area boundaries,
     /// where the maximum of the bound must lie (between them the bound is a
-    /// minimum of convex curves).
-    fn earliest(&self, ship: &Ship, near: &[NearShip], t1_s: f64) -> (f64, Opening) {
+    /// minimum of convex curves). `opening_at` is the opening at a lateral
+    /// position (through the index, or, in tests, by a scan of every ship).
+    fn earliest(
+        &self,
+        ship: &Ship,
+        index: &NearIndex,
+        opening_at: impl Fn(f64) -> Opening,
+    ) -> (f64, Opening) {
         let mut best: Option<(f64, Opening)> = None;
         let mut consider = |y_m: f64| {
             let y_m = ship.clamp_y_m(y_m);
-            let open = opening(near, y_m, ship.s_m, t1_s);
+            let open = opening_at(y_m);
             if open.bound_m < 0.0 {
                 return;
             }
@@ -272,16 +341,15 @@ impl EntryPlanner {
         };
         consider(ship.y_min_m);
         consider(ship.y_max_m);
-        for a in near {
+        for a in index.near {
             for offset in [a.area.s_m, ship.s_m] {
                 consider(a.area.y_m - offset);
                 consider(a.area.y_m + offset);
             }
         }
         // Pairs of areas can only cross where they overlap across the
-        // fairway: sort by y and stop once they are too far apart.
-        let mut by_y: Vec<&PlacedArea> = near.iter().map(|n| &n.area).collect();
-        by_y.sort_by(|a, b| a.y_m.total_cmp(&b.y_m));
+        // fairway: in order of y, stop once they are too far apart.
+        let by_y: Vec<&PlacedArea> = index.areas_by_y().collect();
         let reach_m = 2.0 * by_y.iter().map(|a| a.s_m).fold(ship.s_m, f64::max);
         for (k, a) in by_y.iter().enumerate() {
             for b in by_y[k + 1..].iter().take_while(|b| b.y_m - a.y_m < reach_m) {
@@ -399,6 +467,80 @@ mod tests {
         }
     }
 
+    /// The earliest position as `try_enter` finds it, through the index.
+    fn earliest_indexed(
+        planner: &EntryPlanner,
+        ship: &Ship,
+        near: &[NearShip],
+        t1_s: f64,
+    ) -> (f64, Opening) {
+        let index = NearIndex::new(near, ship.s_m);
+        planner.earliest(ship, &index, |y_m| {
+            opening_from(index.binding(y_m, ship.s_m), t1_s)
+        })
+    }
+
+    /// The same search with every bound a scan of all ships: the algorithm
+    /// the index replaced, kept as its oracle.
+    fn earliest_by_scan(
+        planner: &EntryPlanner,
+        ship: &Ship,
+        near: &[NearShip],
+        t1_s: f64,
+    ) -> (f64, Opening) {
+        let index = NearIndex::new(near, ship.s_m);
+        planner.earliest(ship, &index, |y_m| opening(near, y_m, ship.s_m, t1_s))
+    }
+
+    proptest::proptest! {
+        /// The index finds, at every lateral position, the same bound and
+        /// binding speed as a scan of every ship, so the earliest search
+        /// places a ship at the same position, free since the same time, bit
+        /// for bit. Mixed sizes (so the level limits and the window's reach
+        /// differ), equal y and equal bounds (ties to the first ship) and
+        /// ships at exactly `s` apart are all drawn.
+        #[test]
+        fn indexed_entry_search_equals_the_scan_of_every_ship(
+            ships in proptest::collection::vec(
+                (0u32..40, 0u32..50, 0usize..3, 0u32..6),
+                0..40,
+            ),
+            own in 0usize..3,
+            y_probe in 0.0f64..500.0,
+        ) {
+            let sizes = [(160.0, 80.0), (200.0, 100.0), (240.0, 120.0)];
+            let near: Vec<NearShip> = ships
+                .iter()
+                .map(|&(x, y, size, v)| NearShip {
+                    area: PlacedArea {
+                        x_m: x as f64 * 10.0,
+                        y_m: y as f64 * 10.0,
+                        r_m: sizes[size].0,
+                        s_m: sizes[size].1,
+                    },
+                    speed_mps: v as f64,
+                })
+                .collect();
+            let ship = entering(sizes[own].1);
+            let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
+            let index = NearIndex::new(&near, ship.s_m);
+            for y_m in [y_probe, (y_probe / 10.0).round() * 10.0] {
+                let fast = index.binding(y_m, ship.s_m);
+                let scan = binding(&near, y_m, ship.s_m);
+                proptest::prop_assert_eq!(fast.0.to_bits(), scan.0.to_bits());
+                proptest::prop_assert_eq!(fast.1.to_bits(), scan.1.to_bits());
+            }
+            let (y_fast, open_fast) = earliest_indexed(&planner, &ship, &near, 60.0);
+            let (y_scan, open_scan) = earliest_by_scan(&planner, &ship, &near, 60.0);
+            proptest::prop_assert_eq!(y_fast.to_bits(), y_scan.to_bits());
+            proptest::prop_assert_eq!(open_fast.bound_m.to_bits(), open_scan.bound_m.to_bits());
+            proptest::prop_assert_eq!(
+                open_fast.free_since_s.to_bits(),
+                open_scan.free_since_s.to_bits()
+            );
+        }
+    }
+
     #[test]
     fn earliest_breaks_a_tie_in_time_towards_the_nearer_bank() {
         // 500 m wide, bands 50–450 m, s = 100 m. Three ships 10 m in, at
@@ -409,18 +551,18 @@ mod tests {
         // bank (150 against 230 m), although 230 m is found first.
         let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
         let ships = [near(10.0, 330.0), near(10.0, 50.0), near(10.0, 450.0)];
-        let (y_m, open) = planner.earliest(&entering(100.0), &ships, 60.0);
+        let (y_m, open) = earliest_indexed(&planner, &entering(100.0), &ships, 60.0);
         assert_eq!(y_m, 150.0);
         assert_eq!(open.free_since_s, f64::NEG_INFINITY);
         // The mirror image (y → 500 − y) enters at the mirror image, 350 m:
         // now a place s below a bow.
         let mirrored = [near(10.0, 170.0), near(10.0, 450.0), near(10.0, 50.0)];
-        let (y_m, _) = planner.earliest(&entering(100.0), &mirrored, 60.0);
+        let (y_m, _) = earliest_indexed(&planner, &entering(100.0), &mirrored, 60.0);
         assert_eq!(y_m, 350.0);
         // Equally near a bank and free as long: the lower y, 150 m, though
         // 350 m is found first (s below the ship at the port clearance).
         let level = [near(10.0, 450.0), near(10.0, 250.0), near(10.0, 50.0)];
-        let (y_m, _) = planner.earliest(&entering(100.0), &level, 60.0);
+        let (y_m, _) = earliest_indexed(&planner, &entering(100.0), &level, 60.0);
         assert_eq!(y_m, 150.0);
     }
 
