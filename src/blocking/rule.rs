@@ -44,6 +44,12 @@ impl PlacedArea {
             return false;
         }
         let eta = y_m - self.y_m;
+        // A point at least a semi-axis off is outside, and needs no
+        // division: |ξ| ≥ r gives |ξ|/r ≥ 1 exactly (division rounds
+        // monotonically and r/r = 1), so the sum below would be ≥ 1 too.
+        if -xi >= self.r_m || eta.abs() >= self.s_m {
+            return false;
+        }
         (xi / self.r_m).powi(2) + (eta / self.s_m).powi(2) < 1.0
     }
 
@@ -94,6 +100,11 @@ impl PlacedArea {
     /// ```
     pub fn max_follower_bow_x_m(&self, y_m: f64, own_s_m: f64) -> f64 {
         let eta_m = y_m - self.y_m;
+        // Beyond both semi-axes across, neither limit applies (the test
+        // below, |η|/s < 1, is false exactly when |η| ≥ s): no division.
+        if eta_m.abs() >= self.s_m && eta_m.abs() >= own_s_m {
+            return f64::INFINITY;
+        }
         let mut bound = f64::INFINITY;
         if let Some(depth_m) = self.depth_at_m(eta_m) {
             bound = self.x_m - depth_m - BOUNDARY_MARGIN_M;

@@ -389,11 +389,18 @@ fn boundary_crossings(a: &PlacedArea, b: &PlacedArea, own_s_m: f64) -> Vec<f64> 
             let (mut left, mut right) = (from, to);
             for _ in 0..60 {
                 let mid = 0.5 * (left + right);
-                if gap(mid) < 0.0 {
-                    left = mid;
+                let next = if gap(mid) < 0.0 {
+                    (mid, right)
                 } else {
-                    right = mid;
+                    (left, mid)
+                };
+                // Once the ends are neighbouring floats the midpoint is one
+                // of them and the interval no longer changes: the remaining
+                // halvings would give the same ends.
+                if next == (left, right) {
+                    break;
                 }
+                (left, right) = next;
             }
             out.push(0.5 * (left + right));
         }
