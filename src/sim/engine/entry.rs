@@ -97,6 +97,21 @@ impl<'a> NearIndex<'a> {
         (bound_m, speed_mps)
     }
 
+    /// Whether one ship's area alone holds every bow in `[from_m, to_m]`
+    /// behind the entrance line: its edge bound is below 0 at both ends and
+    /// reaches across all of it. The computed bound only grows with `|η|`
+    /// (each rounded operation is monotone), so it is below 0 between the
+    /// ends too, and no position in between can enter.
+    fn blocks_all(&self, from_m: f64, to_m: f64) -> bool {
+        let first = self.ys_m.partition_point(|&y| y < from_m - self.window_m);
+        let last = self.ys_m.partition_point(|&y| y <= to_m + self.window_m);
+        self.by_y[first..last].iter().any(|&i| {
+            let area = &self.near[i].area;
+            area.max_follower_bow_x_m(from_m, 0.0) < 0.0
+                && area.max_follower_bow_x_m(to_m, 0.0) < 0.0
+        })
+    }
+
     /// The areas in order of `y`.
     fn areas_by_y(&self) -> impl Iterator<Item = &'a PlacedArea> + '_ {
         self.by_y.iter().map(|&i| &self.near[i].area)
@@ -235,9 +250,8 @@ impl EntryPlanner {
         match self.policy {
             EntryPolicy::Earliest => {
                 let index = NearIndex::new(near, ship.s_m);
-                let (y_m, open) = self.earliest(ship, &index, |y_m| {
-                    opening_from(index.binding(y_m, ship.s_m), t1_s)
-                });
+                let opening_at = |y_m| opening_from(index.binding(y_m, ship.s_m), t1_s);
+                let (y_m, open) = self.earliest(ship, &index, opening_at, true);
                 place(ship, y_m, open, start_s, t1_s)
             }
             EntryPolicy::Random => {
@@ -302,11 +316,15 @@ impl EntryPlanner {
     /// where the maximum of the bound must lie (between them the bound is a
     /// minimum of convex curves). `opening_at` is the opening at a lateral
     /// position (through the index, or, in tests, by a scan of every ship).
+    /// With `prune`, a crossing is not searched for where one ship holds
+    /// the whole stretch it could lie in behind the entrance line (inside
+    /// the band, so that no clamping moves it out): it could not enter.
     fn earliest(
         &self,
         ship: &Ship,
         index: &NearIndex,
         opening_at: impl Fn(f64) -> Opening,
+        prune: bool,
     ) -> (f64, Opening) {
         let mut best: Option<(f64, Opening)> = None;
         let mut consider = |y_m: f64| {
@@ -353,7 +371,13 @@ impl EntryPlanner {
         let reach_m = 2.0 * by_y.iter().map(|a| a.s_m).fold(ship.s_m, f64::max);
         for (k, a) in by_y.iter().enumerate() {
             for b in by_y[k + 1..].iter().take_while(|b| b.y_m - a.y_m < reach_m) {
-                for y_m in boundary_crossings(a, b, ship.s_m) {
+                let blocked = |from_m: f64, to_m: f64| {
+                    prune
+                        && from_m >= ship.y_min_m
+                        && to_m <= ship.y_max_m
+                        && index.blocks_all(from_m, to_m)
+                };
+                for y_m in boundary_crossings(a, b, ship.s_m, blocked) {
                     consider(y_m);
                 }
             }
@@ -369,7 +393,14 @@ impl EntryPlanner {
 }
 
 /// Lateral positions where the entry bounds of two areas cross.
-fn boundary_crossings(a: &PlacedArea, b: &PlacedArea, own_s_m: f64) -> Vec<f64> {
+/// `blocked(from, to)` tells that no position in `[from, to]` can enter,
+/// so that the crossing there is not searched for.
+fn boundary_crossings(
+    a: &PlacedArea,
+    b: &PlacedArea,
+    own_s_m: f64,
+    blocked: impl Fn(f64, f64) -> bool,
+) -> Vec<f64> {
     let mut out = Vec::new();
     let (lo, hi) = if a.y_m <= b.y_m { (a, b) } else { (b, a) };
     // Edge of `lo` rising to the right meets edge of `hi` falling to the left.
@@ -383,7 +414,7 @@ fn boundary_crossings(a: &PlacedArea, b: &PlacedArea, own_s_m: f64) -> Vec<f64> 
             .min(hi.max_follower_bow_x_m(from, 0.0))
             >= 0.0
     };
-    if from < to && reachable(from, to) {
+    if from < to && reachable(from, to) && !blocked(from, to) {
         let gap = |y: f64| lo.max_follower_bow_x_m(y, 0.0) - hi.max_follower_bow_x_m(y, 0.0);
         if gap(from) <= 0.0 && gap(to) >= 0.0 {
             let (mut left, mut right) = (from, to);
@@ -437,7 +468,7 @@ mod tests {
             r_m: 200.0,
             s_m: 110.0,
         };
-        let ys = boundary_crossings(&a, &b, 110.0);
+        let ys = boundary_crossings(&a, &b, 110.0, |_, _| false);
         assert!((ys[0] - 75.0).abs() < 1e-9, "{ys:?}");
     }
 
@@ -482,13 +513,13 @@ mod tests {
         t1_s: f64,
     ) -> (f64, Opening) {
         let index = NearIndex::new(near, ship.s_m);
-        planner.earliest(ship, &index, |y_m| {
-            opening_from(index.binding(y_m, ship.s_m), t1_s)
-        })
+        let opening_at = |y_m| opening_from(index.binding(y_m, ship.s_m), t1_s);
+        planner.earliest(ship, &index, opening_at, true)
     }
 
-    /// The same search with every bound a scan of all ships: the algorithm
-    /// the index replaced, kept as its oracle.
+    /// The same search with every bound a scan of all ships and every
+    /// crossing searched for: the algorithm the index replaced, kept as its
+    /// oracle.
     fn earliest_by_scan(
         planner: &EntryPlanner,
         ship: &Ship,
@@ -496,7 +527,12 @@ mod tests {
         t1_s: f64,
     ) -> (f64, Opening) {
         let index = NearIndex::new(near, ship.s_m);
-        planner.earliest(ship, &index, |y_m| opening(near, y_m, ship.s_m, t1_s))
+        planner.earliest(
+            ship,
+            &index,
+            |y_m| opening(near, y_m, ship.s_m, t1_s),
+            false,
+        )
     }
 
     proptest::proptest! {
@@ -644,7 +680,7 @@ mod tests {
         };
         let eta = 100.0 * (1.0f64 - 0.0625).sqrt();
         for (a, b) in [(edge, level), (level, edge)] {
-            let ys = boundary_crossings(&a, &b, 100.0);
+            let ys = boundary_crossings(&a, &b, 100.0, |_, _| false);
             assert_eq!(ys.len(), 2, "{ys:?}");
             assert!((ys[0] - (200.0 - eta)).abs() < 1e-9, "{ys:?}");
             assert!((ys[1] - (200.0 + eta)).abs() < 1e-9, "{ys:?}");
@@ -657,7 +693,8 @@ mod tests {
                     s_m: 100.0,
                     ..level
                 },
-                100.0
+                100.0,
+                |_, _| false
             )
             .is_empty()
         );
