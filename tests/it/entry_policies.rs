@@ -40,3 +40,32 @@ fn lanes_fill_from_the_lowest_and_then_the_lane_free_longest() {
     // the lowest up; then each lane as it frees, the one taken first first.
     assert_eq!(taken[..8], [0, 1, 2, 3, 0, 1, 2, 3], "{taken:?}");
 }
+
+#[test]
+fn a_ship_enters_at_its_desired_speed_wherever_in_the_step_it_crosses() {
+    // Half-second steps, so ships become free to enter part-way through a
+    // step: each is placed where it would be at the step's end, V0 times the
+    // time since it crossed x = 0, and sails on at V0 (4.30 m/s for 25 m
+    // ships), not at the distance over some other time.
+    let text = Case {
+        dt_s: 0.5,
+        ..Case::fixed(500.0, "earliest")
+    }
+    .toml();
+    let scenario = parse("earliest.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&scenario);
+    let mut seen = std::collections::BTreeSet::new();
+    let mut checked = 0;
+    for _ in 0..400 {
+        sim.step();
+        for ship in sim.ships() {
+            if seen.insert(ship.id) && ship.x_m > 0.0 {
+                assert!(ship.x_m <= ship.desired_speed_mps * 0.5 + 1e-9, "{ship:?}");
+                let rel = (ship.speed_mps - ship.desired_speed_mps).abs() / ship.desired_speed_mps;
+                assert!(rel < 1e-9, "entered at {} m/s: {ship:?}", ship.speed_mps);
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 20, "only {checked} entries");
+}

@@ -535,6 +535,38 @@ mod tests {
         )
     }
 
+    #[test]
+    fn a_ship_within_the_window_but_beyond_both_semi_axes_sets_no_bound() {
+        // The ship at y = 400 (s = 120 m) widens the window to 120 m, so
+        // the ship at y = 0 (s = 80 m) is read for a bow at 100 m, 100 m
+        // across: beyond its own s and the entering ship's (80 m). It binds
+        // nothing, so no speed is reported, as with the scan of every ship.
+        let area = |y_m: f64, s_m: f64| PlacedArea {
+            x_m: 50.0,
+            y_m,
+            r_m: 2.0 * s_m,
+            s_m,
+        };
+        let near = [
+            NearShip {
+                area: area(0.0, 80.0),
+                speed_mps: 3.0,
+            },
+            NearShip {
+                area: area(400.0, 120.0),
+                speed_mps: 4.0,
+            },
+        ];
+        let index = NearIndex::new(&near, 80.0);
+        assert_eq!(index.binding(100.0, 80.0), (f64::INFINITY, 0.0));
+        assert_eq!(binding(&near, 100.0, 80.0), (f64::INFINITY, 0.0));
+        // 70 m across it binds, at its edge: 50 − 160 √(1 − (70/80)²).
+        let (bound_m, speed_mps) = index.binding(70.0, 80.0);
+        let edge_m = 50.0 - 160.0 * (1.0f64 - (70.0f64 / 80.0).powi(2)).sqrt();
+        assert!((bound_m - edge_m).abs() < 1e-5, "{bound_m}");
+        assert_eq!(speed_mps, 3.0);
+    }
+
     proptest::proptest! {
         /// The index finds, at every lateral position, the same bound and
         /// binding speed as a scan of every ship, so the earliest search

@@ -636,6 +636,21 @@ mod tests {
     }
 
     #[test]
+    fn the_leader_ahead_is_found_at_ten_second_steps_across_a_cell_boundary() {
+        // dt = 10 s at 5 m/s: a step is 50 m. The leader's bow is 240 m
+        // ahead, in the next 200 m grid cell (at 1005 m, the follower at
+        // 765 m): the search must reach r + 2·50 m ahead, past 1000 m, to
+        // find the area that ends at 805 m, 40 m into the follower's step.
+        let p = MotionParams {
+            dt_s: 10.0,
+            ..params(0.0)
+        };
+        let ships = [ship(0, 1005.0, 5.0), ship(1, 765.0, 5.0)];
+        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        assert!((bound - 805.0).abs() < 1e-5, "{bound}");
+    }
+
+    #[test]
     fn the_leader_ahead_is_found_at_steps_shorter_than_a_metre() {
         // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
         // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
