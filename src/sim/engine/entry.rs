@@ -617,6 +617,19 @@ mod tests {
     }
 
     #[test]
+    fn earliest_takes_a_place_free_already_over_one_nearer_the_bank_that_frees_later() {
+        // 500 m wide, band 50–450 m. A ship 205 m in at 50 m (r 200 m, at
+        // 5 m/s) holds the starboard band end until its area's edge passes
+        // the entrance, 5 m on, at 59 s of a step that ends at 60 s. The
+        // port end, 450 m, is as near its bank and free already: it is
+        // earlier, so it is taken, although the starboard end is found first.
+        let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
+        let (y_m, open) = earliest_indexed(&planner, &entering(100.0), &[near(205.0, 50.0)], 60.0);
+        assert_eq!(y_m, 450.0);
+        assert_eq!(open.free_since_s, f64::NEG_INFINITY);
+    }
+
+    #[test]
     fn earliest_breaks_a_tie_in_time_towards_the_nearer_bank() {
         // 500 m wide, bands 50–450 m, s = 100 m. Three ships 10 m in, at
         // 5 m/s: at the starboard clearance (50), at 330 and at the port
