@@ -332,7 +332,8 @@ mod tests {
         // Lpp 25 m, W 250 m: V = 8.3677 kn = 4.3047 m/s; r = 201.40, s = 110.77.
         // Strip: 2 rows, 2/201.40 per m → 4.3047·3600·2/201.40 = 153.89 ships/h.
         // Lanes: ⌊139.23/110.77⌋ + 1 = 2 lanes, the same 153.89 ships/h.
-        // Eq. 10: 201.94 ships/h, so strip/eq. 10 = 0.7621.
+        // Eq. 10: 201.94 ships/h, so strip/eq. 10 = 0.7621, and lanes/eq. 10
+        // the same.
         let t = CapacityTheory::evaluate(&CapacityCase::new(25.0, 250.0)).unwrap();
         assert!((t.speed_mps - 4.3047).abs() < 1e-4);
         assert!((t.strip.ships_per_h - 153.89).abs() < 0.01);
@@ -340,6 +341,7 @@ mod tests {
         assert!((t.lanes.ships_per_h - 153.89).abs() < 0.01);
         assert!((t.eq10.ships_per_h - 201.94).abs() < 0.01);
         assert!((t.strip.ratio_to_eq10 - 0.7621).abs() < 1e-4);
+        assert!((t.lanes.ratio_to_eq10 - 0.7621).abs() < 1e-4);
         assert!((t.bank_clearance_m - 55.39).abs() < 0.01);
         assert!(t.warnings.is_empty());
     }

@@ -472,6 +472,59 @@ mod tests {
         assert!((ys[0] - 75.0).abs() < 1e-9, "{ys:?}");
     }
 
+    #[test]
+    fn crossing_of_two_areas_at_different_x_is_where_their_bounds_meet() {
+        // r 200, s 110; one bow at (300, 0), the other 50 m further back at
+        // (250, 150). Their edges overlap across 40–110 m and cross where
+        // 300 − 200 √(1 − (y/110)²) = 250 − 200 √(1 − ((y − 150)/110)²):
+        // y = 60.7029 m (solved by hand, by bisection to 1e-12), the bound
+        // there 133.2106 m, well off the overlap's middle (75 m).
+        let a = PlacedArea {
+            x_m: 300.0,
+            y_m: 0.0,
+            r_m: 200.0,
+            s_m: 110.0,
+        };
+        let b = PlacedArea {
+            x_m: 250.0,
+            y_m: 150.0,
+            ..a
+        };
+        for (lo, hi) in [(a, b), (b, a)] {
+            let ys = boundary_crossings(&lo, &hi, 110.0, |_, _| false);
+            assert!((ys[0] - 60.702_902).abs() < 1e-6, "{ys:?}");
+            let bound_m = a.max_follower_bow_x_m(ys[0], 0.0);
+            assert!((bound_m - 133.210_603).abs() < 1e-5, "{bound_m}");
+        }
+    }
+
+    #[test]
+    fn a_lattice_slot_at_the_end_of_a_step_is_taken_in_that_step() {
+        // One row, a slot every 10 s: the first at 0 s enters 1 s in (V0 = 5
+        // m/s, so at 5 m); the next, at exactly 10 s, in the step that ends
+        // then, on the entrance line, not a step later.
+        let slots = LatticeSlots::new(vec![250.0], 10.0);
+        let mut planner = EntryPlanner::new(EntryPolicy::Lattice, 500.0, Vec::new(), Some(slots));
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+        let mut placed = Vec::new();
+        for step in 0..10 {
+            let t0_s = step as f64;
+            let ship = Ship {
+                id: placed.len() as u64,
+                ..entering(100.0)
+            };
+            if let Some(p) = planner.try_enter(&ship, &[], 0.0, (t0_s, t0_s + 1.0), &mut rng) {
+                placed.push((step, p));
+            }
+        }
+        assert_eq!(placed.len(), 2, "{placed:?}");
+        assert_eq!(placed[0].0, 0);
+        assert!((placed[0].1.x_m - 5.0).abs() < 1e-12);
+        assert_eq!(placed[1].0, 9);
+        assert_eq!(placed[1].1.x_m, 0.0);
+        assert_eq!(placed[1].1.crossed_s, 10.0);
+    }
+
     fn entering(s_m: f64) -> Ship {
         Ship {
             id: 9,
