@@ -525,6 +525,19 @@ mod tests {
         assert_eq!(placed[1].1.crossed_s, 10.0);
     }
 
+    #[test]
+    fn a_lattice_slot_before_the_ship_is_available_is_passed_over() {
+        // One row, a slot every 10 s; the ship is there from 15 s: the slots
+        // at 0 and 10 s go empty and it takes the one at 20 s, entering on
+        // the entrance line at the end of the step (19, 20].
+        let slots = LatticeSlots::new(vec![250.0], 10.0);
+        let mut planner = EntryPlanner::new(EntryPolicy::Lattice, 500.0, Vec::new(), Some(slots));
+        let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(1);
+        let placed = planner.try_enter(&entering(100.0), &[], 15.0, (19.0, 20.0), &mut rng);
+        let p = placed.expect("the slot at 20 s");
+        assert_eq!((p.x_m, p.crossed_s), (0.0, 20.0));
+    }
+
     fn entering(s_m: f64) -> Ship {
         Ship {
             id: 9,
