@@ -651,6 +651,27 @@ mod tests {
     }
 
     #[test]
+    fn a_follower_just_inside_the_area_across_a_cell_boundary_is_found() {
+        // The ship moves to 1195 m, so its area (r 200 m) reaches back to
+        // 995 m; a follower on its line at 998 m, in the 200 m grid cell
+        // below 1000 m, is inside it. The search must reach r and a step
+        // behind the new bow, into that cell.
+        let ships = [ship(0, 1190.0, 5.0), ship(1, 998.0, 5.0)];
+        let p = params(0.0);
+        assert!(!followers_clear(
+            &ships,
+            &grid(&ships),
+            &p,
+            0,
+            1195.0,
+            100.0
+        ));
+        // Two metres further back it is clear.
+        let ships = [ship(0, 1190.0, 5.0), ship(1, 994.0, 5.0)];
+        assert!(followers_clear(&ships, &grid(&ships), &p, 0, 1195.0, 100.0));
+    }
+
+    #[test]
     fn the_leader_ahead_is_found_at_steps_shorter_than_a_metre() {
         // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
         // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
