@@ -274,6 +274,29 @@ mod tests {
     }
 
     #[test]
+    fn a_step_advances_along_the_mid_step_heading() {
+        // Rudder amidships and held there, yaw rate 5 rad/s decaying with
+        // T: the heading turns by dψ over the step and the ship moves
+        // V·dt = 0.12 m along ψ0 + dψ/2, not along ψ0 or ψ0 + dψ.
+        let ship = ship(0.2, 1.5);
+        let model = ship.model();
+        let mut s = State {
+            heading_rad: 0.3,
+            yaw_rate_per_s: 5.0,
+            ..State::default()
+        };
+        advance(&ship, &model, &mut s, 0.0);
+        let (_, dpsi) = model.step(5.0, 0.0, DT_S);
+        assert!(dpsi > 0.09, "{dpsi}");
+        let mid = 0.3 + 0.5 * dpsi;
+        let step_m = 6.0 * DT_S;
+        assert!((s.x_m - step_m * mid.cos()).abs() < 1e-12, "{}", s.x_m);
+        assert!((s.y_m - step_m * mid.sin()).abs() < 1e-12, "{}", s.y_m);
+        assert!((s.heading_rad - (0.3 + dpsi)).abs() < 1e-12);
+        assert_eq!(s.t_s, DT_S);
+    }
+
+    #[test]
     fn steady_circle_has_the_analytic_radius() {
         // K′ = 2, δ = 35°: R = L/(K′ δ) = 100/(2·0.610865) = 81.851 m.
         for t_prime in [0.5, 1.5, 3.0] {
