@@ -536,6 +536,11 @@ mod tests {
         let placed = planner.try_enter(&entering(100.0), &[], 15.0, (19.0, 20.0), &mut rng);
         let p = placed.expect("the slot at 20 s");
         assert_eq!((p.x_m, p.crossed_s), (0.0, 20.0));
+        // A ship there from exactly 20 s takes that slot too.
+        let slots = LatticeSlots::new(vec![250.0], 10.0);
+        let mut planner = EntryPlanner::new(EntryPolicy::Lattice, 500.0, Vec::new(), Some(slots));
+        let placed = planner.try_enter(&entering(100.0), &[], 20.0, (19.0, 20.0), &mut rng);
+        assert_eq!(placed.map(|p| p.crossed_s), Some(20.0));
     }
 
     fn entering(s_m: f64) -> Ship {
