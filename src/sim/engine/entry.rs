@@ -639,6 +639,8 @@ mod tests {
     }
 
     proptest::proptest! {
+        // Many cases: ties and windows that bind nothing are what it is for.
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1024))]
         /// The index finds, at every lateral position, the same bound and
         /// binding speed as a scan of every ship, so the earliest search
         /// places a ship at the same position, free since the same time, bit
