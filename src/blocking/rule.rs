@@ -137,6 +137,16 @@ mod tests {
         }
         assert!(!a.contains(92.0, 50.0) && !a.contains(100.0, 46.0));
         assert!(a.contains(100.0, 46.5));
+        // Off the axes too: 3 m behind and 4 m abreast on a circle of 5 m,
+        // (3/5)² + (4/5)² is 1.0 in floating point, on the ellipse.
+        let circle = PlacedArea {
+            x_m: 0.0,
+            y_m: 0.0,
+            r_m: 5.0,
+            s_m: 5.0,
+        };
+        assert!(!circle.contains(-3.0, 4.0) && !circle.contains(-3.0, -4.0));
+        assert!(circle.contains(-3.0, 3.9));
     }
 
     #[test]
