@@ -97,6 +97,17 @@ mod tests {
     }
 
     #[test]
+    fn coefficients_above_one_by_hand() {
+        // Cargo at 45°, A_L/A_T = 3: C_w = 1.325 + 0.350 = 1.675 (cos 2θ and
+        // cos 6θ vanish), projected C_w (cos² + 3 sin²) = 1.675 · 2 = 3.35;
+        // φ = 65.25°: C_X = 3.35 cos φ = 1.40251, C_Y = 3.35 sin φ / 3 =
+        // 1.01409.
+        let c = standard(StandardClass::Cargo, 3.0, 45.0);
+        assert!((c.cx - 1.402_510).abs() < 1e-6, "{}", c.cx);
+        assert!((c.cy - 1.014_093).abs() < 1e-6, "{}", c.cy);
+    }
+
+    #[test]
     fn the_formula_weighs_the_areas_by_cos_and_sin_squared() {
         // At 60°, cos² = 0.25 and sin² = 0.75: the projected area for
         // A_L/A_T = 2 is 0.25 + 1.5 = 1.75, for 4 it is 3.25; C_X · A_T
