@@ -15,14 +15,9 @@ use parry2d::math::{Pose, Vector};
 use parry2d::query::PointQuery;
 use std::hint::black_box;
 
-/// A fairway of 25 m ships (`s` = 110.8 m, so `W/s` rows), long enough
-/// for `ships` ships, warm-started on the strip lattice and stepped until it
-/// has settled. 1 km wide up to 10 000 ships; wider beyond, so that the
-/// length stays inside the 1 000 km a scenario allows.
-fn saturated(ships: u64) -> Simulation {
-    let width_m: f64 = if ships > 10_000 { 4000.0 } else { 1000.0 };
-    let rows = (width_m / 110.8).floor();
-    let length_m = ships as f64 * 201.4 / rows;
+/// The default scenario `width_m` × `length_m`, warm-started on the strip
+/// lattice and stepped `steps` times.
+fn lattice_started(width_m: f64, length_m: f64, steps: usize) -> Simulation {
     let text = overrides::apply(
         DEFAULT_SCENARIO_TOML,
         &[
@@ -34,10 +29,20 @@ fn saturated(ships: u64) -> Simulation {
     .unwrap();
     let scenario = resolve::parse("bench", &text).unwrap();
     let mut sim = Simulation::new(&scenario);
-    for _ in 0..20 {
+    for _ in 0..steps {
         sim.step();
     }
     sim
+}
+
+/// A fairway of 25 m ships (`s` = 110.8 m, so `W/s` rows), long enough
+/// for `ships` ships, warm-started on the strip lattice and stepped until it
+/// has settled. 1 km wide up to 10 000 ships; wider beyond, so that the
+/// length stays inside the 1 000 km a scenario allows.
+fn saturated(ships: u64) -> Simulation {
+    let width_m: f64 = if ships > 10_000 { 4000.0 } else { 1000.0 };
+    let rows = (width_m / 110.8).floor();
+    lattice_started(width_m, ships as f64 * 201.4 / rows, 20)
 }
 
 /// A saturated fairway 20 km long and `width_m` wide, of 25 m ships,
@@ -45,21 +50,7 @@ fn saturated(ships: u64) -> Simulation {
 /// filled: the cost per ship-update against the width (entry searches grow
 /// with the number of ships abreast at the entrance).
 fn saturated_wide(width_m: f64) -> Simulation {
-    let text = overrides::apply(
-        DEFAULT_SCENARIO_TOML,
-        &[
-            format!("fairway.width_m={width_m}"),
-            "fairway.length_m=20000".into(),
-            "time.initial=\"lattice\"".into(),
-        ],
-    )
-    .unwrap();
-    let scenario = resolve::parse("bench", &text).unwrap();
-    let mut sim = Simulation::new(&scenario);
-    for _ in 0..200 {
-        sim.step();
-    }
-    sim
+    lattice_started(width_m, 20_000.0, 200)
 }
 
 fn steps_by_width(c: &mut Criterion) {

@@ -453,22 +453,25 @@ fn boundary_crossings(
 mod tests {
     use super::*;
 
+    /// An area of r 200 m and s 110 m with its bow at `(x_m, y_m)`.
+    fn area_at(x_m: f64, y_m: f64) -> PlacedArea {
+        PlacedArea {
+            x_m,
+            y_m,
+            r_m: 200.0,
+            s_m: 110.0,
+        }
+    }
+
     #[test]
     fn crossing_of_two_equal_areas_is_midway() {
         // Two areas at the same x, 150 m apart across: the crossing is at 75 m.
-        let a = PlacedArea {
-            x_m: 300.0,
-            y_m: 0.0,
-            r_m: 200.0,
-            s_m: 110.0,
-        };
-        let b = PlacedArea {
-            x_m: 300.0,
-            y_m: 150.0,
-            r_m: 200.0,
-            s_m: 110.0,
-        };
-        let ys = boundary_crossings(&a, &b, 110.0, |_, _| false);
+        let ys = boundary_crossings(
+            &area_at(300.0, 0.0),
+            &area_at(300.0, 150.0),
+            110.0,
+            |_, _| false,
+        );
         assert!((ys[0] - 75.0).abs() < 1e-9, "{ys:?}");
     }
 
@@ -479,17 +482,7 @@ mod tests {
         // 300 − 200 √(1 − (y/110)²) = 250 − 200 √(1 − ((y − 150)/110)²):
         // y = 60.7029 m (solved by hand, by bisection to 1e-12), the bound
         // there 133.2106 m, well off the overlap's middle (75 m).
-        let a = PlacedArea {
-            x_m: 300.0,
-            y_m: 0.0,
-            r_m: 200.0,
-            s_m: 110.0,
-        };
-        let b = PlacedArea {
-            x_m: 250.0,
-            y_m: 150.0,
-            ..a
-        };
+        let (a, b) = (area_at(300.0, 0.0), area_at(250.0, 150.0));
         for (lo, hi) in [(a, b), (b, a)] {
             let ys = boundary_crossings(&lo, &hi, 110.0, |_, _| false);
             assert!((ys[0] - 60.702_902).abs() < 1e-6, "{ys:?}");

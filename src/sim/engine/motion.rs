@@ -622,16 +622,22 @@ mod tests {
         assert_eq!(ships.map(|s| s.id), [2, 0, 1]);
     }
 
+    /// The forward bound at steps of `dt_s` (5 m/s) of a follower at
+    /// `follower_x_m` behind a leader at `leader_x_m`, both at y = 100 m.
+    fn bound_behind_leader(dt_s: f64, leader_x_m: f64, follower_x_m: f64) -> f64 {
+        let p = MotionParams {
+            dt_s,
+            ..params(0.0)
+        };
+        let ships = [ship(0, leader_x_m, 5.0), ship(1, follower_x_m, 5.0)];
+        forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0)
+    }
+
     #[test]
     fn the_leader_ahead_is_found_at_two_second_steps() {
         // dt = 2 s at 5 m/s: a step is 10 m, so a leader whose area ends 8 m
         // ahead (its bow 208 m ahead) is within reach and must be found.
-        let p = MotionParams {
-            dt_s: 2.0,
-            ..params(0.0)
-        };
-        let ships = [ship(0, 1000.0, 5.0), ship(1, 792.0, 5.0)];
-        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        let bound = bound_behind_leader(2.0, 1000.0, 792.0);
         assert!((bound - 800.0).abs() < 1e-5, "{bound}");
     }
 
@@ -641,12 +647,7 @@ mod tests {
         // ahead, in the next 200 m grid cell (at 1005 m, the follower at
         // 765 m): the search must reach r + 2·50 m ahead, past 1000 m, to
         // find the area that ends at 805 m, 40 m into the follower's step.
-        let p = MotionParams {
-            dt_s: 10.0,
-            ..params(0.0)
-        };
-        let ships = [ship(0, 1005.0, 5.0), ship(1, 765.0, 5.0)];
-        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        let bound = bound_behind_leader(10.0, 1005.0, 765.0);
         assert!((bound - 805.0).abs() < 1e-5, "{bound}");
     }
 
@@ -676,12 +677,7 @@ mod tests {
         // dt = 0.1 s at 5 m/s: a step is 0.5 m and the search runs from
         // 0.5 m behind the bow to r + 1 m ahead. The leader's area ends at
         // 800 m; the bow 0.2 m short of it may go to the edge, no further.
-        let p = MotionParams {
-            dt_s: 0.1,
-            ..params(0.0)
-        };
-        let ships = [ship(0, 1000.0, 5.0), ship(1, 799.8, 5.0)];
-        let bound = forward_bound_m(&ships, &grid(&ships), &p, 1, 100.0);
+        let bound = bound_behind_leader(0.1, 1000.0, 799.8);
         assert!((bound - 800.0).abs() < 1e-5, "{bound}");
     }
 
