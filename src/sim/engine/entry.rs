@@ -249,9 +249,7 @@ impl EntryPlanner {
         let start_s = available_s.max(t0_s);
         match self.policy {
             EntryPolicy::Earliest => {
-                let index = NearIndex::new(near, ship.s_m);
-                let opening_at = |y_m| opening_from(index.binding(y_m, ship.s_m), t1_s);
-                let (y_m, open) = self.earliest(ship, &index, opening_at, true);
+                let (y_m, open) = self.earliest_indexed(ship, near, t1_s);
                 place(ship, y_m, open, start_s, t1_s)
             }
             EntryPolicy::Random => {
@@ -309,6 +307,14 @@ impl EntryPlanner {
                 return Some(p);
             }
         }
+    }
+
+    /// The earliest-free position for `ship` by the end of the step at
+    /// `t1_s`, through an index of `near`, with the crossings pruned.
+    fn earliest_indexed(&self, ship: &Ship, near: &[NearShip], t1_s: f64) -> (f64, Opening) {
+        let index = NearIndex::new(near, ship.s_m);
+        let opening_at = |y_m| opening_from(index.binding(y_m, ship.s_m), t1_s);
+        self.earliest(ship, &index, opening_at, true)
     }
 
     /// The earliest-free position: candidates are the band ends, the edges of
@@ -569,18 +575,6 @@ mod tests {
         }
     }
 
-    /// The earliest position as `try_enter` finds it, through the index.
-    fn earliest_indexed(
-        planner: &EntryPlanner,
-        ship: &Ship,
-        near: &[NearShip],
-        t1_s: f64,
-    ) -> (f64, Opening) {
-        let index = NearIndex::new(near, ship.s_m);
-        let opening_at = |y_m| opening_from(index.binding(y_m, ship.s_m), t1_s);
-        planner.earliest(ship, &index, opening_at, true)
-    }
-
     /// The same search with every bound a scan of all ships and every
     /// crossing searched for: the algorithm the index replaced, kept as its
     /// oracle.
@@ -671,7 +665,7 @@ mod tests {
                 proptest::prop_assert_eq!(fast.0.to_bits(), scan.0.to_bits());
                 proptest::prop_assert_eq!(fast.1.to_bits(), scan.1.to_bits());
             }
-            let (y_fast, open_fast) = earliest_indexed(&planner, &ship, &near, 60.0);
+            let (y_fast, open_fast) = planner.earliest_indexed(&ship, &near, 60.0);
             let (y_scan, open_scan) = earliest_by_scan(&planner, &ship, &near, 60.0);
             proptest::prop_assert_eq!(y_fast.to_bits(), y_scan.to_bits());
             proptest::prop_assert_eq!(open_fast.bound_m.to_bits(), open_scan.bound_m.to_bits());
@@ -690,7 +684,7 @@ mod tests {
         // port end, 450 m, is as near its bank and free already: it is
         // earlier, so it is taken, although the starboard end is found first.
         let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
-        let (y_m, open) = earliest_indexed(&planner, &entering(100.0), &[near(205.0, 50.0)], 60.0);
+        let (y_m, open) = planner.earliest_indexed(&entering(100.0), &[near(205.0, 50.0)], 60.0);
         assert_eq!(y_m, 450.0);
         assert_eq!(open.free_since_s, f64::NEG_INFINITY);
     }
@@ -705,18 +699,18 @@ mod tests {
         // bank (150 against 230 m), although 230 m is found first.
         let planner = EntryPlanner::new(EntryPolicy::Earliest, 500.0, Vec::new(), None);
         let ships = [near(10.0, 330.0), near(10.0, 50.0), near(10.0, 450.0)];
-        let (y_m, open) = earliest_indexed(&planner, &entering(100.0), &ships, 60.0);
+        let (y_m, open) = planner.earliest_indexed(&entering(100.0), &ships, 60.0);
         assert_eq!(y_m, 150.0);
         assert_eq!(open.free_since_s, f64::NEG_INFINITY);
         // The mirror image (y → 500 − y) enters at the mirror image, 350 m:
         // now a place s below a bow.
         let mirrored = [near(10.0, 170.0), near(10.0, 450.0), near(10.0, 50.0)];
-        let (y_m, _) = earliest_indexed(&planner, &entering(100.0), &mirrored, 60.0);
+        let (y_m, _) = planner.earliest_indexed(&entering(100.0), &mirrored, 60.0);
         assert_eq!(y_m, 350.0);
         // Equally near a bank and free as long: the lower y, 150 m, though
         // 350 m is found first (s below the ship at the port clearance).
         let level = [near(10.0, 450.0), near(10.0, 250.0), near(10.0, 50.0)];
-        let (y_m, _) = earliest_indexed(&planner, &entering(100.0), &level, 60.0);
+        let (y_m, _) = planner.earliest_indexed(&entering(100.0), &level, 60.0);
         assert_eq!(y_m, 150.0);
     }
 
