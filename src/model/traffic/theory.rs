@@ -394,7 +394,8 @@ mod tests {
 
     #[test]
     fn eq11_moves_eq10_with_the_group_speed() {
-        // k = 0, V = V^co/2: eq. 10 halves, and so do strip and lanes.
+        // k = 0, V = V^co/2: eq. 10 halves with its ±0.14 band, and so do
+        // strip and lanes.
         let base = CapacityTheory::evaluate(&CapacityCase::new(50.0, 800.0)).unwrap();
         let slow = CapacityTheory::evaluate(&CapacityCase {
             speed_kn: Some(base.regression_speed_kn / 2.0),
@@ -402,6 +403,8 @@ mod tests {
         })
         .unwrap();
         assert!((slow.eq10.ships_per_h / base.eq10.ships_per_h - 0.5).abs() < 1e-12);
+        assert!((slow.eq10.low_ships_per_h / base.eq10.low_ships_per_h - 0.5).abs() < 1e-12);
+        assert!((slow.eq10.high_ships_per_h / base.eq10.high_ships_per_h - 0.5).abs() < 1e-12);
         assert!((slow.strip.ships_per_h / base.strip.ships_per_h - 0.5).abs() < 1e-12);
     }
 }
