@@ -58,9 +58,10 @@ struct NearIndex<'a> {
     by_y: Vec<usize>,
     /// `near[by_y[i]].area.y_m`.
     ys_m: Vec<f64>,
-    /// The widest lateral reach of any ship's bound, for an entering ship
-    /// of semi-axis `own_s_m`, widened past rounding: a ship farther than
-    /// this across cannot bind.
+    /// The largest `s` of the ships and the entering ship, m.
+    max_s_m: f64,
+    /// `max_s_m` widened past rounding: a ship farther than this across
+    /// cannot bind.
     window_m: f64,
 }
 
@@ -69,23 +70,29 @@ impl<'a> NearIndex<'a> {
         let mut by_y: Vec<usize> = (0..near.len()).collect();
         by_y.sort_by(|&a, &b| near[a].area.y_m.total_cmp(&near[b].area.y_m));
         let ys_m = by_y.iter().map(|&i| near[i].area.y_m).collect();
-        let reach_m = near.iter().map(|n| n.area.s_m).fold(own_s_m, f64::max);
+        let max_s_m = near.iter().map(|n| n.area.s_m).fold(own_s_m, f64::max);
         Self {
             near,
             by_y,
             ys_m,
-            window_m: reach_m * (1.0 + 1e-9) + 1e-6,
+            max_s_m,
+            window_m: max_s_m * (1.0 + 1e-9) + 1e-6,
         }
+    }
+
+    /// Indices into `near` of the ships within the window of `[from_m, to_m]`.
+    fn within(&self, from_m: f64, to_m: f64) -> &[usize] {
+        let first = self.ys_m.partition_point(|&y| y < from_m - self.window_m);
+        let last = self.ys_m.partition_point(|&y| y <= to_m + self.window_m);
+        &self.by_y[first..last]
     }
 
     /// [`binding`] over the ships within the window of `y_m`.
     fn binding(&self, y_m: f64, own_s_m: f64) -> (f64, f64) {
-        let from = self.ys_m.partition_point(|&y| y < y_m - self.window_m);
-        let to = self.ys_m.partition_point(|&y| y <= y_m + self.window_m);
         let mut bound_m = f64::INFINITY;
         let mut first = usize::MAX;
         let mut speed_mps = 0.0;
-        for &i in &self.by_y[from..to] {
+        for &i in self.within(y_m, y_m) {
             let ship = &self.near[i];
             let b = ship.area.max_follower_bow_x_m(y_m, own_s_m);
             if b < bound_m || (b == bound_m && b < f64::INFINITY && i < first) {
@@ -103,18 +110,11 @@ impl<'a> NearIndex<'a> {
     /// (each rounded operation is monotone), so it is below 0 between the
     /// ends too, and no position in between can enter.
     fn blocks_all(&self, from_m: f64, to_m: f64) -> bool {
-        let first = self.ys_m.partition_point(|&y| y < from_m - self.window_m);
-        let last = self.ys_m.partition_point(|&y| y <= to_m + self.window_m);
-        self.by_y[first..last].iter().any(|&i| {
+        self.within(from_m, to_m).iter().any(|&i| {
             let area = &self.near[i].area;
             area.max_follower_bow_x_m(from_m, 0.0) < 0.0
                 && area.max_follower_bow_x_m(to_m, 0.0) < 0.0
         })
-    }
-
-    /// The areas in order of `y`.
-    fn areas_by_y(&self) -> impl Iterator<Item = &'a PlacedArea> + '_ {
-        self.by_y.iter().map(|&i| &self.near[i].area)
     }
 }
 
@@ -373,10 +373,15 @@ impl EntryPlanner {
         }
         // Pairs of areas can only cross where they overlap across the
         // fairway: in order of y, stop once they are too far apart.
-        let by_y: Vec<&PlacedArea> = index.areas_by_y().collect();
-        let reach_m = 2.0 * by_y.iter().map(|a| a.s_m).fold(ship.s_m, f64::max);
-        for (k, a) in by_y.iter().enumerate() {
-            for b in by_y[k + 1..].iter().take_while(|b| b.y_m - a.y_m < reach_m) {
+        let area = |i: usize| &index.near[i].area;
+        let reach_m = 2.0 * index.max_s_m;
+        for (k, &i) in index.by_y.iter().enumerate() {
+            let a = area(i);
+            for b in index.by_y[k + 1..]
+                .iter()
+                .map(|&j| area(j))
+                .take_while(|b| b.y_m - a.y_m < reach_m)
+            {
                 let blocked = |from_m: f64, to_m: f64| {
                     prune
                         && from_m >= ship.y_min_m
