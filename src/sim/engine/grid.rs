@@ -48,8 +48,8 @@ pub struct Grid {
     items: Vec<GridItem>,
     /// Slot in `items` of each ship index.
     slot_of: Vec<u32>,
-    /// Cell of each ship, and fill cursors: scratch kept between rebuilds.
-    cell_scratch: Vec<u32>,
+    /// Cell of each ship at the last rebuild, and fill cursors (scratch).
+    cell_of: Vec<u32>,
     fill: Vec<u32>,
 }
 
@@ -91,10 +91,10 @@ impl Grid {
     /// Re-buckets every ship by its current position.
     pub fn rebuild(&mut self, ships: &[Ship]) {
         self.starts.iter_mut().for_each(|s| *s = 0);
-        self.cell_scratch.clear();
+        self.cell_of.clear();
         for ship in ships {
             let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
-            self.cell_scratch.push(c as u32);
+            self.cell_of.push(c as u32);
             self.starts[c + 1] += 1;
         }
         for c in 1..self.starts.len() {
@@ -105,7 +105,7 @@ impl Grid {
         self.items.resize(ships.len(), GridItem::default());
         self.slot_of.resize(ships.len(), 0);
         for (i, ship) in ships.iter().enumerate() {
-            let c = self.cell_scratch[i] as usize;
+            let c = self.cell_of[i] as usize;
             let slot = self.fill[c];
             self.fill[c] += 1;
             self.items[slot as usize] = GridItem {
@@ -153,43 +153,29 @@ impl Grid {
     /// Calls `visit(a, b)` once for every unordered pair of ships in the same
     /// or adjacent cells (8-neighbourhood). With cells at least `r × s` of
     /// the largest area, every pair that could intrude is among them.
+    ///
+    /// Each ship is paired with the ships after it in its cell and in the
+    /// cell above, and with those of the three neighbouring cells of the next
+    /// column: half the neighbourhood, so each pair is taken once. Cells are
+    /// stored column by column, so both sets are one contiguous run of
+    /// `items` each, and empty cells cost nothing.
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
-        let cell = |cx: usize, cy: usize| {
-            let c = cx * self.cells_y + cy;
-            &self.items[self.starts[c] as usize..self.starts[c + 1] as usize]
-        };
-        for cx in 0..self.cells_x {
-            for cy in 0..self.cells_y {
-                let here = cell(cx, cy);
-                if here.is_empty() {
-                    continue;
-                }
-                for (k, a) in here.iter().enumerate() {
-                    for b in &here[k + 1..] {
-                        visit(a, b);
-                    }
-                }
-                // Half the neighbourhood: up in this column, and the whole
-                // next column, so each pair of cells is taken once.
-                let mut others: [Option<(usize, usize)>; 4] = [None; 4];
-                if cy + 1 < self.cells_y {
-                    others[0] = Some((cx, cy + 1));
-                }
-                if cx + 1 < self.cells_x {
-                    others[1] = Some((cx + 1, cy));
-                    if cy + 1 < self.cells_y {
-                        others[2] = Some((cx + 1, cy + 1));
-                    }
-                    if cy > 0 {
-                        others[3] = Some((cx + 1, cy - 1));
-                    }
-                }
-                for (ox, oy) in others.into_iter().flatten() {
-                    for b in cell(ox, oy) {
-                        for a in here {
-                            visit(a, b);
-                        }
-                    }
+        let cells_y = self.cells_y;
+        for (slot, a) in self.items.iter().enumerate() {
+            let c = self.cell_of[a.index as usize] as usize;
+            let (cx, cy) = (c / cells_y, c % cells_y);
+            // This cell after `a`, and the cell above it in this column.
+            let up = if cy + 1 < cells_y { c + 2 } else { c + 1 };
+            for b in &self.items[slot + 1..self.starts[up] as usize] {
+                visit(a, b);
+            }
+            if cx + 1 < self.cells_x {
+                let next = c + cells_y;
+                let lo = if cy > 0 { next - 1 } else { next };
+                let hi = if cy + 1 < cells_y { next + 2 } else { next + 1 };
+                let run = self.starts[lo] as usize..self.starts[hi] as usize;
+                for b in &self.items[run] {
+                    visit(a, b);
                 }
             }
         }
@@ -235,9 +221,11 @@ mod tests {
 
     #[test]
     fn neighbour_pairs_are_each_pair_of_nearby_ships_once() {
-        let ships: Vec<Ship> = (0..150)
+        let mut ships: Vec<Ship> = (0..150)
             .map(|k| ship_at((k * 37 % 500) as f64 * 10.0, (k * 53 % 100) as f64 * 10.0))
             .collect();
+        // Two ships beyond the grid's far corner, clamped into its last cell.
+        ships.extend([ship_at(6000.0, 5000.0), ship_at(6050.0, 5020.0)]);
         let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
         grid.rebuild(&ships);
         let mut pairs = Vec::new();
@@ -249,6 +237,17 @@ mod tests {
         pairs.sort();
         pairs.dedup();
         assert_eq!(pairs.len(), n, "a pair was visited twice");
+        // Only pairs of the same or adjacent cells (200 m × 110 m) are visited.
+        let cell = |s: &Ship| {
+            let (cx, cy) = ((s.x_m / 200.0) as i64, (s.y_m / 110.0) as i64);
+            (cx.min(25), cy.min(10))
+        };
+        for &(i, j) in &pairs {
+            let ((ax, ay), (bx, by)) = (cell(&ships[i as usize]), cell(&ships[j as usize]));
+            assert!((ax - bx).abs() <= 1 && (ay - by).abs() <= 1, "{i} {j}");
+        }
+        // A sample this dense has several pairs per ship.
+        assert!(n > 2 * ships.len(), "{n}");
         // Every pair closer than one cell in each direction is among them.
         for i in 0..ships.len() {
             for j in i + 1..ships.len() {
