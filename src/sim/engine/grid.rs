@@ -21,6 +21,8 @@ pub struct GridItem {
     pub s_m: f64,
     /// Index of the ship in the engine's list.
     pub index: u32,
+    /// The cell the ship was bucketed in at the last rebuild.
+    pub cell: u32,
 }
 
 impl GridItem {
@@ -48,8 +50,9 @@ pub struct Grid {
     items: Vec<GridItem>,
     /// Slot in `items` of each ship index.
     slot_of: Vec<u32>,
-    /// Cell of each ship at the last rebuild, and fill cursors (scratch).
-    cell_of: Vec<u32>,
+    /// Each ship's item in the engine's order, and fill cursors: scratch
+    /// kept between rebuilds.
+    staged: Vec<GridItem>,
     fill: Vec<u32>,
 }
 
@@ -88,34 +91,40 @@ impl Grid {
         self
     }
 
-    /// Re-buckets every ship by its current position.
+    /// Re-buckets every ship by its current position: a counting sort, which
+    /// reads the ships once and then moves only their compact copies.
     pub fn rebuild(&mut self, ships: &[Ship]) {
         self.starts.iter_mut().for_each(|s| *s = 0);
-        self.cell_of.clear();
-        for ship in ships {
-            let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
-            self.cell_of.push(c as u32);
-            self.starts[c + 1] += 1;
-        }
-        for c in 1..self.starts.len() {
-            self.starts[c] += self.starts[c - 1];
-        }
-        self.fill.clear();
-        self.fill.extend_from_slice(&self.starts);
-        self.items.resize(ships.len(), GridItem::default());
-        self.slot_of.resize(ships.len(), 0);
+        self.staged.clear();
         for (i, ship) in ships.iter().enumerate() {
-            let c = self.cell_of[i] as usize;
-            let slot = self.fill[c];
-            self.fill[c] += 1;
-            self.items[slot as usize] = GridItem {
+            let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
+            self.staged.push(GridItem {
                 x_m: ship.x_m,
                 y_m: ship.y_m,
                 r_m: ship.r_m,
                 s_m: ship.s_m,
                 index: i as u32,
-            };
-            self.slot_of[i] = slot;
+                cell: c as u32,
+            });
+            self.starts[c + 1] += 1;
+        }
+        // The running total in a register: summing in place would chain each
+        // cell's load on the store before it.
+        let mut total = 0;
+        for start in &mut self.starts {
+            total += *start;
+            *start = total;
+        }
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.starts);
+        self.items.resize(ships.len(), GridItem::default());
+        self.slot_of.resize(ships.len(), 0);
+        for item in &self.staged {
+            let c = item.cell as usize;
+            let slot = self.fill[c];
+            self.fill[c] += 1;
+            self.items[slot as usize] = *item;
+            self.slot_of[item.index as usize] = slot;
         }
     }
 
@@ -162,7 +171,7 @@ impl Grid {
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
         let cells_y = self.cells_y;
         for (slot, a) in self.items.iter().enumerate() {
-            let c = self.cell_of[a.index as usize] as usize;
+            let c = a.cell as usize;
             let (cx, cy) = (c / cells_y, c % cells_y);
             // This cell after `a`, and the cell above it in this column.
             let up = if cy + 1 < cells_y { c + 2 } else { c + 1 };

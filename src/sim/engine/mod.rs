@@ -310,15 +310,23 @@ impl Simulation {
         let dt_s = self.motion.dt_s;
         let gate_x_m = self.scenario.measure.gate_x_m;
         let steered = self.scenario.dynamics == Dynamics::Nomoto;
+        // Whether the new positions are still front to back, checked pair by
+        // pair as the ships move: the sort below would then change nothing.
+        let mut in_order = true;
+        let mut ahead_x1_m = f64::INFINITY;
         for idx in 0..self.ships.len() {
             let x0_m = self.ships[idx].x_m;
-            if steered {
+            // The new bow position, kept in locals for the grid and the gates:
+            // reading it back from the ship just written would stall (the two
+            // stores cannot forward to one wider load).
+            let (x1_m, y1_m) = if steered {
                 let m = steered_move(&self.ships, &self.grid, &self.motion, idx);
                 let ship = &mut self.ships[idx];
                 ship.x_m += m.advance_m;
                 ship.y_m = m.y_m;
                 ship.speed_mps = m.speed_mps;
                 ship.steering = m.steering;
+                (ship.x_m, m.y_m)
             } else {
                 if let Some(path) = &self.motion.path {
                     // The band over the hull and the bow's place now.
@@ -361,30 +369,36 @@ impl Simulation {
                     chosen =
                         plane::back_off(&self.ships, &self.grid, &self.motion, path, idx, chosen);
                 }
+                let x1_m = x0_m + chosen.advance_m;
                 let ship = &mut self.ships[idx];
-                ship.x_m += chosen.advance_m;
+                ship.x_m = x1_m;
                 ship.y_m = chosen.y_m;
                 ship.speed_mps = chosen.advance_m / dt_s;
-            }
-            let ship = &mut self.ships[idx];
-            self.grid.update(idx, ship.x_m, ship.y_m);
+                (x1_m, chosen.y_m)
+            };
+            self.grid.update(idx, x1_m, y1_m);
+            in_order &= ahead_x1_m >= x1_m;
+            ahead_x1_m = x1_m;
             for (k, &g_m) in self.scenario.gates_m.iter().skip(1).enumerate() {
-                if let Some(t_s) = crossing_time_s(x0_m, ship.x_m, g_m, t0_s, dt_s) {
+                if let Some(t_s) = crossing_time_s(x0_m, x1_m, g_m, t0_s, dt_s) {
                     self.other_gate_times_s[k].push(t_s);
                 }
             }
-            if let Some(t_s) = crossing_time_s(x0_m, ship.x_m, gate_x_m, t0_s, dt_s) {
+            if let Some(t_s) = crossing_time_s(x0_m, x1_m, gate_x_m, t0_s, dt_s) {
+                let ship = &self.ships[idx];
                 self.crossings.push(Crossing {
                     t_s,
                     ship_id: ship.id,
-                    y_m: ship.y_m,
+                    y_m: y1_m,
                     lpp_m: ship.lpp_m,
                     speed_kn: mps_to_kn(ship.speed_mps),
                 });
             }
         }
         self.counters.ship_updates += self.ships.len() as u64;
-        sort_front_to_back(&mut self.ships);
+        if !in_order {
+            sort_front_to_back(&mut self.ships);
+        }
     }
 
     fn remove_exited(&mut self) {
