@@ -11,29 +11,12 @@ use fairway::blocking::rule::PlacedArea;
 use fairway::blocking::shapes::{HALF_ELLIPSE_EDGES, half_ellipse_polygon};
 use fairway::scenario::{DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, overrides, resolve};
 use fairway::sim::engine::Simulation;
+
+mod common;
+use common::lattice_started;
 use parry2d::math::{Pose, Vector};
 use parry2d::query::PointQuery;
 use std::hint::black_box;
-
-/// The default scenario `width_m` × `length_m`, warm-started on the strip
-/// lattice and stepped `steps` times.
-fn lattice_started(width_m: f64, length_m: f64, steps: usize) -> Simulation {
-    let text = overrides::apply(
-        DEFAULT_SCENARIO_TOML,
-        &[
-            format!("fairway.width_m={width_m}"),
-            format!("fairway.length_m={length_m:.0}"),
-            "time.initial=\"lattice\"".into(),
-        ],
-    )
-    .unwrap();
-    let scenario = resolve::parse("bench", &text).unwrap();
-    let mut sim = Simulation::new(&scenario);
-    for _ in 0..steps {
-        sim.step();
-    }
-    sim
-}
 
 /// A fairway of 25 m ships (`s` = 110.8 m, so `W/s` rows), long enough
 /// for `ships` ships, warm-started on the strip lattice and stepped until it

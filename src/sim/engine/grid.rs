@@ -50,9 +50,8 @@ pub struct Grid {
     items: Vec<GridItem>,
     /// Slot in `items` of each ship index.
     slot_of: Vec<u32>,
-    /// Each ship's item in the engine's order, and fill cursors: scratch
-    /// kept between rebuilds.
-    staged: Vec<GridItem>,
+    /// Cell of each ship, and fill cursors: scratch kept between rebuilds.
+    cell_of: Vec<u32>,
     fill: Vec<u32>,
 }
 
@@ -91,21 +90,13 @@ impl Grid {
         self
     }
 
-    /// Re-buckets every ship by its current position: a counting sort, which
-    /// reads the ships once and then moves only their compact copies.
+    /// Re-buckets every ship by its current position.
     pub fn rebuild(&mut self, ships: &[Ship]) {
         self.starts.iter_mut().for_each(|s| *s = 0);
-        self.staged.clear();
-        for (i, ship) in ships.iter().enumerate() {
+        self.cell_of.clear();
+        for ship in ships {
             let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
-            self.staged.push(GridItem {
-                x_m: ship.x_m,
-                y_m: ship.y_m,
-                r_m: ship.r_m,
-                s_m: ship.s_m,
-                index: i as u32,
-                cell: c as u32,
-            });
+            self.cell_of.push(c as u32);
             self.starts[c + 1] += 1;
         }
         // The running total in a register: summing in place would chain each
@@ -119,12 +110,18 @@ impl Grid {
         self.fill.extend_from_slice(&self.starts);
         self.items.resize(ships.len(), GridItem::default());
         self.slot_of.resize(ships.len(), 0);
-        for item in &self.staged {
-            let c = item.cell as usize;
-            let slot = self.fill[c];
-            self.fill[c] += 1;
-            self.items[slot as usize] = *item;
-            self.slot_of[item.index as usize] = slot;
+        for (i, (ship, &cell)) in ships.iter().zip(&self.cell_of).enumerate() {
+            let slot = self.fill[cell as usize];
+            self.fill[cell as usize] += 1;
+            self.items[slot as usize] = GridItem {
+                x_m: ship.x_m,
+                y_m: ship.y_m,
+                r_m: ship.r_m,
+                s_m: ship.s_m,
+                index: i as u32,
+                cell,
+            };
+            self.slot_of[i] = slot;
         }
     }
 
