@@ -220,7 +220,7 @@ impl ManoeuvreReport {
             ),
             None => (
                 default_indices(lpp_m),
-                "fitted to Fujii Table 2: K′ from D_p at 35°, T′ from D_A (eq. 4 speed)",
+                "fitted to Fujii Table 2: D_A, D_t, D_T at 35°, least squares in logs (eq. 4 speed); D_p not fitted",
             ),
         };
         let ship = ManoeuvreShip {

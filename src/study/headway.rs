@@ -5,10 +5,12 @@
 //! observed `r` of eq. 6.
 //!
 //! Both ships sail at the eq. 4 speed of their length (a lane of ships of
-//! one length). The leader's `K′` comes from its own sampled turning radius
-//! `D_p` at 35° and `T′` from the Table 2 fit for the length
-//! ([`crate::model::manoeuvring::manoeuvre::default_indices`]); the follower stops along
-//! its sampled stopping distance with constant deceleration.
+//! one length). The leader's `K′` and `T′` are the Table 2 fit for the
+//! length ([`crate::model::manoeuvring::manoeuvre::fit_indices`]), with
+//! `K′` scaled by the Table 2 median `D_p` over the leader's own sampled
+//! `D_p`, so that it turns as much tighter or wider than the median ship
+//! as its sample says; the follower stops along its sampled stopping
+//! distance with constant deceleration.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -20,9 +22,11 @@ use crate::model::manoeuvring::avoidance::{
 };
 use crate::model::manoeuvring::manoeuvre::{TURNING_RUDDER_DEG, default_indices};
 use crate::model::manoeuvring::nomoto::FirstOrder;
+use crate::model::regression::TURNING_RADIUS;
 use crate::model::traffic::blocking::r_co_m;
 use crate::model::traffic::headway::MinHeadway;
 use crate::model::traffic::speed::regression_speed_mps;
+use crate::model::units::lambda_from_lpp;
 
 /// Quantiles reported, as fractions.
 pub const QUANTILES: [f64; 3] = [0.5, 0.95, 0.977];
@@ -84,15 +88,15 @@ fn encounter(p: &ShipParticulars) -> EncounterShip {
 pub fn headway_row(lpp_m: f64, samples: usize, seed: u64) -> HeadwayRow {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let speed_mps = regression_speed_mps(lpp_m);
-    let (_, t_prime) = default_indices(lpp_m);
+    let (fitted_k_prime, t_prime) = default_indices(lpp_m);
+    let median_radius_m = TURNING_RADIUS.median(lambda_from_lpp(lpp_m));
     let residuals = Residuals::default();
-    let delta = TURNING_RUDDER_DEG.to_radians();
     let (mut turn, mut stop, mut governing) = (Vec::new(), Vec::new(), Vec::new());
     for _ in 0..samples.max(1) {
         let leader = ShipParticulars::sample(lpp_m, &residuals, &mut rng);
         let follower = ShipParticulars::sample(lpp_m, &residuals, &mut rng);
         let (l, f) = (encounter(&leader), encounter(&follower));
-        let k_prime = lpp_m / (leader.turning_radius_m * delta);
+        let k_prime = fitted_k_prime * median_radius_m / leader.turning_radius_m;
         let model = FirstOrder::from_nondimensional(k_prime, t_prime, lpp_m, speed_mps);
         let stop_s = 2.0 * f.stopping_distance_m / speed_mps;
         let track = turning_track(&model, speed_mps, TURNING_RUDDER_DEG, stop_s + 1.0);

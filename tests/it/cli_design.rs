@@ -66,13 +66,19 @@ fn manoeuvre_json_reports_the_turning_circle() {
     assert!((number(&v, "/analytic_radius_m") - 81.851).abs() < 1e-3);
     assert!((number(&v, "/steady_radius_m") / number(&v, "/analytic_radius_m") - 1.0).abs() < 1e-4);
     assert!(number(&v, "/zigzag/first_overshoot_deg") > 0.0);
-    // Defaults are fitted so that advance and steady radius match Table 2.
+    // Defaults are the least-squares fit to D_A, D_t and D_T (docs/models.md
+    // §2.6): at 100 m 0.951, 1.124 and 0.930 of Table 2; D_p is not fitted.
     let d = json(&["manoeuvre", "--lpp", "100", "--json"]);
-    assert!((number(&d, "/advance_m") / number(&d, "/table2/advance_m") - 1.0).abs() < 1e-6);
-    assert!(
-        (number(&d, "/analytic_radius_m") / number(&d, "/table2/turning_radius_m") - 1.0).abs()
-            < 1e-9
-    );
+    for (key, ratio) in [
+        ("advance_m", 0.9511),
+        ("transfer_m", 1.1235),
+        ("tactical_diameter_m", 0.9303),
+    ] {
+        let got = number(&d, &format!("/{key}")) / number(&d, &format!("/table2/{key}"));
+        assert!((got - ratio).abs() < 1e-4, "{key}: {got}");
+    }
+    let radius = number(&d, "/analytic_radius_m") / number(&d, "/table2/turning_radius_m");
+    assert!((radius - 0.4791).abs() < 1e-4, "{radius}");
 }
 
 #[test]

@@ -5,11 +5,11 @@
 //! analytic steady radius `V / (K δ)`.
 //!
 //! Default indices `K′`, `T′` for a ship of a given length are fitted to
-//! Fujii's Table 2 turning regressions (`docs/models.md` §1.3): `K′` from the
-//! steady turning radius `D_p` at 35° rudder (`R/L = 1/(K′ δ)`), then `T′`
-//! so that the simulated advance equals the Table 2 advance `D_A`.
-//! [`default_indices`] says so; the CLI reports how well transfer and
-//! tactical diameter then agree.
+//! Fujii's Table 2 turning regressions (`docs/models.md` §1.3, §2.6): the
+//! simulated advance, transfer and tactical diameter at 35° rudder to
+//! `D_A`, `D_t` and `D_T`, least squares in logs ([`fit_indices`]). The
+//! steady radius `D_p` is not fitted: it exceeds `D_T/2`, which no turn of
+//! growing curvature allows; the CLI reports its mismatch.
 //!
 //! # References
 //! Nomoto and Motora (`docs/models.md` References 2), §2.2 and §2.5; Fujii
@@ -17,7 +17,7 @@
 
 use crate::model::manoeuvring::nomoto::FirstOrder;
 use crate::model::manoeuvring::steering::rule_rate_deg_per_s;
-use crate::model::regression::{ADVANCE, TURNING_RADIUS};
+use crate::model::regression::{ADVANCE, TACTICAL_DIAMETER, TRANSFER, TURNING_RADIUS};
 use crate::model::traffic::speed::regression_speed_mps;
 use crate::model::units::lambda_from_lpp;
 
@@ -102,19 +102,27 @@ fn at_heading(a: &State, b: &State, target_rad: f64) -> (f64, f64) {
 }
 
 /// Turns after which the circle is taken as steady: the yaw-rate transient
-/// decays as `e^{−t/T}`, below 1e-6 after eight turns for `T′ ≤ 3`.
+/// decays as `e^{−t/T}`, below 1e-6 after eight turns for `T′ ≤ 3` (about
+/// 2e-4 for the `T′` 4.6 fitted at 200 m).
 const STEADY_AFTER_TURNS: f64 = 8.0;
 
-/// Simulates a turning circle with the rudder ordered to `rudder_deg` at
-/// `t = 0`; the steady radius is measured over the ninth turn.
-pub fn turning_circle(ship: &ManoeuvreShip, rudder_deg: f64) -> TurningCircle {
+/// The first `end_rad` of a turn with the rudder ordered to `rudder_deg`
+/// at `t = 0`: advance and transfer at 90°, the tactical diameter at 180°
+/// (NaN where the turn ends before), and the range of `y` over the last
+/// turn before `end_rad` once past `steady_from_rad`.
+fn turn(
+    ship: &ManoeuvreShip,
+    rudder_deg: f64,
+    end_rad: f64,
+    steady_from_rad: f64,
+) -> TurningCircle {
     let model = ship.model();
     let order = rudder_deg.abs().to_radians();
     let mut s = State::default();
     let (mut advance_m, mut transfer_m, mut tactical_m) = (f64::NAN, f64::NAN, f64::NAN);
     let (mut y_lo, mut y_hi) = (f64::INFINITY, f64::NEG_INFINITY);
     let pi = std::f64::consts::PI;
-    while s.heading_rad < 2.0 * pi * (STEADY_AFTER_TURNS + 1.0) {
+    while s.heading_rad < end_rad {
         let before = s;
         advance(ship, &model, &mut s, order);
         if before.heading_rad < pi / 2.0 && s.heading_rad >= pi / 2.0 {
@@ -123,7 +131,7 @@ pub fn turning_circle(ship: &ManoeuvreShip, rudder_deg: f64) -> TurningCircle {
         if before.heading_rad < pi && s.heading_rad >= pi {
             tactical_m = at_heading(&before, &s, pi).1;
         }
-        if s.heading_rad >= 2.0 * pi * STEADY_AFTER_TURNS {
+        if s.heading_rad >= steady_from_rad {
             y_lo = y_lo.min(s.y_m);
             y_hi = y_hi.max(s.y_m);
         }
@@ -139,6 +147,18 @@ pub fn turning_circle(ship: &ManoeuvreShip, rudder_deg: f64) -> TurningCircle {
         steady_radius_m: (y_hi - y_lo) / 2.0,
         analytic_radius_m: model.steady_radius_m(ship.speed_mps, order),
     }
+}
+
+/// Simulates a turning circle with the rudder ordered to `rudder_deg` at
+/// `t = 0`; the steady radius is measured over the ninth turn.
+pub fn turning_circle(ship: &ManoeuvreShip, rudder_deg: f64) -> TurningCircle {
+    let turn_rad = 2.0 * std::f64::consts::PI;
+    turn(
+        ship,
+        rudder_deg,
+        turn_rad * (STEADY_AFTER_TURNS + 1.0),
+        turn_rad * STEADY_AFTER_TURNS,
+    )
 }
 
 /// Results of a zig-zag test.
@@ -193,36 +213,118 @@ pub fn zigzag(ship: &ManoeuvreShip, rudder_deg: f64, switch_heading_deg: f64) ->
     }
 }
 
-/// Default `K′` and `T′` for a ship of length `lpp_m` at the eq. 4 speed,
-/// fitted to Fujii's Table 2 (see the module docs). Returns `(K′, T′)`.
-pub fn default_indices(lpp_m: f64) -> (f64, f64) {
+/// How well a pair of indices reproduces the three Table 2 turning rows
+/// they are fitted to.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct IndexFit {
+    /// Non-dimensional gain `K′`.
+    pub k_prime: f64,
+    /// Non-dimensional lag `T′`.
+    pub t_prime: f64,
+    /// Simulated advance over Table 2's `D_A`.
+    pub advance_ratio: f64,
+    /// Simulated transfer over Table 2's `D_t`.
+    pub transfer_ratio: f64,
+    /// Simulated tactical diameter over Table 2's `D_T`.
+    pub tactical_ratio: f64,
+    /// Steady radius `L/(K′ δ)` over Table 2's `D_p`: not fitted, because
+    /// `D_p` contradicts the other rows (it exceeds `D_T/2`).
+    pub radius_ratio: f64,
+}
+
+/// Iterations of the Levenberg–Marquardt fit of [`fit_indices`]; it
+/// settles in about ten.
+const FIT_ITERATIONS: usize = 60;
+
+/// `K′` and `T′` for a ship of length `lpp_m` at the eq. 4 speed, fitted
+/// to Fujii's Table 2 (`docs/models.md` §2.6): the least-squares fit in
+/// logs of the simulated advance, transfer and tactical diameter at 35°
+/// rudder (the rudder moved at the rule's gear rate) to `D_A`, `D_t` and
+/// `D_T`, by Levenberg–Marquardt on `(ln K′, ln T′)` from the circle of
+/// diameter `D_T` and `T′ = 1`.
+pub fn fit_indices(lpp_m: f64) -> IndexFit {
     let lambda = lambda_from_lpp(lpp_m);
     let delta = TURNING_RUDDER_DEG.to_radians();
-    let k_prime = lpp_m / (TURNING_RADIUS.median(lambda) * delta);
-    let target_advance_m = ADVANCE.median(lambda);
-    let advance_for = |t_prime: f64| {
-        let ship = ManoeuvreShip {
-            lpp_m,
-            speed_mps: regression_speed_mps(lpp_m),
-            k_prime,
-            t_prime,
-            rudder_rate_deg_per_s: rule_rate_deg_per_s(),
-        };
-        turning_circle(&ship, TURNING_RUDDER_DEG).advance_m
+    let targets = [ADVANCE, TRANSFER, TACTICAL_DIAMETER].map(|row| row.median(lambda));
+    let ship = |p: [f64; 2]| ManoeuvreShip {
+        lpp_m,
+        speed_mps: regression_speed_mps(lpp_m),
+        k_prime: p[0].exp(),
+        t_prime: p[1].exp(),
+        rudder_rate_deg_per_s: rule_rate_deg_per_s(),
     };
-    let (mut lo, mut hi) = (0.01, 20.0);
-    if advance_for(lo) >= target_advance_m {
-        return (k_prime, lo);
-    }
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if advance_for(mid) < target_advance_m {
-            lo = mid;
-        } else {
-            hi = mid;
+    // Log ratios of the simulated to the Table 2 values (to 180° only).
+    let residuals = |p: [f64; 2]| {
+        let c = turn(
+            &ship(p),
+            TURNING_RUDDER_DEG,
+            std::f64::consts::PI,
+            f64::INFINITY,
+        );
+        let simulated = [c.advance_m, c.transfer_m, c.tactical_diameter_m];
+        let r: [f64; 3] = std::array::from_fn(|i| (simulated[i] / targets[i]).ln());
+        r.iter().all(|x| x.is_finite()).then_some(r)
+    };
+    let cost = |r: &[f64; 3]| r.iter().map(|x| x * x).sum::<f64>();
+    let mut p = [(lpp_m / (0.5 * targets[2] * delta)).ln(), 0.0];
+    let mut r = residuals(p).expect("the starting indices complete a turn");
+    let mut damping = 1e-3;
+    for _ in 0..FIT_ITERATIONS {
+        // Forward-difference Jacobian, then the damped normal equations.
+        let h = 1e-6;
+        let mut jac = [[0.0; 2]; 3];
+        for k in 0..2 {
+            let mut q = p;
+            q[k] += h;
+            let rq = residuals(q).expect("a nearby pair of indices completes a turn");
+            for i in 0..3 {
+                jac[i][k] = (rq[i] - r[i]) / h;
+            }
+        }
+        let mut a = [[0.0; 2]; 2];
+        let mut g = [0.0; 2];
+        for i in 0..3 {
+            for k in 0..2 {
+                g[k] += jac[i][k] * r[i];
+                for l in 0..2 {
+                    a[k][l] += jac[i][k] * jac[i][l];
+                }
+            }
+        }
+        let (a00, a11) = (a[0][0] * (1.0 + damping), a[1][1] * (1.0 + damping));
+        let det = a00 * a11 - a[0][1] * a[1][0];
+        let step = [
+            -(a11 * g[0] - a[0][1] * g[1]) / det,
+            -(a00 * g[1] - a[1][0] * g[0]) / det,
+        ];
+        let q = [p[0] + step[0], p[1] + step[1]];
+        match residuals(q) {
+            Some(rq) if cost(&rq) <= cost(&r) => {
+                (p, r) = (q, rq);
+                damping *= 0.1;
+                if step[0].abs().max(step[1].abs()) < 1e-9 {
+                    break;
+                }
+            }
+            _ => damping *= 10.0,
         }
     }
-    (k_prime, 0.5 * (lo + hi))
+    let [k_prime, t_prime] = p.map(f64::exp);
+    IndexFit {
+        k_prime,
+        t_prime,
+        advance_ratio: r[0].exp(),
+        transfer_ratio: r[1].exp(),
+        tactical_ratio: r[2].exp(),
+        radius_ratio: lpp_m / (k_prime * delta) / TURNING_RADIUS.median(lambda),
+    }
+}
+
+/// Default `K′` and `T′` for a ship of length `lpp_m`: [`fit_indices`].
+/// Returns `(K′, T′)`.
+pub fn default_indices(lpp_m: f64) -> (f64, f64) {
+    let fit = fit_indices(lpp_m);
+    (fit.k_prime, fit.t_prime)
 }
 
 #[cfg(test)]
@@ -385,9 +487,11 @@ mod tests {
     }
 
     #[test]
-    fn defaults_reproduce_table2_turning_radius_and_advance() {
-        for lpp_m in [25.0, 100.0, 200.0] {
-            let (k_prime, t_prime) = default_indices(lpp_m);
+    fn the_fit_minimises_the_squared_log_ratios_of_the_three_rows() {
+        // Any nearby pair of indices fits D_A, D_t and D_T worse.
+        let lpp_m = 100.0;
+        let fit = fit_indices(lpp_m);
+        let cost = |k_prime: f64, t_prime: f64| {
             let s = ManoeuvreShip {
                 lpp_m,
                 speed_mps: regression_speed_mps(lpp_m),
@@ -397,11 +501,67 @@ mod tests {
             };
             let c = turning_circle(&s, TURNING_RUDDER_DEG);
             let lambda = lambda_from_lpp(lpp_m);
-            assert!((c.analytic_radius_m / TURNING_RADIUS.median(lambda) - 1.0).abs() < 1e-9);
+            [
+                c.advance_m / ADVANCE.median(lambda),
+                c.transfer_m / TRANSFER.median(lambda),
+                c.tactical_diameter_m / TACTICAL_DIAMETER.median(lambda),
+            ]
+            .iter()
+            .map(|x| x.ln().powi(2))
+            .sum::<f64>()
+        };
+        let best = cost(fit.k_prime, fit.t_prime);
+        let ratios = [fit.advance_ratio, fit.transfer_ratio, fit.tactical_ratio];
+        assert!((best - ratios.iter().map(|x| x.ln().powi(2)).sum::<f64>()).abs() < 1e-12);
+        for (dk, dt) in [(1.01, 1.0), (0.99, 1.0), (1.0, 1.01), (1.0, 0.99)] {
+            assert!(cost(fit.k_prime * dk, fit.t_prime * dt) > best, "{dk} {dt}");
+        }
+    }
+
+    #[test]
+    fn the_fitted_turn_reproduces_table2_as_documented() {
+        // docs/models.md §2.6: (Lpp, K′, T′, D_A, D_t, D_T ratios) of the fit.
+        let expected = [
+            (25.0, 1.3495, 0.8221, 0.9308, 1.2187, 0.8829),
+            (100.0, 1.7522, 3.0061, 0.9511, 1.1235, 0.9303),
+            (200.0, 2.1254, 4.5651, 0.9702, 1.0774, 0.9543),
+        ];
+        for (lpp_m, k_prime, t_prime, advance, transfer, tactical) in expected {
+            let f = fit_indices(lpp_m);
+            let got = [
+                f.k_prime,
+                f.t_prime,
+                f.advance_ratio,
+                f.transfer_ratio,
+                f.tactical_ratio,
+            ];
+            let want = [k_prime, t_prime, advance, transfer, tactical];
+            for (g, w) in got.iter().zip(want) {
+                assert!((g - w).abs() < 1e-4, "{lpp_m} m: {got:?}");
+            }
+            assert_eq!(default_indices(lpp_m), (f.k_prime, f.t_prime));
+        }
+    }
+
+    #[test]
+    fn a_turn_of_growing_curvature_has_a_transfer_of_at_least_half_its_tactical_diameter() {
+        // Curvature that never falls gives D_t ≥ D_T / 2 (docs/models.md
+        // §2.6), so Table 2's D_t / D_T = 32.49 / 80.16 = 0.405 at 25 m is
+        // out of reach: the transfer ratio over the tactical-diameter ratio
+        // must be at least 80.16 / (2 · 32.49) = 1.234, more than
+        // 1.1 / 0.9 = 1.222 (both within 10 %) allows.
+        for (k_prime, t_prime) in [(0.5, 0.1), (1.35, 0.82), (2.0, 3.0), (3.0, 8.0)] {
+            let c = turning_circle(&ship(k_prime, t_prime), TURNING_RUDDER_DEG);
             assert!(
-                (c.advance_m / ADVANCE.median(lambda) - 1.0).abs() < 1e-6,
-                "{lpp_m}"
+                c.transfer_m >= 0.5 * c.tactical_diameter_m,
+                "{k_prime} {t_prime}: {c:?}"
             );
         }
+        let f = fit_indices(25.0);
+        assert!(f.transfer_ratio / f.tactical_ratio >= 1.2337);
+        // And D_p exceeds D_T / 2 = 40.08 m (46.76 m): the fitted steady
+        // radius cannot match it.
+        assert!((f.radius_ratio - 25.0 / (f.k_prime * 35f64.to_radians()) / 46.76).abs() < 1e-3);
+        assert!(f.radius_ratio < 0.5 * 80.16 / 46.76 + 1e-9);
     }
 }
