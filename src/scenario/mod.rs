@@ -19,7 +19,6 @@ use serde::Serialize;
 
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::particulars::{Residuals, ShipParticulars};
-use crate::model::manoeuvring::manoeuvre::default_indices;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::traffic::speed::regression_speed_kn;
 use crate::model::traffic::theory::{CapacityCase, CapacityTheory, TheoryError};
@@ -93,6 +92,12 @@ pub struct Scenario {
     /// widened ship no longer fits between the banks.
     #[serde(skip)]
     pub possible_theory: Option<CapacityTheory>,
+    /// `(K′, T′)` of the ships under the Nomoto dynamics: fitted once, at
+    /// resolve, to Fujii's Table 2 at the reference length
+    /// ([`crate::model::manoeuvring::manoeuvre::fit_indices`]); unused,
+    /// `(0, 1)`, by the kinematic model.
+    #[serde(skip)]
+    pub nomoto_indices: (f64, f64),
 }
 
 /// The theory of one section of a fairway that bends or narrows
@@ -223,11 +228,7 @@ impl Scenario {
             width_m: self.entrance_width_m(),
             bend_radius_m: self.waterway.inner_bank_radius_m(),
             wind: self.wind,
-            // Fitted once, at the reference length, to Fujii's Table 2.
-            nomoto: match self.dynamics {
-                Dynamics::Nomoto => default_indices(self.reference.lpp_m),
-                Dynamics::Kinematic => (0.0, 1.0),
-            },
+            nomoto: self.nomoto_indices,
         }
     }
 

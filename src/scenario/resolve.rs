@@ -17,6 +17,7 @@ use crate::geometry::centreline::{Centreline, CentrelineError};
 use crate::geometry::waterway::Waterway;
 use crate::geometry::width::WidthProfile;
 use crate::model::domain::{self, Bounds};
+use crate::model::manoeuvring::manoeuvre::default_indices;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams, S_OVER_R};
 use crate::model::traffic::speed::SPEED_RESIDUAL_SD_LOG10;
 use crate::model::units::{SECONDS_PER_HOUR, lambda_from_lpp};
@@ -143,6 +144,10 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         reference,
         theory,
         possible_theory,
+        nomoto_indices: match dynamics {
+            Dynamics::Nomoto => default_indices(reference.lpp_m),
+            Dynamics::Kinematic => (0.0, 1.0),
+        },
     };
     check_size(&scenario, file, ctx)?;
     check_fit(&scenario, file, ctx)?;

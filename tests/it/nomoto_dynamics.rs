@@ -67,3 +67,24 @@ fn kinematic_stays_the_default() {
     let scenario = Case::fixed(250.0, "earliest").scenario();
     assert_eq!(scenario.dynamics, fairway::scenario::Dynamics::Kinematic);
 }
+
+#[test]
+fn nomoto_ships_steer_with_the_table2_fit_of_the_reference_length() {
+    // 25 m ships: K′ 1.3495, T′ 0.8221 (docs/models.md §2.6), fitted once
+    // at resolve; dimensional K = K′ V / L and T = T′ L / V at each ship's
+    // own speed.
+    let case = Case::fixed(600.0, "earliest");
+    let scenario = nomoto(&case);
+    let (k_prime, t_prime) = scenario.nomoto_indices;
+    assert!((k_prime - 1.3495).abs() < 1e-4 && (t_prime - 0.8221).abs() < 1e-4);
+    let kinematic = resolve::parse("kinematic.toml", &case.toml()).unwrap();
+    assert_eq!(kinematic.nomoto_indices, (0.0, 1.0));
+    let mut sim = Simulation::new(&scenario);
+    for _ in 0..600 {
+        sim.step();
+    }
+    let ship = &sim.ships()[0];
+    let v = ship.desired_speed_mps;
+    assert!((ship.steering.k_per_s - k_prime * v / 25.0).abs() < 1e-12);
+    assert!((ship.steering.t_s - t_prime * 25.0 / v).abs() < 1e-9);
+}
