@@ -88,3 +88,71 @@ fn nomoto_ships_steer_with_the_table2_fit_of_the_reference_length() {
     assert!((ship.steering.k_per_s - k_prime * v / 25.0).abs() < 1e-12);
     assert!((ship.steering.t_s - t_prime * 25.0 / v).abs() < 1e-9);
 }
+
+/// Runs a shipped scenario with the Nomoto dynamics and the given overrides.
+fn nomoto_run(file: &str, sets: &[&str]) -> fairway::sim::run::RunSummary {
+    let text = std::fs::read_to_string(file).unwrap();
+    let mut all = vec!["behaviour.dynamics=\"nomoto\"".to_string()];
+    all.extend(sets.iter().map(|s| s.to_string()));
+    let text = fairway::scenario::overrides::apply(&text, &all).unwrap();
+    let scenario = resolve::parse(file, &text).unwrap();
+    fairway::sim::run::run(&scenario, &mut |_, _| {}).summary
+}
+
+#[test]
+fn without_steering_nomoto_ships_never_enter_an_area() {
+    // Each speed keeps the ship able to stay behind every area edge ahead
+    // whatever the ships ahead do short of braking harder than they can, so
+    // bounded braking costs flow (148.5, 111.0 and 221.5 ships/h kinematic)
+    // but no intrusion. Crossings in the 2 h window, pinned.
+    let speed_sd = "fleet.speed={ kind = \"regression\", residual_sd = 0.063 }";
+    let cases: [(&str, &[&str], u64); 3] = [
+        ("scenarios/keihin-canal.toml", &[], 255),
+        ("scenarios/keihin-canal.toml", &[speed_sd], 201),
+        (
+            "scenarios/fairway-1km-mixed.toml",
+            &["behaviour.lateral_speed_mps=0"],
+            383,
+        ),
+    ];
+    for (file, sets, crossings) in cases {
+        let s = nomoto_run(file, sets);
+        assert_eq!(s.intrusions, 0, "{file} {sets:?}");
+        assert_eq!(s.clearance_violations + s.conservation_failures, 0);
+        assert_eq!(s.crossings, crossings, "{file} {sets:?}");
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(12))]
+    #[test]
+    fn random_nomoto_runs_without_steering_have_no_intrusion(
+        seed in 0u64..1_000_000,
+        width_m in 150.0..900.0f64,
+        lambda_max in 1.3..2.0f64,
+        speed_sd in 0.0..0.1f64,
+        dt_s in 0.5..3.0f64,
+    ) {
+        let case = Case {
+            length_kind: format!(
+                "{{ kind = \"lambda_uniform\", lambda_min = 1.2, lambda_max = {lambda_max} }}"
+            ),
+            speed: format!("{{ kind = \"regression\", residual_sd = {speed_sd} }}"),
+            length_m: 3000.0,
+            warmup_h: 0.2,
+            measure_h: 0.2,
+            dt_s,
+            seed,
+            ..Case::fixed(width_m, "earliest")
+        };
+        let scenario = nomoto(&case);
+        let mut sim = Simulation::new(&scenario);
+        for _ in 0..scenario.steps() {
+            sim.step();
+        }
+        let c = sim.counters();
+        proptest::prop_assert!(c.entered > 5, "{c:?}");
+        proptest::prop_assert_eq!(c.intrusions, 0);
+        proptest::prop_assert_eq!(c.conservation_failures, 0);
+    }
+}

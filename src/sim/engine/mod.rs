@@ -20,7 +20,9 @@ use rand_chacha::ChaCha8Rng;
 use self::demand::Queue;
 use self::entry::{EntryPlanner, LatticeSlots, NearShip};
 use self::grid::Grid;
-use self::motion::{MotionParams, choose_move, sort_front_to_back, steered_move};
+use self::motion::{
+    MotionParams, choose_move, safe_entry_speed_mps, sort_front_to_back, steered_move,
+};
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
@@ -443,27 +445,20 @@ impl Simulation {
                 break;
             };
             self.queue.pop();
-            let mut speed_mps = placed.x_m / (t1_s - placed.crossed_s).max(f64::MIN_POSITIVE);
-            if self.scenario.dynamics == Dynamics::Nomoto {
-                // Enter no faster than the ship could still stop behind the
-                // ship ahead (which is taken to brake as hard as it can).
-                let (bound_m, leader_mps) = entry::binding(&near, placed.y_m, head.s_m);
-                let a = head.steering.decel_mps2;
-                speed_mps = speed_mps.min(crate::model::manoeuvring::safe_speed::safe_speed_mps(
-                    bound_m - placed.x_m,
-                    leader_mps,
-                    a,
-                    a,
-                    0.0,
-                ));
-            }
-            let ship = Ship {
+            let mut ship = Ship {
                 x_m: placed.x_m,
                 y_m: placed.y_m,
-                speed_mps,
+                speed_mps: placed.x_m / (t1_s - placed.crossed_s).max(f64::MIN_POSITIVE),
                 entered_s: placed.crossed_s,
                 ..head
             };
+            if self.scenario.dynamics == Dynamics::Nomoto {
+                // Enter no faster than the ship could still stop behind
+                // every ship ahead, whichever brakes as hard as it can.
+                ship.speed_mps =
+                    ship.speed_mps
+                        .min(safe_entry_speed_mps(&self.ships, &ship, &self.motion));
+            }
             let at = self.ships.partition_point(|s| s.x_m >= ship.x_m);
             self.ships.insert(at, ship);
             near.push(NearShip {

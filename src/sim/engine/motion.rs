@@ -14,7 +14,7 @@ use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 use crate::model::manoeuvring::nomoto::FirstOrder;
-use crate::model::manoeuvring::safe_speed::safe_speed_mps;
+use crate::model::manoeuvring::safe_speed::{moved_safe_speed_mps, no_overrun_speed_mps};
 
 /// Fraction of a step by which a ship must be held, and a lateral shift
 /// must gain, before it shifts across.
@@ -288,6 +288,90 @@ pub struct SteeredMove {
     pub steering: crate::fleet::ship::Steering,
 }
 
+/// The largest speed ship `idx`, at lateral position `y_m`, may hold over
+/// this step such that, braking from the next, it stays behind the area
+/// edge of every ship ahead that constrains it, whichever of them brakes as
+/// hard as it can ([`no_overrun_speed_mps`] against each; the ships ahead
+/// have already moved this step).
+pub fn safe_speed_ahead_mps(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    y_m: f64,
+) -> f64 {
+    let me = &ships[idx];
+    let dt = p.dt_s;
+    let a = me.steering.decel_mps2;
+    // A ship whose area edge lies beyond where this one could stop from the
+    // fastest speed it can reach this step does not limit it.
+    let fastest_mps = me.speed_mps + a * dt;
+    let stop_m = fastest_mps * dt + fastest_mps * fastest_mps / (2.0 * a);
+    let reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
+    let mut safe = f64::INFINITY;
+    grid.for_each_near(
+        me.x_m - p.max_step_m(),
+        me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m() + stop_m,
+        y_m - reach_y_m,
+        y_m + reach_y_m,
+        |other| {
+            if other.x_m >= me.x_m && other.index as usize != idx {
+                safe = safe.min(safe_behind_mps(me, y_m, &ships[other.index as usize], dt));
+            }
+        },
+    );
+    safe
+}
+
+/// The speed ([`no_overrun_speed_mps`]) at which `me`, at `y_m`, stays
+/// behind `leader`'s area edge whatever it does short of braking harder
+/// than it can; infinite where its area does not limit `me` there.
+fn safe_behind_mps(me: &Ship, y_m: f64, leader: &Ship, dt_s: f64) -> f64 {
+    let b = leader.area().max_follower_bow_x_m(y_m, me.s_m);
+    if !b.is_finite() {
+        return f64::INFINITY;
+    }
+    no_overrun_speed_mps(
+        b - me.x_m,
+        leader.speed_mps,
+        leader.steering.decel_mps2,
+        me.steering.decel_mps2,
+        dt_s,
+    )
+}
+
+/// The largest speed a ship entering at `entering.x_m, entering.y_m` (at
+/// the end of its step) may have under the Nomoto dynamics: the least of
+/// [`moved_safe_speed_mps`] against every ship in `ships` (front to back,
+/// the ships entered this step included) whose area limits it and whose
+/// edge it could reach before it stops.
+pub fn safe_entry_speed_mps(ships: &[Ship], entering: &Ship, p: &MotionParams) -> f64 {
+    let a = entering.steering.decel_mps2;
+    let fastest_mps = entering.speed_mps + a * p.dt_s;
+    let stop_m = fastest_mps * p.dt_s + fastest_mps * fastest_mps / (2.0 * a);
+    let reach_m = entering.x_m + p.max_r_m * p.reach_factor + stop_m;
+    ships
+        .iter()
+        .rev()
+        .take_while(|s| s.x_m <= reach_m)
+        .filter(|s| s.x_m >= entering.x_m)
+        .map(|s| {
+            let b = s.area().max_follower_bow_x_m(entering.y_m, entering.s_m);
+            if b.is_finite() {
+                moved_safe_speed_mps(
+                    b - entering.x_m,
+                    s.speed_mps,
+                    s.steering.decel_mps2,
+                    a,
+                    p.dt_s,
+                )
+            } else {
+                f64::INFINITY
+            }
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Ship `idx`'s move under the Nomoto dynamics (`docs/simulator.md` §3
 /// "Dynamics"): the speed aims at the safe speed behind the ships ahead but
 /// changes by at most `a dt` per step (`a = V0²/(2 D_stop)`) and the step
@@ -300,21 +384,8 @@ pub fn steered_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -
     let me = &ships[idx];
     let st = me.steering;
     let dt = p.dt_s;
-    let (bound_m, leader) = bound_and_leader(ships, grid, p, idx, me.y_m);
-    let safe = match leader {
-        Some(j) if bound_m.is_finite() => {
-            let l = &ships[j];
-            // Reaction time neglected, as in eq. 12–13 (and so no dependence on dt).
-            safe_speed_mps(
-                bound_m - me.x_m,
-                l.speed_mps,
-                l.steering.decel_mps2,
-                st.decel_mps2,
-                0.0,
-            )
-        }
-        _ => f64::INFINITY,
-    };
+    let bound_m = forward_bound_m(ships, grid, p, idx, me.y_m);
+    let safe = safe_speed_ahead_mps(ships, grid, p, idx, me.y_m);
     // Gipps' safe speed plans for the stop; the rule itself also caps the
     // step at the area edge ahead. Only the deceleration limit can break it.
     let within_rule = ((bound_m - me.x_m) / dt).max(0.0);
@@ -442,14 +513,15 @@ mod tests {
     #[test]
     fn a_follower_brakes_to_gipps_safe_speed_behind_a_stopped_leader() {
         // Leader stopped with its bow at 1000 m: its area ends at 800 m on its
-        // centre line. The follower's bow at 790 m, 10 m short, at 3.5 m/s,
-        // braking at 0.5 m/s²: Gipps (reaction time 0) gives
-        // u = √(2 a gap) = √10 = 3.1623 m/s, within the ±0.5 m/s a step
-        // allows, so the ship sails 3.1623 m (less the rule's 1e-6 m margin
-        // on the gap).
-        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 3.5)];
+        // centre line. The follower's bow at 790 m, 10 m short, at 3 m/s,
+        // braking at 0.5 m/s²: Gipps with the 1 s step as reaction time gives
+        // u = a (−dt + √(dt² + 2 gap/a)) = 0.5 (√41 − 1) = 2.7016 m/s, within
+        // the ±0.5 m/s a step allows, so the ship sails 2.7016 m (less the
+        // rule's 1e-6 m margin on the gap).
+        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 3.0)];
         let m = steered_move(&ships, &grid(&ships), &params(0.0), 1);
-        assert!((m.speed_mps - 10f64.sqrt()).abs() < 1e-6, "{}", m.speed_mps);
+        let gipps = 0.5 * (41f64.sqrt() - 1.0);
+        assert!((m.speed_mps - gipps).abs() < 1e-6, "{}", m.speed_mps);
         assert!((m.advance_m - m.speed_mps).abs() < 1e-15);
         assert_eq!(m.y_m, 100.0);
         // Faster, it may shed only a dt of deceleration: 4.5 → 4.0 m/s.
@@ -561,15 +633,16 @@ mod tests {
 
     #[test]
     fn at_half_second_steps_the_rule_caps_the_step_and_braking_sheds_a_dt() {
-        // The leader at 2 m/s, its area's edge at 800 m; the follower 1 m
-        // short at 2 m/s, dt = 0.5 s. Gipps allows √(2² + 2·0.5·1) = 2.236
-        // m/s, the rule only (1 m − 1e-6)/0.5 s = 2 m/s, within the ±0.25
-        // m/s a step allows: the step ends on the edge.
+        // The leader at 4 m/s, its area's edge at 800 m; the follower 1 m
+        // short at 2 m/s, dt = 0.5 s. Gipps in steps allows
+        // 0.5 (−0.5 + √(0.25 + 4 (1 − 1 + 16))) = 3.758 m/s, the rule only
+        // (1 m − 1e-6)/0.5 s = 2 m/s, within the ±0.25 m/s a step allows:
+        // the step ends on the edge.
         let p = MotionParams {
             dt_s: 0.5,
             ..params(0.0)
         };
-        let ships = [ship(0, 1000.0, 2.0), ship(1, 799.0, 2.0)];
+        let ships = [ship(0, 1000.0, 4.0), ship(1, 799.0, 2.0)];
         let m = steered_move(&ships, &grid(&ships), &p, 1);
         assert!((m.speed_mps - (2.0 - 2e-6)).abs() < 1e-9, "{}", m.speed_mps);
         assert!((m.advance_m - (1.0 - 1e-6)).abs() < 1e-9);
