@@ -531,6 +531,37 @@ mod tests {
     }
 
     #[test]
+    fn a_crash_stop_behind_a_stopped_ship_runs_its_stopping_distance_in_steps() {
+        // V0 = 5 m/s, a = 0.5 m/s² (D_stop = V0²/(2a) = 25 m, eq. 13's
+        // distance for this ship), dt = 1 s, 22.501 m short of a stopped
+        // leader's area edge (800 m): the ship must brake as hard as it can
+        // at once, 4.5, 4, …, 0.5 m/s, running 22.5 m = D_stop − V0 dt/2 in
+        // steps to a stop. It then creeps up to the edge, never past it.
+        let start_m = 800.0 - 22.501;
+        let mut ships = [ship(0, 1000.0, 0.0), ship(1, start_m, 5.0)];
+        for k in 1..=60 {
+            let m = steered_move(&ships, &grid(&ships), &params(0.0), 1);
+            if k < 10 {
+                assert!(
+                    (m.speed_mps - (5.0 - 0.5 * k as f64)).abs() < 1e-12,
+                    "step {k}"
+                );
+            }
+            ships[1].x_m += m.advance_m;
+            ships[1].speed_mps = m.speed_mps;
+            assert!(
+                ships[1].x_m <= 800.0 - 1e-6,
+                "past the edge at step {k}: {}",
+                ships[1].x_m
+            );
+            if k == 9 {
+                assert!((ships[1].x_m - start_m - 22.5).abs() < 1e-9);
+            }
+        }
+        assert!(800.0 - ships[1].x_m < 0.01, "{}", ships[1].x_m);
+    }
+
+    #[test]
     fn a_free_ship_accelerates_by_its_bounded_rate_only() {
         // Alone at 2 m/s below its desired 5 m/s: +0.5 m/s in one step.
         let ships = [ship(0, 500.0, 2.0)];
