@@ -399,7 +399,14 @@ pub fn steered_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -
     // Heading order: towards the side the kinematic rule would shift to.
     let held = target < me.desired_speed_mps * (1.0 - HELD_TOLERANCE);
     let ordered_heading = if held && p.lateral_speed_mps > 0.0 {
-        let side = (choose_move(ships, grid, p, idx).y_m - me.y_m).signum();
+        // No side when the kinematic rule would not shift (`signum` of 0
+        // is 1, which would send every held ship to port).
+        let shift_m = choose_move(ships, grid, p, idx).y_m - me.y_m;
+        let side = if shift_m == 0.0 {
+            0.0
+        } else {
+            shift_m.signum()
+        };
         let sin = (p.lateral_speed_mps / me.desired_speed_mps).min(MAX_ORDERED_HEADING_RAD.sin());
         side * sin.asin()
     } else {
@@ -599,6 +606,24 @@ mod tests {
             m.steering.heading_rad.signum(),
             m.steering.rudder_rad.signum()
         );
+    }
+
+    #[test]
+    fn a_held_ship_with_no_side_to_shift_to_keeps_its_rudder_amidships() {
+        // Held behind the stopped leader, lateral moves allowed, but pinned
+        // to y = 100 by its band: the kinematic rule would not shift it, so
+        // no heading is ordered (it used to turn to port).
+        let mut held = ship(1, 790.0, 3.5);
+        (held.y_min_m, held.y_max_m) = (100.0, 100.0);
+        let ships = [ship(0, 1000.0, 0.0), held];
+        assert_eq!(
+            choose_move(&ships, &grid(&ships), &params(0.5), 1).y_m,
+            100.0
+        );
+        let m = steered_move(&ships, &grid(&ships), &params(0.5), 1);
+        assert!(m.speed_mps < 3.5);
+        assert_eq!(m.steering.rudder_rad, 0.0);
+        assert_eq!(m.steering.heading_rad, 0.0);
     }
 
     #[test]
