@@ -580,15 +580,23 @@ mod tests {
 
     #[test]
     fn a_held_ship_steers_through_the_k_t_response() {
-        // Held behind the stopped leader with lateral moves allowed, the
-        // ship orders a heading of asin(0.5/5) = 0.1002 rad towards the free
-        // side; the autopilot asks 2 × 0.1002 rad of rudder, more than the
+        // Held by a stopped ship 10 m ahead and 99.9 m to port (within
+        // s = 100 m, its area's edge 8.94 m behind its bow), with lateral
+        // moves allowed: 0.5 m to starboard it is free, so the ship orders
+        // a heading of −asin(0.5/5) = −0.1002 rad; the autopilot asks 2 × 0.1002 rad of rudder, more than the
         // gear's 2.3214°/s (0.040517 rad) allows in 1 s, so δ = 0.040517 rad
         // and its mid-step value is 0.020258 rad. Over the step,
         // T ṙ + r = K δ from rest gives r = K δ (1 − e^{−0.1}) = 1.92783e-4
         // rad/s and a heading of K δ (dt − T (1 − e^{−0.1})) = 9.7998e-5 rad.
-        let ships = [ship(0, 1000.0, 0.0), ship(1, 790.0, 3.5)];
+        let mut leader = ship(0, 800.0, 0.0);
+        leader.y_m = 199.9;
+        let ships = [leader, ship(1, 790.0, 3.5)];
+        assert_eq!(
+            choose_move(&ships, &grid(&ships), &params(0.5), 1).y_m,
+            99.5
+        );
         let m = steered_move(&ships, &grid(&ships), &params(0.5), 1);
+        assert!(m.steering.rudder_rad < 0.0);
         let gear_rad = crate::model::manoeuvring::steering::rule_rate_deg_per_s().to_radians();
         assert!((gear_rad - 0.040_517).abs() < 1e-6, "{gear_rad}");
         assert!((m.steering.rudder_rad.abs() - gear_rad).abs() < 1e-12);
