@@ -808,5 +808,13 @@ mod tests {
             )
             .is_empty()
         );
+        // Nor does one more than r (200 m) behind the edge's bow, beyond the
+        // end of its area: a bow at 205 m and one on the entrance line give
+        // no crossing (and no NaN).
+        let ahead = PlacedArea { x_m: 205.0, ..edge };
+        let on_line = PlacedArea { x_m: 0.0, ..level };
+        for (a, b) in [(ahead, on_line), (on_line, ahead)] {
+            assert!(boundary_crossings(&a, &b, 100.0, |_, _| false).is_empty());
+        }
     }
 }
