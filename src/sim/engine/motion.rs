@@ -14,7 +14,7 @@ use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 use crate::model::manoeuvring::nomoto::FirstOrder;
-use crate::model::manoeuvring::safe_speed::{moved_safe_speed_mps, no_overrun_speed_mps};
+use crate::model::manoeuvring::safe_speed::Pursuit;
 
 /// Fraction of a step by which a ship must be held, and a lateral shift
 /// must gain, before it shifts across.
@@ -291,7 +291,7 @@ pub struct SteeredMove {
 /// The largest speed ship `idx`, at lateral position `y_m`, may hold over
 /// this step such that, braking from the next, it stays behind the area
 /// edge of every ship ahead that constrains it, whichever of them brakes as
-/// hard as it can ([`no_overrun_speed_mps`] against each; the ships ahead
+/// hard as it can ([`Pursuit::no_overrun_mps`] against each; the ships ahead
 /// have already moved this step).
 pub fn safe_speed_ahead_mps(
     ships: &[Ship],
@@ -323,26 +323,29 @@ pub fn safe_speed_ahead_mps(
     safe
 }
 
-/// The speed ([`no_overrun_speed_mps`]) at which `me`, at `y_m`, stays
+/// `me` at `y_m` behind `leader`'s area edge, both braking at their own
+/// rates; `None` where the leader's area does not limit `me` there.
+fn pursuit(me: &Ship, y_m: f64, leader: &Ship, dt_s: f64) -> Option<Pursuit> {
+    let b = leader.area().max_follower_bow_x_m(y_m, me.s_m);
+    b.is_finite().then_some(Pursuit {
+        gap_m: b - me.x_m,
+        leader_speed_mps: leader.speed_mps,
+        leader_decel_mps2: leader.steering.decel_mps2,
+        decel_mps2: me.steering.decel_mps2,
+        dt_s,
+    })
+}
+
+/// The speed ([`Pursuit::no_overrun_mps`]) at which `me`, at `y_m`, stays
 /// behind `leader`'s area edge whatever it does short of braking harder
 /// than it can; infinite where its area does not limit `me` there.
 fn safe_behind_mps(me: &Ship, y_m: f64, leader: &Ship, dt_s: f64) -> f64 {
-    let b = leader.area().max_follower_bow_x_m(y_m, me.s_m);
-    if !b.is_finite() {
-        return f64::INFINITY;
-    }
-    no_overrun_speed_mps(
-        b - me.x_m,
-        leader.speed_mps,
-        leader.steering.decel_mps2,
-        me.steering.decel_mps2,
-        dt_s,
-    )
+    pursuit(me, y_m, leader, dt_s).map_or(f64::INFINITY, |p| p.no_overrun_mps())
 }
 
 /// The largest speed a ship entering at `entering.x_m, entering.y_m` (at
 /// the end of its step) may have under the Nomoto dynamics: the least of
-/// [`moved_safe_speed_mps`] against every ship in `ships` (front to back,
+/// [`Pursuit::moved_safe_mps`] against every ship in `ships` (front to back,
 /// the ships entered this step included) whose area limits it and whose
 /// edge it could reach before it stops.
 pub fn safe_entry_speed_mps(ships: &[Ship], entering: &Ship, p: &MotionParams) -> f64 {
@@ -356,18 +359,7 @@ pub fn safe_entry_speed_mps(ships: &[Ship], entering: &Ship, p: &MotionParams) -
         .take_while(|s| s.x_m <= reach_m)
         .filter(|s| s.x_m >= entering.x_m)
         .map(|s| {
-            let b = s.area().max_follower_bow_x_m(entering.y_m, entering.s_m);
-            if b.is_finite() {
-                moved_safe_speed_mps(
-                    b - entering.x_m,
-                    s.speed_mps,
-                    s.steering.decel_mps2,
-                    a,
-                    p.dt_s,
-                )
-            } else {
-                f64::INFINITY
-            }
+            pursuit(entering, entering.y_m, s, p.dt_s).map_or(f64::INFINITY, |q| q.moved_safe_mps())
         })
         .fold(f64::INFINITY, f64::min)
 }
