@@ -720,6 +720,23 @@ mod tests {
     }
 
     #[test]
+    fn lanes_take_the_lane_free_longest_not_the_lowest_open_one() {
+        // Lanes at 100 and 300 m. The ship in the lower lane, bow at 201 m,
+        // has its area's edge 1 m past the entrance (free for 0.2 s at
+        // 5 m/s); the one in the upper lane at 240 m, 40 m past (free for
+        // 8 s). Both lanes are open; the upper has been free longer.
+        use rand::SeedableRng;
+        let mut planner = EntryPlanner::new(EntryPolicy::Lanes, 500.0, vec![100.0, 300.0], None);
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let near = [near(201.0, 100.0), near(240.0, 300.0)];
+        let placed = planner
+            .try_enter(&entering(100.0), &near, 0.0, (19.0, 20.0), &mut rng)
+            .expect("both lanes are open");
+        assert_eq!(placed.y_m, 300.0);
+        assert_eq!(placed.crossed_s, 19.0);
+    }
+
+    #[test]
     fn random_entry_draws_only_where_the_band_leaves_a_choice() {
         // A band of one y (a ship as wide as the fairway allows) enters
         // there without a draw; a band with room draws once.
