@@ -54,28 +54,17 @@ impl MotionParams {
 
 /// Largest bow position for ship `idx` at lateral position `y_m`, given every
 /// other ship whose bow is at or ahead of its own (current positions).
-pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, y_m: f64) -> f64 {
-    bound_and_leader(ships, grid, p, idx, y_m).0
-}
-
-/// [`forward_bound_m`] and the index of the ship that sets it, if any.
 /// A merging ship also keeps behind what it would meet at its merge `y`.
-pub fn bound_and_leader(
-    ships: &[Ship],
-    grid: &Grid,
-    p: &MotionParams,
-    idx: usize,
-    y_m: f64,
-) -> (f64, Option<usize>) {
-    let (mut bound, mut leader) = bound_at(ships, grid, p, idx, y_m, false);
+pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, y_m: f64) -> f64 {
+    let mut bound = bound_at(ships, grid, p, idx, y_m, false);
     if let Some(path) = &p.path {
         let me = &ships[idx];
         if let Some(merge_y_m) = me.merge_y_m {
             // Behind the ships ahead in the order at the merge y; those
             // behind it keep out of its way instead.
-            let (b, l) = bound_at(ships, grid, p, idx, merge_y_m, true);
+            let b = bound_at(ships, grid, p, idx, merge_y_m, true);
             if b < bound {
-                (bound, leader) = (b, l);
+                bound = b;
             }
         }
         // Where the bow would leave its band: a narrowing, or the inner
@@ -83,7 +72,7 @@ pub fn bound_and_leader(
         let reach_m = me.desired_speed_mps * p.dt_s;
         bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, reach_m));
     }
-    (bound, leader)
+    bound
 }
 
 /// The bound at `y_m` from the areas of the ships ahead, and from the
@@ -97,9 +86,8 @@ fn bound_at(
     idx: usize,
     y_m: f64,
     earlier_only: bool,
-) -> (f64, Option<usize>) {
+) -> f64 {
     let me = &ships[idx];
-    let mut leader = None;
     let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
     if let Some(path) = &p.path {
         // A merging ship's swept area reaches as far across as its merge.
@@ -141,12 +129,11 @@ fn bound_at(
                 }
                 if b < bound {
                     bound = b;
-                    leader = Some(other.index as usize);
                 }
             }
         },
     );
-    (bound, leader)
+    bound
 }
 
 /// Whether ship `idx`, moved to `(x_m, y_m)`, keeps every ship behind it
