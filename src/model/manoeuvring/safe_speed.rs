@@ -223,6 +223,33 @@ mod tests {
     }
 
     #[test]
+    fn the_speed_of_a_ship_that_has_just_moved_by_hand() {
+        // Leader at 4 m/s, dt = 1 s. Gap 0, a = a_l = 0.1 m/s²: R = 80 − 2
+        // = 78 m, u = 0.05 + √15.6 = 3.99975 m/s; braking harder (a = 0.3)
+        // the closing allows 4 + 0.1 + 0 = 4.1 m/s.
+        let p = pursuit(0.0, 4.0, 0.1, 0.1, 1.0);
+        assert!((p.moved_safe_mps() - (0.05 + 15.6f64.sqrt())).abs() < 1e-12);
+        assert!(
+            (Pursuit {
+                decel_mps2: 0.3,
+                ..p
+            }
+            .moved_safe_mps()
+                - 4.1)
+                .abs()
+                < 1e-12
+        );
+        // Equal decelerations and a gap of 10 m: no closing limit, so faster
+        // than the leader, 0.05 + √(0.2 · 88) = 4.245 24 m/s.
+        let v = Pursuit { gap_m: 10.0, ..p }.moved_safe_mps();
+        assert!((v - (0.05 + 17.6f64.sqrt())).abs() < 1e-12, "{v}");
+        // A leader that stops within half a step of speed (R < 0), or a bow
+        // already past the edge: stop.
+        assert_eq!(pursuit(0.0, 4.0, 100.0, 0.1, 1.0).moved_safe_mps(), 0.0);
+        assert_eq!(pursuit(-1.0, 4.0, 0.1, 0.3, 1.0).moved_safe_mps(), 0.0);
+    }
+
+    #[test]
     fn a_moving_leader_adds_its_stopping_distance_by_hand() {
         // Gap 50 m, leader at 5 m/s braking at 1 m/s² (12.5 m to stop),
         // own braking 0.25 m/s², no reaction time: v = √(2 · 0.25 · 62.5)
