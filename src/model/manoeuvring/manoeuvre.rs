@@ -316,7 +316,10 @@ pub fn fit_indices(lpp_m: f64) -> IndexFit {
         advance_ratio: r[0].exp(),
         transfer_ratio: r[1].exp(),
         tactical_ratio: r[2].exp(),
-        radius_ratio: lpp_m / (k_prime * delta) / TURNING_RADIUS.median(lambda),
+        radius_ratio: ship(p)
+            .model()
+            .steady_radius_m(regression_speed_mps(lpp_m), delta)
+            / TURNING_RADIUS.median(lambda),
     }
 }
 

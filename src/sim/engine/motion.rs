@@ -289,11 +289,7 @@ pub fn safe_speed_ahead_mps(
 ) -> f64 {
     let me = &ships[idx];
     let dt = p.dt_s;
-    let a = me.steering.decel_mps2;
-    // A ship whose area edge lies beyond where this one could stop from the
-    // fastest speed it can reach this step does not limit it.
-    let fastest_mps = me.speed_mps + a * dt;
-    let stop_m = fastest_mps * dt + fastest_mps * fastest_mps / (2.0 * a);
+    let stop_m = stopping_reach_m(me, dt);
     let reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
     let mut safe = f64::INFINITY;
     grid.for_each_near(
@@ -308,6 +304,14 @@ pub fn safe_speed_ahead_mps(
         },
     );
     safe
+}
+
+/// How far ahead of its bow an area edge can limit `ship`'s speed: where
+/// it could stop from the fastest speed it can reach this step, holding it
+/// over the step. An edge beyond does not limit it.
+fn stopping_reach_m(ship: &Ship, dt_s: f64) -> f64 {
+    let fastest_mps = ship.speed_mps + ship.steering.decel_mps2 * dt_s;
+    fastest_mps * dt_s + fastest_mps * fastest_mps / (2.0 * ship.steering.decel_mps2)
 }
 
 /// `me` at `y_m` behind `leader`'s area edge, both braking at their own
@@ -336,10 +340,7 @@ fn safe_behind_mps(me: &Ship, y_m: f64, leader: &Ship, dt_s: f64) -> f64 {
 /// the ships entered this step included) whose area limits it and whose
 /// edge it could reach before it stops.
 pub fn safe_entry_speed_mps(ships: &[Ship], entering: &Ship, p: &MotionParams) -> f64 {
-    let a = entering.steering.decel_mps2;
-    let fastest_mps = entering.speed_mps + a * p.dt_s;
-    let stop_m = fastest_mps * p.dt_s + fastest_mps * fastest_mps / (2.0 * a);
-    let reach_m = entering.x_m + p.max_r_m * p.reach_factor + stop_m;
+    let reach_m = entering.x_m + p.max_r_m * p.reach_factor + stopping_reach_m(entering, p.dt_s);
     ships
         .iter()
         .rev()
