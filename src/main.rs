@@ -20,6 +20,7 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Headway(args) => cli::headway::exec(&args),
         Command::Wind(args) => cli::wind::exec(&args),
         Command::Observe(args) => cli::observe::exec(&args),
+        Command::Fit(args) => cli::fit::exec(&args),
     }
 }
 

@@ -21,6 +21,7 @@ macro_rules! sayln {
 }
 
 pub mod capacity;
+pub mod fit;
 pub mod headway;
 pub mod manoeuvre;
 pub mod observe;
@@ -58,6 +59,8 @@ pub enum Command {
     Wind(wind::WindArgs),
     /// Relative positions of followers, their density map, and r and s estimated back.
     Observe(observe::ObserveArgs),
+    /// Fujii's speed–length regression fitted to observed traffic, and its [fleet] block.
+    Fit(fit::FitArgs),
 }
 
 /// A finite number.
@@ -89,6 +92,19 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
 pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {
     let bar = ProgressBar::new(total);
     let template = format!("{{spinner}} simulating [{{bar:40}}] {{pos}}/{{len}} {unit} ({{eta}})");
+    if let Ok(style) = ProgressStyle::with_template(&template) {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+/// A progress bar over the `total` bytes of a file being read (hidden when
+/// stderr is no terminal).
+pub fn bytes_bar(total: u64, verb: &str) -> ProgressBar {
+    let bar = ProgressBar::new(total);
+    let template = format!(
+        "{{spinner}} {verb} [{{bar:40}}] {{bytes}}/{{total_bytes}} ({{bytes_per_sec}}, {{eta}})"
+    );
     if let Ok(style) = ProgressStyle::with_template(&template) {
         bar.set_style(style.progress_chars("=> "));
     }

@@ -5,6 +5,7 @@ use rand::Rng;
 use super::residual::{DEFAULT_TRUNCATION_SD, ResidualError, TruncatedNormal};
 use crate::model::domain;
 use crate::model::traffic::speed::regression_speed_kn;
+use crate::model::units::lambda_from_lpp;
 
 /// How each ship's desired speed `V0` is set.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -20,6 +21,17 @@ pub enum SpeedModel {
     Fixed {
         /// The group speed, kn.
         speed_kn: f64,
+    },
+    /// A speed–length law fitted to a user's own traffic (`fairway fit`):
+    /// `log10 V[kn] = intercept + slope λ`, with a log10 residual as for
+    /// the regression kind.
+    Fitted {
+        /// `log10 V` at `λ = 0`.
+        intercept: f64,
+        /// `∂ log10 V / ∂λ`.
+        slope: f64,
+        /// Residual SD in log10 units.
+        residual_sd: f64,
     },
 }
 
@@ -38,9 +50,53 @@ pub enum SpeedError {
 }
 
 impl SpeedModel {
+    /// The median desired speed of a ship of length `lpp_m`, kn.
+    pub fn median_kn(&self, lpp_m: f64) -> f64 {
+        match *self {
+            Self::Regression { .. } => regression_speed_kn(lpp_m),
+            Self::Fixed { speed_kn } => speed_kn,
+            Self::Fitted {
+                intercept, slope, ..
+            } => 10f64.powf(intercept + slope * lambda_from_lpp(lpp_m)),
+        }
+    }
+
+    /// The log10 residual's SD (0 for the fixed kind).
+    fn residual_sd(&self) -> f64 {
+        match *self {
+            Self::Regression { residual_sd } | Self::Fitted { residual_sd, .. } => residual_sd,
+            Self::Fixed { .. } => 0.0,
+        }
+    }
+
+    /// The speed theory takes for the reference ship of length `lpp_m`
+    /// (kn), or `None` for eq. 4's own.
+    pub fn theory_speed_kn(&self, lpp_m: f64) -> Option<f64> {
+        match *self {
+            Self::Regression { .. } => None,
+            _ => Some(self.median_kn(lpp_m)),
+        }
+    }
+
     /// Checks the parameters.
     pub fn validate(&self) -> Result<(), SpeedError> {
         match *self {
+            Self::Fitted {
+                intercept,
+                slope,
+                residual_sd,
+            } => {
+                if !(intercept.is_finite() && slope.is_finite()) {
+                    return Err(SpeedError::BadSpeed(format!(
+                        "law: intercept {intercept} and slope {slope} must be finite"
+                    )));
+                }
+                domain::SPEED_RESIDUAL_SD
+                    .check(residual_sd)
+                    .map_err(SpeedError::BadResidualSd)?;
+                TruncatedNormal::new(residual_sd, DEFAULT_TRUNCATION_SD)?;
+                Ok(())
+            }
             Self::Regression { residual_sd } => {
                 domain::SPEED_RESIDUAL_SD
                     .check(residual_sd)
@@ -59,42 +115,33 @@ impl SpeedModel {
     /// from `rng` for the regression kind, never for the fixed kind.
     pub fn sample_kn<R: Rng + ?Sized>(&self, lpp_m: f64, rng: &mut R) -> f64 {
         match *self {
-            Self::Regression { residual_sd } => {
+            Self::Regression { residual_sd } | Self::Fitted { residual_sd, .. } => {
                 let residual = TruncatedNormal::new(residual_sd, DEFAULT_TRUNCATION_SD)
                     .expect("validated")
                     .sample(rng);
-                regression_speed_kn(lpp_m) * 10f64.powf(residual)
+                self.median_kn(lpp_m) * 10f64.powf(residual)
             }
             Self::Fixed { speed_kn } => speed_kn,
         }
     }
 
-    /// The group speed for theory (kn), or `None` for the regression speed.
+    /// The group speed for theory (kn), or `None` for a speed that depends
+    /// on the length.
     pub fn group_speed_kn(&self) -> Option<f64> {
         match *self {
-            Self::Regression { .. } => None,
             Self::Fixed { speed_kn } => Some(speed_kn),
+            _ => None,
         }
     }
 
     /// The slowest desired speed a ship of length `lpp_m` can draw, kn.
     pub fn min_kn(&self, lpp_m: f64) -> f64 {
-        match *self {
-            Self::Regression { residual_sd } => {
-                regression_speed_kn(lpp_m) / 10f64.powf(DEFAULT_TRUNCATION_SD * residual_sd)
-            }
-            Self::Fixed { speed_kn } => speed_kn,
-        }
+        self.median_kn(lpp_m) / 10f64.powf(DEFAULT_TRUNCATION_SD * self.residual_sd())
     }
 
     /// The fastest desired speed a ship of length `lpp_m` can draw, kn.
     pub fn max_kn(&self, lpp_m: f64) -> f64 {
-        match *self {
-            Self::Regression { residual_sd } => {
-                regression_speed_kn(lpp_m) * 10f64.powf(DEFAULT_TRUNCATION_SD * residual_sd)
-            }
-            Self::Fixed { speed_kn } => speed_kn,
-        }
+        self.median_kn(lpp_m) * 10f64.powf(DEFAULT_TRUNCATION_SD * self.residual_sd())
     }
 }
 

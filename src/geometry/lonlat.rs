@@ -10,7 +10,8 @@
 //! Each leg's projected length is compared with its geodesic length, and a
 //! line whose worst leg is off by more than [`MAX_LENGTH_ERROR`] is refused.
 
-use geo::{Bearing, Distance, Geodesic, Point};
+use geo::{Distance, Geodesic, Point};
+use geographiclib_rs::{DirectGeodesic, InverseGeodesic};
 use geojson::{GeoJson, GeometryValue};
 
 /// Largest relative error of a leg's length the projection may make.
@@ -101,16 +102,10 @@ pub fn project(text: &str) -> Result<Projected, LonLatError> {
         }
     }
     let origin = points[0];
+    let frame = LocalFrame::new(origin.x(), origin.y());
     let points_m: Vec<[f64; 2]> = points
         .iter()
-        .map(|&p| {
-            let d = Geodesic.distance(origin, p);
-            if d == 0.0 {
-                return [0.0, 0.0];
-            }
-            let azimuth = Geodesic.bearing(origin, p).to_radians();
-            [d * azimuth.sin(), d * azimuth.cos()]
-        })
+        .map(|p| frame.to_local(p.x(), p.y()).xy_m)
         .collect();
     let mut geodesic_length_m = 0.0;
     let mut max_length_error: f64 = 0.0;
@@ -133,6 +128,146 @@ pub fn project(text: &str) -> Result<Projected, LonLatError> {
         geodesic_length_m,
         max_length_error,
     })
+}
+
+/// The azimuthal equidistant projection about one origin, on the WGS84
+/// ellipsoid (Karney's geodesics): `x` east and `y` north of the origin, m.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct LocalFrame {
+    /// Longitude of the origin, degrees.
+    pub origin_lon_deg: f64,
+    /// Latitude of the origin, degrees.
+    pub origin_lat_deg: f64,
+}
+
+/// A point in a [`LocalFrame`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LocalPoint {
+    /// `[x, y]`, m.
+    pub xy_m: [f64; 2],
+    /// What turns a true bearing at the point into one in the frame
+    /// (degrees, clockwise from the frame's `+y`): the geodesic from the
+    /// origin has azimuth `azi1` at the origin, and so that direction in the
+    /// frame, and `azi2` at the point, so a bearing `θ` at the point lies at
+    /// about `θ + (azi1 − azi2)` in the frame (exactly along that geodesic).
+    pub rotation_deg: f64,
+}
+
+impl LocalFrame {
+    /// The frame about `(lon, lat)`, degrees.
+    pub fn new(origin_lon_deg: f64, origin_lat_deg: f64) -> Self {
+        Self {
+            origin_lon_deg,
+            origin_lat_deg,
+        }
+    }
+
+    /// `(lon, lat)` (degrees) in the frame.
+    ///
+    /// ```
+    /// use fairway::geometry::lonlat::LocalFrame;
+    /// // 0.1° north of the equator: 11 057.4 m on WGS84, and north is +y.
+    /// let p = LocalFrame::new(0.0, 0.0).to_local(0.0, 0.1);
+    /// assert!((p.xy_m[1] - 11_057.43).abs() < 0.01 && p.xy_m[0].abs() < 1e-6);
+    /// assert!(p.rotation_deg.abs() < 1e-9);
+    /// ```
+    pub fn to_local(&self, lon_deg: f64, lat_deg: f64) -> LocalPoint {
+        let g = geographiclib_rs::Geodesic::wgs84();
+        let (d, azi1, azi2, _): (f64, f64, f64, f64) =
+            g.inverse(self.origin_lat_deg, self.origin_lon_deg, lat_deg, lon_deg);
+        if d == 0.0 {
+            return LocalPoint {
+                xy_m: [0.0, 0.0],
+                rotation_deg: 0.0,
+            };
+        }
+        // As `geo`'s bearing: in [0, 360).
+        let azimuth = ((azi1 + 360.0) % 360.0).to_radians();
+        LocalPoint {
+            xy_m: [d * azimuth.sin(), d * azimuth.cos()],
+            rotation_deg: azi1 - azi2,
+        }
+    }
+
+    /// The longitude and latitude (degrees) of `[x, y]` in the frame: the
+    /// inverse of [`LocalFrame::to_local`].
+    ///
+    /// ```
+    /// use fairway::geometry::lonlat::LocalFrame;
+    /// let frame = LocalFrame::new(12.0, 55.0);
+    /// let (lon, lat) = frame.to_lon_lat([3000.0, -4000.0]);
+    /// let back = frame.to_local(lon, lat).xy_m;
+    /// assert!((back[0] - 3000.0).abs() < 1e-6 && (back[1] + 4000.0).abs() < 1e-6);
+    /// ```
+    pub fn to_lon_lat(&self, [x_m, y_m]: [f64; 2]) -> (f64, f64) {
+        let d = x_m.hypot(y_m);
+        if d == 0.0 {
+            return (self.origin_lon_deg, self.origin_lat_deg);
+        }
+        let azimuth_deg = x_m.atan2(y_m).to_degrees();
+        let g = geographiclib_rs::Geodesic::wgs84();
+        let (lat, lon): (f64, f64) =
+            g.direct(self.origin_lat_deg, self.origin_lon_deg, azimuth_deg, d);
+        (lon, lat)
+    }
+}
+
+/// Why a GeoJSON area cannot be used.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum AreaError {
+    /// Not GeoJSON, or not a polygon.
+    #[error("{0}")]
+    Shape(String),
+}
+
+/// The `Polygon` or `MultiPolygon` of a GeoJSON text (bare, in a
+/// `Feature`, or the first feature of a `FeatureCollection`), in lon/lat.
+///
+/// ```
+/// use fairway::geometry::lonlat::read_area;
+/// use geo::Contains;
+/// let area = read_area(r#"{"type": "Polygon", "coordinates": [[[0,0],[1,0],[1,1],[0,1],[0,0]]]}"#)?;
+/// assert!(area.contains(&geo::Point::new(0.5, 0.5)));
+/// assert!(!area.contains(&geo::Point::new(1.5, 0.5)));
+/// # Ok::<(), fairway::geometry::lonlat::AreaError>(())
+/// ```
+pub fn read_area(text: &str) -> Result<geo::MultiPolygon<f64>, AreaError> {
+    let json: GeoJson = text
+        .parse()
+        .map_err(|e: geojson::Error| AreaError::Shape(format!("is not GeoJSON: {e}")))?;
+    let value = match json {
+        GeoJson::Geometry(g) => Some(g.value),
+        GeoJson::Feature(f) => f.geometry.map(|g| g.value),
+        GeoJson::FeatureCollection(c) => c
+            .features
+            .into_iter()
+            .next()
+            .and_then(|f| f.geometry.map(|g| g.value)),
+    };
+    let Some(value) = value else {
+        return Err(AreaError::Shape("holds no geometry".into()));
+    };
+    let area = match &value {
+        GeometryValue::Polygon { .. } => geo::Polygon::<f64>::try_from(&value)
+            .map(|p| geo::MultiPolygon(vec![p]))
+            .map_err(|e| AreaError::Shape(e.to_string()))?,
+        GeometryValue::MultiPolygon { .. } => geo::MultiPolygon::<f64>::try_from(&value)
+            .map_err(|e| AreaError::Shape(e.to_string()))?,
+        other => {
+            return Err(AreaError::Shape(format!(
+                "holds a {}, not a Polygon or MultiPolygon",
+                kind(other)
+            )));
+        }
+    };
+    let lon_lat = |c: &geo::Coord<f64>| c.x.abs() <= 180.0 && c.y.abs() <= 90.0;
+    use geo::CoordsIter;
+    if area.coords_count() < 4 || !area.coords_iter().all(|c| lon_lat(&c)) {
+        return Err(AreaError::Shape(
+            "needs a ring of at least 3 positions in lon/lat degrees".into(),
+        ));
+    }
+    Ok(area)
 }
 
 fn kind(value: &GeometryValue) -> &'static str {

@@ -2,7 +2,8 @@
 //! traffic capacity ([`traffic`], `docs/models.md` §1), Nomoto and Motora's
 //! manoeuvring ([`manoeuvring`], §2) and Ueda's and Isherwood's wind forces
 //! ([`wind`], §3). [`units`], the Table 2 [`regression`]s, the bow
-//! [`frame`] and the [`domain`] of every input are shared by all three.
+//! [`frame`], the [`domain`] of every input and Student's t ([`stats`]) are
+//! shared by all three.
 //!
 //! One module per concept, each citing its equation. No state, no I/O.
 
@@ -10,6 +11,7 @@ pub mod domain;
 pub mod frame;
 pub mod manoeuvring;
 pub mod regression;
+pub mod stats;
 pub mod traffic;
 pub mod units;
 pub mod wind;

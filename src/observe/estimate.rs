@@ -33,14 +33,15 @@ pub const BOOTSTRAP_RESAMPLES: usize = 200;
 /// The paper's threshold for a significant estimate (§1.5).
 pub const MIN_PAIRS: usize = 100;
 
-/// An estimate with its 95 % bootstrap interval.
+/// An estimate with its 95 % interval: bootstrap percentiles for the peaks
+/// estimator, the profile likelihood for the hole.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Interval {
     /// Point estimate.
     pub estimate: f64,
-    /// 2.5 % bootstrap percentile.
+    /// Lower end of the 95 % interval.
     pub ci_low: f64,
-    /// 97.5 % bootstrap percentile.
+    /// Upper end.
     pub ci_high: f64,
 }
 
@@ -134,34 +135,28 @@ pub fn estimate_in_lengths(pairs: &[Pair]) -> Option<(f64, f64)> {
     Some((r, s))
 }
 
-/// Estimates `r` and `s` with bootstrap intervals (`seed` for the resamples).
-pub fn estimate(pairs: &[Pair], seed: u64) -> Option<AreaEstimate> {
+/// Estimates `r` and `s` by `estimator` with 95 % intervals: bootstrap
+/// percentiles for the peaks (`seed` for the resamples), the profile
+/// likelihood for the hole ([`hole_with_intervals`]).
+pub fn estimate(pairs: &[Pair], estimator: Estimator, seed: u64) -> Option<AreaEstimate> {
     if pairs.is_empty() {
         return None;
     }
     let scale = median(pairs.iter().map(|p| p.leader_lpp_m).collect());
-    let (r, s) = estimate_in_lengths(pairs)?;
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let (mut rs, mut ss) = (Vec::new(), Vec::new());
-    for _ in 0..BOOTSTRAP_RESAMPLES {
-        let sample: Vec<Pair> = (0..pairs.len())
-            .map(|_| pairs[rng.random_range(0..pairs.len())])
-            .collect();
-        if let Some((r_b, s_b)) = estimate_in_lengths(&sample) {
-            rs.push(r_b);
-            ss.push(s_b);
+    let scaled = |(estimate, ci_low, ci_high): (f64, f64, f64)| Interval {
+        estimate: estimate * scale,
+        ci_low: ci_low * scale,
+        ci_high: ci_high * scale,
+    };
+    let (r, s) = match estimator {
+        Estimator::Hole => {
+            let (r, s) = hole_with_intervals(pairs)?;
+            (scaled(r), scaled(s))
         }
-    }
-    let interval = |point: f64, mut v: Vec<f64>| {
-        v.sort_by(f64::total_cmp);
-        let at = |q: f64| {
-            v.get(((q * v.len() as f64) as usize).min(v.len().saturating_sub(1)))
-                .copied()
-        };
-        Interval {
-            estimate: point * scale,
-            ci_low: at(0.025).unwrap_or(f64::NAN) * scale,
-            ci_high: at(0.975).unwrap_or(f64::NAN) * scale,
+        Estimator::Peaks => {
+            let (r, s) = estimate_in_lengths(pairs)?;
+            let (r_ci, s_ci) = bootstrap(pairs, seed);
+            (scaled((r, r_ci.0, r_ci.1)), scaled((s, s_ci.0, s_ci.1)))
         }
     };
     let mut warnings = Vec::new();
@@ -173,19 +168,521 @@ pub fn estimate(pairs: &[Pair], seed: u64) -> Option<AreaEstimate> {
     }
     Some(AreaEstimate {
         pairs: pairs.len(),
-        r_m: interval(r, rs),
-        s_m: interval(s, ss),
-        peaks_m: peaks(pairs, 0.9 * s)
+        peaks_m: peaks(pairs, 0.9 * s.estimate / scale)
             .into_iter()
             .map(|(x, e)| (x * scale, e * scale))
             .collect(),
+        r_m: r,
+        s_m: s,
         warnings,
     })
+}
+
+/// The 2.5 % and 97.5 % percentiles of the peaks estimate's `r` and `s`
+/// (leader lengths) over [`BOOTSTRAP_RESAMPLES`] resamples of the pairs.
+fn bootstrap(pairs: &[Pair], seed: u64) -> ((f64, f64), (f64, f64)) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let (mut rs, mut ss) = (Vec::new(), Vec::new());
+    for _ in 0..BOOTSTRAP_RESAMPLES {
+        let sample: Vec<Pair> = (0..pairs.len())
+            .map(|_| pairs[rng.random_range(0..pairs.len())])
+            .collect();
+        if let Some((r_b, s_b)) = estimate_in_lengths(&sample) {
+            rs.push(r_b);
+            ss.push(s_b);
+        }
+    }
+    let percentiles = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        let at = |q: f64| {
+            v.get(((q * v.len() as f64) as usize).min(v.len().saturating_sub(1)))
+                .copied()
+                .unwrap_or(f64::NAN)
+        };
+        (at(0.025), at(0.975))
+    };
+    (percentiles(rs), percentiles(ss))
+}
+
+/// Which estimator of `r` and `s`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Estimator {
+    /// The maximum likelihood of a half-ellipse hole in a locally uniform
+    /// follower density ([`hole_in_lengths`]).
+    #[default]
+    Hole,
+    /// The line of maximum density (the module's method; about 1000 pairs).
+    Peaks,
+}
+
+/// The window of the hole estimate reaches this many times the estimate of
+/// the round before astern and to each side; the hole is searched up to
+/// half the window, so that a round may grow the estimate by half.
+pub const HOLE_WINDOW: f64 = 3.0;
+/// Most rounds of the hole estimate, each in a window set by the round
+/// before; they stop once a round changes neither semi-axis.
+const HOLE_ROUNDS: usize = 8;
+/// Points on each axis of the coarse grid, and of each refinement.
+const HOLE_GRID: usize = 9;
+/// Refinements of the grid, each about the best point of the one before
+/// (to ±2 steps: 4/9 of the span each time).
+const HOLE_REFINEMENTS: usize = 6;
+
+/// The standard normal distribution function, by Abramowitz and Stegun
+/// 7.1.26 (absolute error below 1.5e-7).
+///
+/// ```
+/// use fairway::observe::estimate::normal_cdf;
+/// assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
+/// assert!((normal_cdf(1.959964) - 0.975).abs() < 1e-6);
+/// assert!((normal_cdf(-1.0) - 0.158655).abs() < 1e-6);
+/// ```
+pub fn normal_cdf(z: f64) -> f64 {
+    normal_cdf_and_pdf(z).0
+}
+
+/// `Φ(z)` ([`normal_cdf`]) and the density `φ(z)`, which share one
+/// exponential.
+fn normal_cdf_and_pdf(z: f64) -> (f64, f64) {
+    let x = z.abs() / std::f64::consts::SQRT_2;
+    let t = 1.0 / (1.0 + 0.327_591_1 * x);
+    let poly = t
+        * (0.254_829_592
+            + t * (-0.284_496_736
+                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+    let gauss = (-x * x).exp();
+    let erfc = poly * gauss;
+    let cdf = if z >= 0.0 {
+        1.0 - 0.5 * erfc
+    } else {
+        0.5 * erfc
+    };
+    (cdf, gauss / (2.0 * std::f64::consts::PI).sqrt())
+}
+
+/// The parts of the follower density about a hole, in one window.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Density {
+    /// SD of the position errors that blur the edge, leader lengths.
+    sigma: f64,
+    /// The density inside the hole, as a fraction of the one outside.
+    eps: f64,
+    /// The share of the followers that crowd on the edge (Fujii's peak at
+    /// `r`), spread across it by the same errors.
+    edge: f64,
+}
+
+/// The log-likelihood of a half-ellipse hole (`docs/models.md` §1.5.1) of
+/// area `hole_area` and edge length `arc_length` in a window of area
+/// `window_area`, for points at signed distances `d` from the edge
+/// (positive outside). The density is a uniform part
+/// `(1 − f) (ε + (1 − ε) Φ(d/σ)) / (A_W − (1 − ε) A_H)` (a hole whose edge
+/// is blurred by position errors of SD `σ`, `ε` left inside) plus a crowd
+/// on the edge `f φ(d/σ) / (σ P)`. The normalisations take the edge as
+/// straight and sharp, which is exact to first order in `σ`.
+fn hole_log_likelihood(
+    d: &[f64],
+    density: Density,
+    hole_area: f64,
+    arc_length: f64,
+    window_area: f64,
+) -> f64 {
+    let Density { sigma, eps, edge } = density;
+    let uniform = (1.0 - edge) / (window_area - (1.0 - eps) * hole_area);
+    let crowd = if edge > 0.0 {
+        edge / (sigma * arc_length)
+    } else {
+        0.0
+    };
+    // Beyond 8 σ of the edge Φ is 0 or 1 and φ is 0 to 1e-14: no need to
+    // evaluate them.
+    let (mut sum, mut inside, mut outside) = (0.0, 0usize, 0usize);
+    for &d in d {
+        if d <= -8.0 * sigma {
+            inside += 1;
+        } else if d >= 8.0 * sigma {
+            outside += 1;
+        } else {
+            let z = d / sigma;
+            let (cdf, pdf) = normal_cdf_and_pdf(z);
+            sum += (uniform * (eps + (1.0 - eps) * cdf) + crowd * pdf).ln();
+        }
+    }
+    sum + inside as f64 * (uniform * eps).ln() + outside as f64 * uniform.ln()
+}
+
+/// The length of the curved edge of the half ellipse `(r, s)`: half
+/// Ramanujan's perimeter `π (3 (r + s) − √((3r + s)(r + 3s)))`.
+fn half_arc_length(r: f64, s: f64) -> f64 {
+    0.5 * std::f64::consts::PI * (3.0 * (r + s) - ((3.0 * r + s) * (r + 3.0 * s)).sqrt())
+}
+
+/// The signed distance (positive outside) from `(ξ, η)` to the edge of the
+/// half ellipse `(r, s)`, to first order: `(ρ² − 1) / |∇ρ²|` with
+/// `ρ² = ξ²/r² + η²/s²`.
+fn edge_distance(xi: f64, eta: f64, r: f64, s: f64) -> f64 {
+    let rho2 = (xi / r).powi(2) + (eta / s).powi(2);
+    let grad = 2.0 * ((xi / (r * r)).powi(2) + (eta / (s * s)).powi(2)).sqrt();
+    if grad > 0.0 {
+        (rho2 - 1.0) / grad
+    } else {
+        -r.min(s)
+    }
+}
+
+/// Fewest points the pilot needs on each axis.
+const PILOT_POINTS: usize = 5;
+
+/// The pilot `(r, s)` in leader lengths, a first scale only: the 5 %
+/// quantile of `|ξ|` of the followers more behind than beside their leader
+/// (`|ξ| ≥ |η|`), and of `|η|` of the others.
+fn pilot(points: &[(f64, f64)]) -> Option<(f64, f64)> {
+    let quantile = |mut v: Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        (v.len() >= PILOT_POINTS).then(|| v[v.len() / 20])
+    };
+    let behind = points
+        .iter()
+        .filter(|(xi, eta)| xi.abs() >= eta.abs())
+        .map(|(xi, _)| -xi);
+    let beside = points
+        .iter()
+        .filter(|(xi, eta)| xi.abs() < eta.abs())
+        .map(|(_, eta)| eta.abs());
+    Some((quantile(behind.collect())?, quantile(beside.collect())?))
+}
+
+/// Blurs of the hole's edge tried, in leader lengths (SD of the position
+/// errors).
+const HOLE_BLURS: [f64; 6] = [0.01, 0.02, 0.05, 0.1, 0.2, 0.4];
+/// Densities left inside the hole tried (intruders, errors the blur does
+/// not explain).
+const HOLE_EPS: [f64; 4] = [1e-4, 0.01, 0.05, 0.2];
+/// Shares of the followers crowding on the edge tried.
+const HOLE_EDGE: [f64; 6] = [0.0, 0.1, 0.2, 0.4, 0.6, 0.8];
+/// Rounds of coordinate ascent in one window: `(r, s)` on grids with the
+/// blur and `ε` held, then the blur and `ε` with `(r, s)` held.
+const HOLE_ASCENTS: usize = 3;
+
+/// The density the search starts from: a nearly sharp edge, nearly empty
+/// inside, no crowd.
+const START_DENSITY: Density = Density {
+    sigma: HOLE_BLURS[0],
+    eps: HOLE_EPS[0],
+    edge: 0.0,
+};
+
+/// A hole and the density about it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Hole {
+    r: f64,
+    s: f64,
+    density: Density,
+}
+
+/// The followers in one window and the likelihood of a hole among them.
+struct Window {
+    points: Vec<(f64, f64)>,
+    area: f64,
+    /// The largest semi-axes searched (half the window).
+    r_max: f64,
+    s_max: f64,
+    /// Scratch: the points' edge distances.
+    d: Vec<f64>,
+}
+
+impl Window {
+    fn new(points: &[(f64, f64)], w_r: f64, w_s: f64) -> Self {
+        let points: Vec<(f64, f64)> = points
+            .iter()
+            .copied()
+            .filter(|(xi, eta)| *xi >= -w_r && eta.abs() <= w_s)
+            .collect();
+        Self {
+            d: vec![0.0; points.len()],
+            points,
+            area: 2.0 * w_r * w_s,
+            r_max: 0.5 * w_r,
+            s_max: 0.5 * w_s,
+        }
+    }
+
+    fn log_l(&mut self, h: Hole) -> f64 {
+        for (d, (xi, eta)) in self.d.iter_mut().zip(&self.points) {
+            *d = edge_distance(*xi, *eta, h.r, h.s);
+        }
+        let hole_area = 0.5 * std::f64::consts::PI * h.r * h.s;
+        hole_log_likelihood(
+            &self.d,
+            h.density,
+            hole_area,
+            half_arc_length(h.r, h.s),
+            self.area,
+        )
+    }
+
+    /// The best `(r, s)` with the blur and `ε` of `h` held, on grids over
+    /// `[r_lo, r_hi] × [s_lo, s_hi]` refined about their best point.
+    fn best_axes(
+        &mut self,
+        h: Hole,
+        (mut r_lo, mut r_hi): (f64, f64),
+        (mut s_lo, mut s_hi): (f64, f64),
+    ) -> Hole {
+        let mut best = (self.log_l(h), h);
+        for _ in 0..=HOLE_REFINEMENTS {
+            let (dr, ds) = (
+                (r_hi - r_lo) / HOLE_GRID as f64,
+                (s_hi - s_lo) / HOLE_GRID as f64,
+            );
+            // A range of one value (a profile) is tried once.
+            let steps = |d: f64| {
+                if d > 0.0 {
+                    1..=HOLE_GRID
+                } else {
+                    HOLE_GRID..=HOLE_GRID
+                }
+            };
+            for i in steps(dr) {
+                for j in steps(ds) {
+                    let trial = Hole {
+                        r: r_lo + i as f64 * dr,
+                        s: s_lo + j as f64 * ds,
+                        ..h
+                    };
+                    let l = self.log_l(trial);
+                    if l > best.0 {
+                        best = (l, trial);
+                    }
+                }
+            }
+            let b = best.1;
+            (r_lo, r_hi) = ((b.r - 2.0 * dr).max(0.0), (b.r + 2.0 * dr).min(self.r_max));
+            (s_lo, s_hi) = ((b.s - 2.0 * ds).max(0.0), (b.s + 2.0 * ds).min(self.s_max));
+        }
+        best.1
+    }
+
+    /// The most likely density about the hole of `h`.
+    fn best_blur(&mut self, h: Hole) -> Hole {
+        let mut best = (f64::NEG_INFINITY, h);
+        for sigma in HOLE_BLURS {
+            for eps in HOLE_EPS {
+                for edge in HOLE_EDGE {
+                    let trial = Hole {
+                        density: Density { sigma, eps, edge },
+                        ..h
+                    };
+                    let l = self.log_l(trial);
+                    if l > best.0 {
+                        best = (l, trial);
+                    }
+                }
+            }
+        }
+        best.1
+    }
+
+    /// The most likely hole, from `start`: the axes searched over the whole
+    /// window when `wide`, else within a quarter of `start`'s.
+    fn most_likely(&mut self, start: Hole, wide: bool) -> Option<Hole> {
+        if self.points.len() < PILOT_POINTS {
+            return None;
+        }
+        let mut h = start;
+        for ascent in 0..HOLE_ASCENTS {
+            let (r_range, s_range) = if wide && ascent == 0 {
+                ((0.0, self.r_max), (0.0, self.s_max))
+            } else {
+                (
+                    (0.75 * h.r, (1.25 * h.r).min(self.r_max)),
+                    (0.75 * h.s, (1.25 * h.s).min(self.s_max)),
+                )
+            };
+            h = self.best_axes(h, r_range, s_range);
+            h = self.best_blur(h);
+        }
+        Some(h)
+    }
+}
+
+/// `(r, s)` of the most likely hole among followers `points` (`(ξ, η)` in
+/// leader lengths, `ξ < 0`) in the window `[−w_r, 0) × [−w_s, w_s]`.
+#[cfg(test)]
+fn most_likely_hole(points: &[(f64, f64)], w_r: f64, w_s: f64) -> Option<(f64, f64)> {
+    let start = Hole {
+        r: 0.25 * w_r,
+        s: 0.25 * w_s,
+        density: START_DENSITY,
+    };
+    Window::new(points, w_r, w_s)
+        .most_likely(start, true)
+        .map(|h| (h.r, h.s))
+}
+
+/// The points of `pairs` in leader lengths, behind the leader.
+fn points_in_lengths(pairs: &[Pair]) -> Vec<(f64, f64)> {
+    pairs
+        .iter()
+        .filter(|p| p.xi_m < 0.0)
+        .map(|p| (p.xi_m / p.leader_lpp_m, p.eta_m / p.leader_lpp_m))
+        .collect()
+}
+
+/// The most likely hole (`docs/models.md` §1.5.1) and the window it was
+/// found in: followers are taken as uniform near the leader, except inside
+/// the half ellipse, where their density is a fraction `ε` of it (0 for a
+/// rule kept exactly; fitted, so that a few intruders do not shrink the
+/// area), and a share of them crowding on its edge; position errors blur
+/// both. The window is [`HOLE_WINDOW`] times the estimate of the round
+/// before (the first from [`pilot`]), for at most [`HOLE_ROUNDS`] rounds.
+fn most_likely_hole_of(points: &[(f64, f64)]) -> Option<(Hole, Window)> {
+    let (r, s) = pilot(points)?;
+    let mut h = Hole {
+        r,
+        s,
+        density: START_DENSITY,
+    };
+    let mut window = Window::new(points, HOLE_WINDOW * h.r, HOLE_WINDOW * h.s);
+    for round in 0..HOLE_ROUNDS {
+        let next = window.most_likely(h, round == 0)?;
+        let settled = (next.r / h.r - 1.0).abs() < 1e-3 && (next.s / h.s - 1.0).abs() < 1e-3;
+        h = next;
+        if settled {
+            break;
+        }
+        window = Window::new(points, HOLE_WINDOW * h.r, HOLE_WINDOW * h.s);
+    }
+    Some((h, window))
+}
+
+/// `(r, s)` in leader lengths by the maximum likelihood of a hole
+/// ([`most_likely_hole_of`]).
+pub fn hole_in_lengths(pairs: &[Pair]) -> Option<(f64, f64)> {
+    most_likely_hole_of(&points_in_lengths(pairs)).map(|(h, _)| (h.r, h.s))
+}
+
+/// An estimate and the ends of its interval, `(estimate, low, high)`.
+pub type Ranged = (f64, f64, f64);
+
+/// Half the χ² quantile of one degree of freedom at 95 % (3.841/2): how far
+/// the profile log-likelihood may fall inside the interval.
+const PROFILE_DROP: f64 = 0.5 * 3.841_458_820_694_124;
+/// Steps of the profile on each side of the estimate.
+const PROFILE_STEPS: usize = 40;
+
+/// `((r, lo, hi), (s, lo, hi))` in leader lengths: the most likely hole and
+/// the 95 % profile-likelihood interval of each semi-axis, with the other
+/// semi-axis at its most likely value for each trial value and the density
+/// held at the estimate's. Each end is found on a scan out to ±50 % in
+/// steps of 1.25 %; an end that reaches the scan's edge is that edge.
+pub fn hole_with_intervals(pairs: &[Pair]) -> Option<(Ranged, Ranged)> {
+    let (h, mut window) = most_likely_hole_of(&points_in_lengths(pairs))?;
+    let best = window.log_l(h);
+    let mut profile = |along_r: bool| {
+        let value = if along_r { h.r } else { h.s };
+        let mut ends = [value, value];
+        for (end, sign) in ends.iter_mut().zip([-1.0, 1.0]) {
+            for k in 1..=PROFILE_STEPS {
+                let trial = value * (1.0 + sign * 0.5 * k as f64 / PROFILE_STEPS as f64);
+                let (r_range, s_range) = if along_r {
+                    ((trial, trial), (0.75 * h.s, (1.25 * h.s).min(window.s_max)))
+                } else {
+                    ((0.75 * h.r, (1.25 * h.r).min(window.r_max)), (trial, trial))
+                };
+                let fixed = if along_r {
+                    Hole { r: trial, ..h }
+                } else {
+                    Hole { s: trial, ..h }
+                };
+                let at = window.best_axes(fixed, r_range, s_range);
+                if best - window.log_l(at) > PROFILE_DROP {
+                    break;
+                }
+                *end = trial;
+            }
+        }
+        (value, ends[0], ends[1])
+    };
+    let r = profile(true);
+    let s = profile(false);
+    Some((r, s))
+}
+
+impl Estimator {
+    /// `(r, s)` in leader lengths from `pairs`, if the estimate is possible.
+    pub fn in_lengths(self, pairs: &[Pair]) -> Option<(f64, f64)> {
+        match self {
+            Self::Hole => hole_in_lengths(pairs),
+            Self::Peaks => estimate_in_lengths(pairs),
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_hole_likelihood_by_hand() {
+        let density = |sigma, eps, edge| Density { sigma, eps, edge };
+        // 10 points far outside a hole of 20 in a window of 100, ε = 0.01,
+        // no crowd: each has the density 1/(100 − 0.99·20) = 1/80.2.
+        let outside = [10.0; 10];
+        let l = hole_log_likelihood(&outside, density(0.1, 0.01, 0.0), 20.0, 15.0, 100.0);
+        assert!((l + 10.0 * 80.2f64.ln()).abs() < 1e-12, "{l}");
+        // One of them deep inside: ln 0.01 more.
+        let mut one_in = outside;
+        one_in[0] = -10.0;
+        let l1 = hole_log_likelihood(&one_in, density(0.1, 0.01, 0.0), 20.0, 15.0, 100.0);
+        assert!((l1 - l - 0.01f64.ln()).abs() < 1e-12);
+        // On the edge, with a crowd of 0.4 on an edge of length 15 and
+        // σ = 0.3: 0.6/80.2 · (0.01 + 0.99/2) + 0.4 φ(0)/(0.3 · 15).
+        let mut on_edge = outside;
+        on_edge[0] = 0.0;
+        let l2 = hole_log_likelihood(&on_edge, density(0.3, 0.01, 0.4), 20.0, 15.0, 100.0);
+        let phi0 = 1.0 / (2.0 * std::f64::consts::PI).sqrt();
+        let expected = (0.6 / 80.2 * (0.01 + 0.99 * 0.5) + 0.4 * phi0 / (0.3 * 15.0)).ln()
+            + 9.0 * (0.6f64 / 80.2).ln();
+        assert!((l2 - expected).abs() < 1e-9, "{l2} {expected}");
+    }
+
+    #[test]
+    fn the_half_arc_of_a_circle_is_pi_r() {
+        assert!((half_arc_length(2.0, 2.0) - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+        // r = 2, s = 1: Ramanujan gives π (9 − √35) = 9.688421 for the
+        // whole ellipse (the exact perimeter is 9.688448).
+        assert!((half_arc_length(2.0, 1.0) - 0.5 * 9.688_421).abs() < 1e-5);
+    }
+
+    #[test]
+    fn the_edge_distance_is_zero_on_the_edge_and_of_first_order_near_it() {
+        // r = 2, s = 1: (−3, 0) is 1 outside, to first order
+        // (ρ² − 1)/|∇ρ²| = (9/4 − 1)/(3/2) = 5/6; (0, 0.5) is 0.5 inside,
+        // to first order (1/4 − 1)/1 = −3/4.
+        assert!((edge_distance(-3.0, 0.0, 2.0, 1.0) - 5.0 / 6.0).abs() < 1e-12);
+        assert!((edge_distance(-2.0, 0.0, 2.0, 1.0)).abs() < 1e-12);
+        assert!((edge_distance(0.0, 0.5, 2.0, 1.0) + 0.75).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_most_likely_hole_touches_the_points_around_it() {
+        // Points on a lattice of 0.1 outside the half ellipse r = 2, s = 1,
+        // none inside: the hole found is the largest that holds none, so it
+        // lies within a lattice step of (2, 1).
+        let mut points = Vec::new();
+        for i in 1..=60 {
+            for j in -30..=30 {
+                let (xi, eta) = (-0.1 * i as f64, 0.1 * j as f64);
+                if (xi / 2.0).powi(2) + eta * eta >= 1.0 {
+                    points.push((xi, eta));
+                }
+            }
+        }
+        let (r, s) = most_likely_hole(&points, 4.0, 2.0).unwrap();
+        assert!((r - 2.0).abs() < 0.1 && (s - 1.0).abs() < 0.1, "{r} {s}");
+    }
 
     #[test]
     fn fit_recovers_an_exact_ellipse() {

@@ -7,9 +7,14 @@
 //! - [`density`] bins the pairs into a map.
 //! - [`analysis`] is one whole analysis, as `fairway observe` runs it.
 
+pub mod ais;
 pub mod analysis;
 pub mod density;
 pub mod estimate;
+pub mod fit;
+pub mod resample;
+pub mod source;
+pub mod synthetic;
 pub mod tracks;
 
 /// One follower–leader pair: the follower's bow in the leader's bow frame.

@@ -14,7 +14,7 @@
 
 use super::{ObserveError, Pair};
 use crate::model::frame::Heading;
-use crate::sim::measure::relative::{BowPose, nearest_leader};
+use crate::sim::measure::relative::{BowPose, WINDOW_BEHIND_LPP, WINDOW_SIDE_LPP, nearest_leader};
 
 /// One track point.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
@@ -152,13 +152,36 @@ pub fn pairs(points: &[TrackPoint]) -> Vec<Pair> {
     let mut sorted: Vec<&TrackPoint> = points.iter().collect();
     sorted.sort_by(|a, b| a.t_s.total_cmp(&b.t_s).then(a.ship_id.cmp(&b.ship_id)));
     let mut out = Vec::new();
+    let mut by_x: Vec<usize> = Vec::new();
+    let mut near: Vec<usize> = Vec::new();
+    // A leader in the window lies within its diagonal (widened past
+    // rounding) of the follower, in x and in y.
+    let diagonal_lpp = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * (1.0 + 1e-9);
     for group in sorted.chunk_by(|a, b| a.t_s == b.t_s) {
-        for follower in group {
-            let candidates = group
+        // Broad phase on x, then y. The candidates keep the group's order,
+        // so that ties go as a scan of the whole group would send them.
+        let poses: Vec<BowPose> = group.iter().map(|p| pose(p)).collect();
+        by_x.clear();
+        by_x.extend(0..group.len());
+        by_x.sort_by(|&a, &b| group[a].x_m.total_cmp(&group[b].x_m));
+        let xs: Vec<f64> = by_x.iter().map(|&i| group[i].x_m).collect();
+        for (f, follower) in group.iter().enumerate() {
+            let reach_m = diagonal_lpp * follower.lpp_m + 1e-6;
+            let from = xs.partition_point(|&x| x < follower.x_m - reach_m);
+            let to = xs.partition_point(|&x| x <= follower.x_m + reach_m);
+            near.clear();
+            near.extend(
+                by_x[from..to]
+                    .iter()
+                    .copied()
+                    .filter(|&i| (group[i].y_m - follower.y_m).abs() <= reach_m),
+            );
+            near.sort_unstable();
+            let candidates = near
                 .iter()
-                .filter(|l| l.ship_id != follower.ship_id)
-                .map(|l| (*l, pose(l)));
-            if let Some((leader, xi_m, eta_m)) = nearest_leader(&pose(follower), candidates) {
+                .filter(|&&i| group[i].ship_id != follower.ship_id)
+                .map(|&i| (group[i], poses[i]));
+            if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[f], candidates) {
                 out.push(Pair {
                     xi_m,
                     eta_m,
@@ -196,6 +219,68 @@ mod tests {
             .find(|q| (q.xi_m + 150.0).abs() < 1e-9)
             .expect("2 behind 1");
         assert!((behind_1.eta_m - 20.0).abs() < 1e-9);
+    }
+
+    /// Every follower against every ship of its time: what [`pairs`] must
+    /// find through its broad phase.
+    fn pairs_by_scan(points: &[TrackPoint]) -> Vec<Pair> {
+        let mut sorted: Vec<&TrackPoint> = points.iter().collect();
+        sorted.sort_by(|a, b| a.t_s.total_cmp(&b.t_s).then(a.ship_id.cmp(&b.ship_id)));
+        let mut out = Vec::new();
+        for group in sorted.chunk_by(|a, b| a.t_s == b.t_s) {
+            for follower in group {
+                let candidates = group
+                    .iter()
+                    .filter(|l| l.ship_id != follower.ship_id)
+                    .map(|l| (*l, pose(l)));
+                if let Some((leader, xi_m, eta_m)) = nearest_leader(&pose(follower), candidates) {
+                    out.push(Pair {
+                        xi_m,
+                        eta_m,
+                        follower_lpp_m: follower.lpp_m,
+                        leader_lpp_m: leader.lpp_m,
+                        follower_speed_kn: follower.speed_kn,
+                        leader_speed_kn: leader.speed_kn,
+                        t_s: follower.t_s,
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn the_broad_phase_finds_the_pairs_a_scan_of_every_ship_finds() {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let mut points = Vec::new();
+        for t in 0..20 {
+            for id in 0..150u64 {
+                points.push(TrackPoint {
+                    t_s: f64::from(t) * 30.0,
+                    ship_id: id,
+                    x_m: rng.random_range(0.0..3000.0),
+                    y_m: rng.random_range(0.0..1500.0),
+                    heading_deg: rng.random_range(-20.0..20.0),
+                    // Some on a lattice of 10 m, so that ties in distance occur.
+                    lpp_m: if id % 3 == 0 {
+                        25.0
+                    } else {
+                        rng.random_range(10.0..80.0)
+                    },
+                    speed_kn: 8.0,
+                });
+                if id % 5 == 0 {
+                    let p = points.last_mut().unwrap();
+                    p.x_m = (p.x_m / 10.0).round() * 10.0;
+                    p.y_m = (p.y_m / 10.0).round() * 10.0;
+                    p.heading_deg = 0.0;
+                }
+            }
+        }
+        let fast = pairs(&points);
+        assert!(fast.len() > 1000, "{}", fast.len());
+        assert_eq!(fast, pairs_by_scan(&points));
     }
 
     #[test]

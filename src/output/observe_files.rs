@@ -1,5 +1,6 @@
 //! The files of `fairway observe --out DIR`: `density.csv`, the heatmap
-//! with the fitted half ellipse as SVG and PNG, and `manifest.json`.
+//! with the fitted half ellipse as SVG and PNG, `manifest.json`, and the
+//! ships read (`ships.csv`, AIS and track input: what `fairway fit` reads).
 
 use serde::Serialize;
 
@@ -51,10 +52,18 @@ pub fn observe_files(
         speed_class: a.speed_class,
         pairs: a.pairs.len(),
     };
-    Ok(vec![
+    let mut files = vec![
         ("density.csv", density),
         ("heatmap.svg", svg),
         ("heatmap.png", png),
         ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
-    ])
+    ];
+    if let Some(ships) = &a.ship_list {
+        let mut writer = csv::Writer::from_writer(Vec::new());
+        for ship in ships {
+            writer.serialize(ship)?;
+        }
+        files.push(("ships.csv", writer.into_inner().map_err(|e| e.to_string())?));
+    }
+    Ok(files)
 }

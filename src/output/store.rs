@@ -31,6 +31,8 @@ pub enum OutputKind {
     Sweep,
     /// `fairway observe --out`.
     Observe,
+    /// `fairway fit --out`.
+    Fit,
 }
 
 impl OutputKind {
@@ -40,6 +42,7 @@ impl OutputKind {
             Self::Run => "run",
             Self::Sweep => "sweep",
             Self::Observe => "observe",
+            Self::Fit => "fit",
         }
     }
 }

@@ -132,7 +132,7 @@ fn theory(base: &Scenario, lpp_m: f64, width_m: f64) -> Option<CapacityTheory> {
         lpp_m,
         width_m,
         bank_clearance_m: base.fairway.bank_clearance_m,
-        speed_kn: base.fleet.speed.group_speed_kn(),
+        speed_kn: base.fleet.speed.theory_speed_kn(lpp_m),
         blocking: base.blocking,
     })
     .ok()

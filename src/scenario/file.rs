@@ -157,6 +157,16 @@ pub enum SpeedFile {
         /// Group speed, kn.
         speed_kn: f64,
     },
+    /// `{ kind = "fitted", intercept = 0.52, slope = 0.288, residual_sd = 0.063 }`:
+    /// `log10 V[kn] = intercept + slope λ`, as `fairway fit` writes it.
+    Fitted {
+        /// `log10 V` at `λ = 0`.
+        intercept: f64,
+        /// `∂ log10 V / ∂λ`.
+        slope: f64,
+        /// Residual SD, log10 units.
+        residual_sd: f64,
+    },
 }
 
 /// `[blocking]`.

@@ -20,7 +20,6 @@ use serde::Serialize;
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::particulars::{Residuals, ShipParticulars};
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
-use crate::model::traffic::speed::regression_speed_kn;
 use crate::model::traffic::theory::{CapacityCase, CapacityTheory, TheoryError};
 use crate::model::units::kn_to_mps;
 use crate::model::wind::drift::{SteadyWind, WindEffect, wind_effect};
@@ -162,10 +161,7 @@ impl ReferenceShip {
         wind: Option<&SteadyWind>,
     ) -> Self {
         let lpp_m = fleet.length.reference_lpp_m();
-        let speed_kn = fleet
-            .speed
-            .group_speed_kn()
-            .unwrap_or_else(|| regression_speed_kn(lpp_m));
+        let speed_kn = fleet.speed.median_kn(lpp_m);
         let area = BlockingArea::new(lpp_m, speed_kn, blocking);
         Self {
             lpp_m,
@@ -194,7 +190,7 @@ impl ReferenceShip {
             lpp_m: self.lpp_m,
             width_m: fairway.width_m,
             bank_clearance_m: fairway.bank_clearance_m,
-            speed_kn: fleet.speed.group_speed_kn(),
+            speed_kn: fleet.speed.theory_speed_kn(self.lpp_m),
             blocking: *blocking,
         };
         let theory = CapacityTheory::evaluate(&case)?;

@@ -395,10 +395,7 @@ fn fairway(
 ) -> Result<ResolvedFairway, ScenarioError> {
     let f = &file.fairway;
     let lpp_m = fleet.length.reference_lpp_m();
-    let speed_kn = fleet
-        .speed
-        .group_speed_kn()
-        .unwrap_or_else(|| crate::model::traffic::speed::regression_speed_kn(lpp_m));
+    let speed_kn = fleet.speed.median_kn(lpp_m);
     let reference = BlockingArea::new(lpp_m, speed_kn, blocking);
     let width_m = match (&f.width_m, &f.width_over_s, &f.width_profile) {
         (Some(w), None, None) => Some(ctx.within(w, "fairway.width_m", domain::WIDTH_M)?),
@@ -794,10 +791,30 @@ fn fleet(file: &ScenarioFile, ctx: &Ctx) -> Result<FleetSpec, ScenarioError> {
                 SpeedFile::Fixed { speed_kn } => SpeedModel::Fixed {
                     speed_kn: *speed_kn,
                 },
+                SpeedFile::Fitted {
+                    intercept,
+                    slope,
+                    residual_sd,
+                } => SpeedModel::Fitted {
+                    intercept: *intercept,
+                    slope: *slope,
+                    residual_sd: *residual_sd,
+                },
             };
             model
                 .validate()
                 .map_err(|e| ctx.err(spanned.span(), "fleet.speed", e.to_string()))?;
+            for lpp_m in [length.min_lpp_m(), length.max_lpp_m()] {
+                domain::SPEED_KN
+                    .check(model.median_kn(lpp_m))
+                    .map_err(|e| {
+                        ctx.err(
+                            spanned.span(),
+                            "fleet.speed",
+                            format!("the median speed at the fleet's {lpp_m:.1} m: {e}"),
+                        )
+                    })?;
+            }
             model
         }
     };

@@ -95,15 +95,20 @@ pub fn fairway(args: &[&str]) -> std::process::Output {
         .expect("the binary runs")
 }
 
-/// Runs the binary, which must succeed, and parses its JSON.
-pub fn json(args: &[&str]) -> serde_json::Value {
+/// Runs the binary, which must succeed.
+pub fn fairway_ok(args: &[&str]) -> std::process::Output {
     let out = fairway(args);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
+    out
+}
+
+/// Runs the binary, which must succeed, and parses its JSON.
+pub fn json(args: &[&str]) -> serde_json::Value {
+    serde_json::from_slice(&fairway_ok(args).stdout).expect("valid JSON")
 }
 
 /// The number at JSON `path`, which must exist.
