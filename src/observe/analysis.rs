@@ -4,7 +4,6 @@
 
 use std::io::{BufRead, Read};
 use std::path::Path;
-use std::sync::atomic::Ordering;
 
 use serde::Serialize;
 
@@ -140,12 +139,10 @@ pub fn read_observations(
             ais: None,
         });
     }
-    let (bytes_read, file_bytes) = (source.bytes_read.clone(), source.file_bytes);
-    let (points, summary) = read_ais(&name, rest, options, &mut |_| {
-        progress(bytes_read.load(Ordering::Relaxed), file_bytes)
-    })?;
+    drop(rest);
+    let (pairs, summary) = read_ais(&name, &mut || source::open(input), options, progress)?;
     Ok(Observations {
-        pairs: pairs(&points),
+        pairs,
         reports_read: Some(summary.reports_read),
         reports_used: Some(summary.reports_used),
         ships: Some(summary.ships.clone()),

@@ -233,3 +233,33 @@ fn fixtures_in_the_real_formats_are_recognised() {
         assert_eq!(ais.ships.len(), ships, "{name}: {:?}", ais.dropped);
     }
 }
+
+#[test]
+fn a_file_out_of_time_order_gives_what_the_ordered_one_gives() {
+    use rand::SeedableRng;
+    use rand::seq::SliceRandom;
+    let dir = tempfile::tempdir().unwrap();
+    let (bytes, _) = simulated_ais(Format::MarineCadastre);
+    let text = String::from_utf8(bytes).unwrap();
+    let mut lines: Vec<&str> = text.lines().collect();
+    let header = lines.remove(0);
+    let ordered = write(dir.path(), "ordered.csv", text.as_bytes());
+    lines.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(3));
+    let shuffled = format!("{header}\n{}\n", lines.join("\n"));
+    let shuffled = write(dir.path(), "shuffled.csv", shuffled.as_bytes());
+    // One frame for both: the area's centroid, not the first report.
+    let area = r#"{"type": "Polygon", "coordinates": [[[12.0, 55.0], [13.5, 55.0], [13.5, 56.5], [12.0, 56.5], [12.0, 55.0]]]}"#;
+    let options = AisOptions {
+        min_sog_kn: 0.0,
+        area: Some(fairway::geometry::lonlat::read_area(area).unwrap()),
+        ..AisOptions::default()
+    };
+    let a = read_observations(&ordered, &options, &mut |_, _| {}).unwrap();
+    let b = read_observations(&shuffled, &options, &mut |_, _| {}).unwrap();
+    let (sa, sb) = (a.ais.unwrap(), b.ais.unwrap());
+    assert!(sa.streamed && !sb.streamed);
+    assert!(a.pairs.len() > 1000);
+    assert_eq!(a.pairs, b.pairs);
+    assert_eq!(sa.ships, sb.ships);
+    assert_eq!((sa.reports_used, sa.samples), (sb.reports_used, sb.samples));
+}
