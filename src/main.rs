@@ -21,6 +21,7 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Wind(args) => cli::wind::exec(&args),
         Command::Observe(args) => cli::observe::exec(&args),
         Command::Fit(args) => cli::fit::exec(&args),
+        Command::Replay(args) => cli::replay::exec(&args),
     }
 }
 

@@ -25,6 +25,7 @@ pub mod fit;
 pub mod headway;
 pub mod manoeuvre;
 pub mod observe;
+pub mod replay;
 pub mod rudder;
 pub mod run;
 pub mod sweep;
@@ -61,6 +62,8 @@ pub enum Command {
     Observe(observe::ObserveArgs),
     /// Fujii's speed–length regression fitted to observed traffic, and its [fleet] block.
     Fit(fit::FitArgs),
+    /// replay.html for a finished run: its scenario run again, on a canvas in a browser.
+    Replay(replay::ReplayArgs),
 }
 
 /// A finite number.

@@ -7,10 +7,13 @@ use anyhow::Result;
 use clap::Args;
 use fairway::output::run_files::{Manifest, run_files};
 use fairway::output::store::{OutputKind, check_target, write_folder};
+use fairway::report::replay_html::{DEFAULT_BUDGET_BYTES, render_replay};
 use fairway::report::run_summary::render_run;
-use fairway::scenario;
+use fairway::scenario::{self, Scenario};
+use fairway::sim::replay::ReplayFrame;
+use fairway::sim::run::{RunOutput, run_with_replay};
 
-use super::{print_json, progress_bar};
+use super::{positive, print_json, progress_bar};
 
 #[derive(Debug, Args)]
 pub struct RunArgs {
@@ -31,6 +34,12 @@ pub struct RunArgs {
     /// Run even if the estimated work is above the limit (see the README).
     #[arg(long)]
     allow_long: bool,
+    /// Also write replay.html: the run on a canvas, in a browser (see the README).
+    #[arg(long)]
+    replay: bool,
+    /// Sample the replay every this many seconds of run time.
+    #[arg(long = "replay-interval-s", default_value_t = 10.0, value_parser = positive)]
+    replay_interval_s: f64,
 }
 
 pub fn exec(args: &RunArgs) -> Result<ExitCode> {
@@ -46,10 +55,16 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
         args.allow_long,
     )?;
     let bar = progress_bar(scenario.steps(), "steps");
-    let out = fairway::sim::run::run(&scenario, &mut |done, _| bar.set_position(done));
+    let interval_s = args.replay.then_some(args.replay_interval_s);
+    let (out, frames) =
+        run_with_replay(&scenario, interval_s, &mut |done, _| bar.set_position(done));
     bar.finish_and_clear();
     let manifest = Manifest::new(&scenario, &source, &args.set);
-    let files = run_files(&scenario, &out, &manifest).map_err(|e| anyhow::anyhow!(e))?;
+    let mut files = run_files(&scenario, &out, &manifest).map_err(|e| anyhow::anyhow!(e))?;
+    if args.replay {
+        let page = replay_page(&scenario, &out, &frames, args.replay_interval_s);
+        files.push(("replay.html", page.into_bytes()));
+    }
     write_folder(&dir, &files)?;
     if args.json {
         print_json(&out.summary)?;
@@ -65,4 +80,24 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
         return Ok(ExitCode::from(3));
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The replay page of a run, its warnings said on stderr.
+pub fn replay_page(
+    scenario: &Scenario,
+    out: &RunOutput,
+    frames: &[ReplayFrame],
+    interval_s: f64,
+) -> String {
+    let page = render_replay(
+        scenario,
+        frames,
+        &out.gate_crossings,
+        interval_s,
+        DEFAULT_BUDGET_BYTES,
+    );
+    for w in &page.warnings {
+        eprintln!("warning: {w}");
+    }
+    page.html
 }

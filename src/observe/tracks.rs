@@ -146,6 +146,19 @@ fn pose(p: &TrackPoint) -> BowPose {
     }
 }
 
+/// The pair of `follower` behind `leader` at `(ξ, η)` in the leader's frame.
+fn pair_of(follower: &TrackPoint, leader: &TrackPoint, xi_m: f64, eta_m: f64) -> Pair {
+    Pair {
+        xi_m,
+        eta_m,
+        follower_lpp_m: follower.lpp_m,
+        leader_lpp_m: leader.lpp_m,
+        follower_speed_kn: follower.speed_kn,
+        leader_speed_kn: leader.speed_kn,
+        t_s: follower.t_s,
+    }
+}
+
 /// Every follower–leader pair in `points`: at each sample time, each ship
 /// with its nearest leader ([`nearest_leader`]).
 pub fn pairs(points: &[TrackPoint]) -> Vec<Pair> {
@@ -182,15 +195,7 @@ pub fn pairs(points: &[TrackPoint]) -> Vec<Pair> {
                 .filter(|&&i| group[i].ship_id != follower.ship_id)
                 .map(|&i| (group[i], poses[i]));
             if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[f], candidates) {
-                out.push(Pair {
-                    xi_m,
-                    eta_m,
-                    follower_lpp_m: follower.lpp_m,
-                    leader_lpp_m: leader.lpp_m,
-                    follower_speed_kn: follower.speed_kn,
-                    leader_speed_kn: leader.speed_kn,
-                    t_s: follower.t_s,
-                });
+                out.push(pair_of(follower, leader, xi_m, eta_m));
             }
         }
     }
@@ -234,15 +239,7 @@ mod tests {
                     .filter(|l| l.ship_id != follower.ship_id)
                     .map(|l| (*l, pose(l)));
                 if let Some((leader, xi_m, eta_m)) = nearest_leader(&pose(follower), candidates) {
-                    out.push(Pair {
-                        xi_m,
-                        eta_m,
-                        follower_lpp_m: follower.lpp_m,
-                        leader_lpp_m: leader.lpp_m,
-                        follower_speed_kn: follower.speed_kn,
-                        leader_speed_kn: leader.speed_kn,
-                        t_s: follower.t_s,
-                    });
+                    out.push(pair_of(follower, leader, xi_m, eta_m));
                 }
             }
         }

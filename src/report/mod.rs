@@ -7,6 +7,7 @@ pub mod headway_table;
 pub mod heatmap;
 pub mod observe_table;
 pub mod plots;
+pub mod replay_html;
 pub mod run_summary;
 pub mod snapshot_svg;
 pub mod sweep_table;

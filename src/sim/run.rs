@@ -15,6 +15,7 @@ use crate::sim::measure::series::{
     GateIntervalRow, IntervalRow, gate_interval_rows, interval_rows,
 };
 use crate::sim::measure::ships::{GateCrossing, LevelOfService, QueueTheory, ShipRecord};
+use crate::sim::replay::{ReplayFrame, ReplayShip};
 
 /// The theory printed beside a run (`docs/simulator.md` §5 "Theory alongside").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -277,18 +278,67 @@ pub struct DirectionOutput {
 /// called every few hundred steps. A two-way fairway runs its two
 /// directions side by side, step by step.
 pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(u64, u64)) -> RunOutput {
+    run_with_replay(scenario, None, progress).0
+}
+
+/// [`run`], with every ship sampled every `replay_interval_s` (from the
+/// first step end at or after each multiple) for the replay.
+pub fn run_with_replay(
+    scenario: &Scenario,
+    replay_interval_s: Option<f64>,
+    progress: &mut dyn FnMut(u64, u64),
+) -> (RunOutput, Vec<ReplayFrame>) {
     let started = Instant::now();
     let directions = scenario.directions();
     let mut sims: Vec<Simulation> = directions.iter().map(|(_, s)| Simulation::new(s)).collect();
     let steps = scenario.steps();
+    let mut frames = Vec::new();
+    let mut next_frame_s = 0.0;
     for step in 0..steps {
         for sim in &mut sims {
             sim.step();
+        }
+        if let Some(interval_s) = replay_interval_s {
+            let t_s = sims[0].time_s();
+            if t_s + 1e-9 >= next_frame_s {
+                frames.push(ReplayFrame {
+                    t_s,
+                    ships: sims
+                        .iter()
+                        .enumerate()
+                        .flat_map(|(d, sim)| {
+                            let waterway = &sim.scenario().waterway;
+                            sim.ships()
+                                .iter()
+                                .filter(|s| s.x_m <= waterway.length_m())
+                                .map(move |s| ReplayShip::of(s, d as u8, waterway))
+                        })
+                        .collect(),
+                });
+                while next_frame_s <= t_s + 1e-9 {
+                    next_frame_s += interval_s;
+                }
+            }
         }
         if step % 256 == 255 {
             progress(step + 1, steps);
         }
     }
+    (
+        run_finished(scenario, &sims, &directions, steps, started, progress),
+        frames,
+    )
+}
+
+/// The output of the finished simulations `sims` of `directions`.
+fn run_finished(
+    scenario: &Scenario,
+    sims: &[Simulation],
+    directions: &[(Direction, Scenario)],
+    steps: u64,
+    started: Instant,
+    progress: &mut dyn FnMut(u64, u64),
+) -> RunOutput {
     progress(steps, steps);
     let wall_s = started.elapsed().as_secs_f64();
     if scenario.traffic.is_one_way() {
@@ -296,7 +346,7 @@ pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(u64, u64)) -> RunOutput
     }
     let mut outs: Vec<RunOutput> = sims
         .iter()
-        .zip(&directions)
+        .zip(directions)
         .map(|(s, (direction, _))| finish(s, *direction, steps, wall_s, true))
         .collect();
     let up = outs.pop().expect("two directions");

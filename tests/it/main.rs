@@ -19,6 +19,7 @@ mod nomoto_dynamics;
 mod observe_ais;
 mod observe_closed_loop;
 mod output_safety;
+mod replay_browser;
 mod scenario_errors;
 mod scenario_resolve;
 mod strip_properties;
