@@ -240,7 +240,8 @@ pub enum Drop {
     OutsideArea,
     /// Below `--min-sog-kn`, or no speed when a minimum is asked for.
     Slow,
-    /// Further from the ship's previous report than it could have sailed.
+    /// An isolated spike: further from both neighbouring reports than the
+    /// ship could have sailed, while they agree with each other.
     Jump,
     /// A second report of a ship at the same second.
     Repeat,
@@ -262,7 +263,7 @@ impl Drop {
             Drop::NoHeading => "neither heading nor course",
             Drop::OutsideArea => "outside the area",
             Drop::Slow => "below the minimum speed",
-            Drop::Jump => "a position jump",
+            Drop::Jump => "a position spike",
             Drop::Repeat => "a repeated time",
             Drop::NoLength => "a ship without length",
             Drop::ShipType => "a ship type not asked for",

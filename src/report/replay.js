@@ -69,6 +69,16 @@
       bank.forEach(([x, y], i) => { const [u, v] = px(x, y); i ? ctx.lineTo(u, v) : ctx.moveTo(u, v); });
       ctx.stroke();
     }
+    ctx.save();
+    ctx.setLineDash([6, 4]);
+    ctx.strokeStyle = "#7f8c8d";
+    ctx.lineWidth = 1;
+    for (const line of D.clearance) {
+      ctx.beginPath();
+      line.forEach(([x, y], i) => { const [u, v] = px(x, y); i ? ctx.lineTo(u, v) : ctx.moveTo(u, v); });
+      ctx.stroke();
+    }
+    ctx.restore();
     ctx.strokeStyle = "#c0392b";
     ctx.lineWidth = 2;
     for (const g of D.gates) {
@@ -87,14 +97,15 @@
       ctx.beginPath();
       ctx.ellipse(0, 0, spec[3] * scale, spec[4] * scale, 0, Math.PI / 2, 3 * Math.PI / 2);
       ctx.closePath();
-      ctx.fillStyle = "rgba(230, 126, 34, 0.18)";
-      ctx.strokeStyle = "rgba(211, 84, 0, 0.6)";
+      const c = colour(ship, spec);
+      ctx.fillStyle = "rgba(230, 126, 34, 0.15)";
+      ctx.strokeStyle = c;
       ctx.lineWidth = 1;
       ctx.fill();
       ctx.stroke();
       // The hull, behind the bow; at least 2 px so that it shows.
       const l = Math.max(2, spec[1] * scale), b = Math.max(2, spec[2] * scale);
-      ctx.fillStyle = colour(ship, spec);
+      ctx.fillStyle = c;
       ctx.fillRect(-l, -b / 2, l, b);
       ctx.restore();
     }

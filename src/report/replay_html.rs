@@ -1,5 +1,6 @@
 //! `replay.html`: one self-contained page that replays a run on a canvas
-//! (the script and the data inline, nothing fetched): banks, gates, every
+//! (the script and the data inline, nothing fetched): banks, the bank
+//! clearance, gates, every
 //! ship's hull and blocking area coloured by length or speed, with play
 //! and pause, speeds from 1× to 1000×, a time slider, the clock, each
 //! gate's crossings and flow so far, and zoom and pan.
@@ -90,6 +91,22 @@ pub fn render_replay(
             )
         })
         .collect();
+    // The bank clearance: where a bow keeps its distance from each bank.
+    let clearance_m = scenario.reference.bank_clearance_m;
+    let stations = 400usize;
+    let clearance: Vec<String> = [-1.0, 1.0]
+        .iter()
+        .map(|side| {
+            let line: Vec<[f64; 2]> = (0..=stations)
+                .map(|k| {
+                    let s_m = length_m * k as f64 / stations as f64;
+                    let n_m = side * (0.5 * waterway.width().at_m(s_m) - clearance_m).max(0.0);
+                    waterway.centreline().to_plane(s_m, n_m)
+                })
+                .collect();
+            polyline(&line)
+        })
+        .collect();
     let ship_samples: usize = frames.iter().map(|f| f.ships.len()).sum();
     let estimate = ship_samples * BYTES_PER_SHIP_SAMPLE;
     let thinned_by = estimate.div_ceil(budget_bytes.max(1)).max(1);
@@ -152,11 +169,12 @@ pub fn render_replay(
     )
     .replace(['<', '>', '"', '\\'], "");
     let data = format!(
-        r#"{{"title":"{title}","window_s":[{:.3},{:.3}],"banks":[{},{}],"gates":[{}],"ships":{{{}}},"lpp_range_m":[{:.1},{:.1}],"speed_range_kn":[{:.1},{:.1}],"frames":{}}}"#,
+        r#"{{"title":"{title}","window_s":[{:.3},{:.3}],"banks":[{},{}],"clearance":[{}],"gates":[{}],"ships":{{{}}},"lpp_range_m":[{:.1},{:.1}],"speed_range_kn":[{:.1},{:.1}],"frames":{}}}"#,
         scenario.measure.window_start_s,
         scenario.measure.window_end_s,
         polyline(&banks.port_m),
         polyline(&banks.starboard_m),
+        clearance.join(","),
         gates.join(","),
         ships_json.join(","),
         finite(lpp_lo),
@@ -251,7 +269,14 @@ mod tests {
             "{:?}",
             thin.warnings
         );
-        assert!(thin.html.len() < all.html.len() / 3);
+        // The samples' part of the page (beyond one without samples) shrinks
+        // with them, 25 kept of 100: to a quarter, plus the ships' table
+        // both keep.
+        let base = render_replay(&scenario, &[], &[], 10.0, DEFAULT_BUDGET_BYTES)
+            .html
+            .len();
+        let (thin_part, all_part) = (thin.html.len() - base, all.html.len() - base);
+        assert!(thin_part * 3 < all_part, "{thin_part} against {all_part}");
         // Self-contained: the script inline, nothing fetched.
         assert!(
             all.html

@@ -201,7 +201,7 @@ fn bad_rows_are_dropped_and_named_by_line() {
     assert!(
         warnings
             .iter()
-            .any(|w| w.starts_with("bad.csv:7: 1 report dropped: a position jump")),
+            .any(|w| w.starts_with("bad.csv:7: 1 report dropped: a position spike")),
         "{warnings:?}"
     );
     // Not AIS at all: the header is named.
