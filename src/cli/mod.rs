@@ -91,6 +91,11 @@ pub fn non_negative(text: &str) -> Result<f64, String> {
     }
 }
 
+/// A finite number within `bounds`, for a command-line option.
+pub fn within(text: &str, bounds: fairway::model::domain::Bounds) -> Result<f64, String> {
+    bounds.check(finite(text)?)
+}
+
 /// A progress bar over `total` `unit`s (hidden when stderr is no terminal).
 pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {
     let bar = ProgressBar::new(total);

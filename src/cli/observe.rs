@@ -15,22 +15,23 @@ use fairway::output::observe_files::observe_files;
 use fairway::output::store::{OutputKind, check_target, write_folder};
 use fairway::report::observe_table::render;
 
-use super::{bytes_bar, non_negative, positive, print_json};
+use super::{bytes_bar, print_json, within};
+use fairway::model::domain;
 
 /// How an AIS file is read: shared by `observe` and `fit`.
 #[derive(Debug, Args)]
 pub struct AisArgs {
     /// Sample every track at the multiples of this many seconds (AIS input).
-    #[arg(long = "sample-s", default_value_t = 30.0, value_parser = positive)]
+    #[arg(long = "sample-s", default_value_t = 30.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, domain::AIS_SAMPLE_S))]
     sample_s: f64,
     /// Never interpolate across a gap between reports longer than this, s (AIS input).
-    #[arg(long = "max-gap-s", default_value_t = 180.0, value_parser = positive)]
+    #[arg(long = "max-gap-s", default_value_t = 180.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, domain::AIS_MAX_GAP_S))]
     max_gap_s: f64,
     /// Keep only reports inside this GeoJSON Polygon or MultiPolygon (lon/lat; AIS input).
     #[arg(long, value_name = "FILE.geojson")]
     area: Option<PathBuf>,
     /// Keep only reports at or above this speed over ground, kn (AIS input; 0 keeps all).
-    #[arg(long = "min-sog-kn", default_value_t = 2.0, value_parser = non_negative)]
+    #[arg(long = "min-sog-kn", default_value_t = 2.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, domain::AIS_MIN_SOG_KN))]
     min_sog_kn: f64,
     /// Keep only ships of these types, comma-separated: cargo, tanker, passenger, fishing,
     /// tug, pleasure, high_speed, other, unknown (AIS input).

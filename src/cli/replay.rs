@@ -11,16 +11,16 @@ use fairway::output::store::{OutputKind, manifest_command, write_own_file};
 use fairway::scenario::{self, DEFAULT_SCENARIO_SOURCE};
 use fairway::sim::run::run_with_replay;
 
-use super::positive;
 use super::progress_bar;
 use super::run::replay_page;
+use super::within;
 
 #[derive(Debug, Args)]
 pub struct ReplayArgs {
     /// A run's output folder (written by `fairway run`).
     dir: PathBuf,
     /// Sample every this many seconds of run time.
-    #[arg(long = "replay-interval-s", default_value_t = 10.0, value_parser = positive)]
+    #[arg(long = "replay-interval-s", default_value_t = 10.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, fairway::model::domain::REPLAY_INTERVAL_S))]
     replay_interval_s: f64,
 }
 

@@ -13,7 +13,7 @@ use fairway::scenario::{self, Scenario};
 use fairway::sim::replay::ReplayFrame;
 use fairway::sim::run::{RunOutput, run_with_replay};
 
-use super::{positive, print_json, progress_bar};
+use super::{print_json, progress_bar, within};
 
 #[derive(Debug, Args)]
 pub struct RunArgs {
@@ -38,7 +38,7 @@ pub struct RunArgs {
     #[arg(long)]
     replay: bool,
     /// Sample the replay every this many seconds of run time.
-    #[arg(long = "replay-interval-s", default_value_t = 10.0, value_parser = positive)]
+    #[arg(long = "replay-interval-s", default_value_t = 10.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, fairway::model::domain::REPLAY_INTERVAL_S))]
     replay_interval_s: f64,
 }
 

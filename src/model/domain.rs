@@ -139,6 +139,14 @@ pub const WARMUP_H: Bounds = Bounds::closed(0.0, 10_000.0, "h");
 pub const MEASURE_H: Bounds = Bounds::above(0.0, 10_000.0, "h");
 /// Interval between relative-position samples.
 pub const RELATIVE_SAMPLE_S: Bounds = Bounds::closed(0.1, 1_000_000.0, "s");
+/// Step of the sample grid of AIS tracks.
+pub const AIS_SAMPLE_S: Bounds = Bounds::closed(1.0, 3600.0, "s");
+/// Longest gap between AIS reports interpolated across.
+pub const AIS_MAX_GAP_S: Bounds = Bounds::closed(1.0, 86_400.0, "s");
+/// Lowest speed over ground of the AIS reports kept (0 keeps all).
+pub const AIS_MIN_SOG_KN: Bounds = Bounds::closed(0.0, 60.0, "kn");
+/// Interval between the samples of a replay.
+pub const REPLAY_INTERVAL_S: Bounds = Bounds::closed(1.0, 86_400.0, "s");
 /// Interval of the time series.
 pub const INTERVAL_S: Bounds = Bounds::closed(1.0, 1_000_000.0, "s");
 /// Most intervals of a run's time series.

@@ -411,3 +411,48 @@ fn a_rate_profile_with_a_negative_nan_or_unordered_piece_is_refused() {
         );
     }
 }
+
+#[test]
+fn bad_ais_options_and_inputs_are_refused_with_their_flag_or_file() {
+    let fixture = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/ais/dma-2024.csv"
+    );
+    refused(
+        &["observe", fixture, "--sample-s", "0.001"],
+        &["--sample-s", "from 1 to 3600 s"],
+    );
+    refused(
+        &["observe", fixture, "--max-gap-s", "1e9"],
+        &["--max-gap-s", "86400"],
+    );
+    refused(
+        &["observe", fixture, "--min-sog-kn", "-1"],
+        &["--min-sog-kn"],
+    );
+    refused(
+        &["observe", fixture, "--ship-type", "boats"],
+        &["`boats` is not a ship type"],
+    );
+    refused(
+        &["fit", fixture, "--area", "nowhere.geojson"],
+        &["nowhere.geojson"],
+    );
+    refused(
+        &["observe", "input.txt"],
+        &["input.txt:1:", "neither a MarineCadastre"],
+    );
+    refused(&["fit", "input.txt"], &["input.txt:1:"]);
+    refused(
+        &[
+            "run",
+            "--replay",
+            "--replay-interval-s",
+            "0",
+            "--out",
+            "out",
+        ],
+        &["--replay-interval-s"],
+    );
+    refused(&["replay", "."], &["is not a run's output folder"]);
+}
