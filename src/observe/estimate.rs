@@ -569,39 +569,60 @@ pub type Ranged = (f64, f64, f64);
 /// Half the χ² quantile of one degree of freedom at 95 % (3.841/2): how far
 /// the profile log-likelihood may fall inside the interval.
 const PROFILE_DROP: f64 = 0.5 * 3.841_458_820_694_124;
-/// Steps of the profile on each side of the estimate.
-const PROFILE_STEPS: usize = 40;
+/// The profile's first step from the estimate, as a fraction of it.
+const PROFILE_FIRST_STEP: f64 = 0.001;
+/// Its last step (the first doubled nine times).
+const PROFILE_LAST_STEP: f64 = 0.512;
+/// Halvings of the bracket around each end.
+const PROFILE_BISECTIONS: usize = 20;
 
 /// `((r, lo, hi), (s, lo, hi))` in leader lengths: the most likely hole and
 /// the 95 % profile-likelihood interval of each semi-axis, with the other
 /// semi-axis at its most likely value for each trial value and the density
-/// held at the estimate's. Each end is found on a scan out to ±50 % in
-/// steps of 1.25 %; an end that reaches the scan's edge is that edge.
+/// held at the estimate's. Each end is bracketed by steps doubling from
+/// 0.1 % out to 51.2 %, then found by [`PROFILE_BISECTIONS`] halvings; an
+/// end beyond the last step is that step.
 pub fn hole_with_intervals(pairs: &[Pair]) -> Option<(Ranged, Ranged)> {
     let (h, mut window) = most_likely_hole_of(&points_in_lengths(pairs))?;
     let best = window.log_l(h);
     let mut profile = |along_r: bool| {
         let value = if along_r { h.r } else { h.s };
+        // How far the log-likelihood falls with the axis at `value (1 + f)`.
+        let mut fall = |f: f64| {
+            let trial = value * (1.0 + f);
+            let (r_range, s_range, fixed) = if along_r {
+                let s_range = (0.75 * h.s, (1.25 * h.s).min(window.s_max));
+                ((trial, trial), s_range, Hole { r: trial, ..h })
+            } else {
+                let r_range = (0.75 * h.r, (1.25 * h.r).min(window.r_max));
+                (r_range, (trial, trial), Hole { s: trial, ..h })
+            };
+            let at = window.best_axes(fixed, r_range, s_range);
+            best - window.log_l(at)
+        };
         let mut ends = [value, value];
         for (end, sign) in ends.iter_mut().zip([-1.0, 1.0]) {
-            for k in 1..=PROFILE_STEPS {
-                let trial = value * (1.0 + sign * 0.5 * k as f64 / PROFILE_STEPS as f64);
-                let (r_range, s_range) = if along_r {
-                    ((trial, trial), (0.75 * h.s, (1.25 * h.s).min(window.s_max)))
-                } else {
-                    ((0.75 * h.r, (1.25 * h.r).min(window.r_max)), (trial, trial))
-                };
-                let fixed = if along_r {
-                    Hole { r: trial, ..h }
-                } else {
-                    Hole { s: trial, ..h }
-                };
-                let at = window.best_axes(fixed, r_range, s_range);
-                if best - window.log_l(at) > PROFILE_DROP {
+            let (mut inside, mut outside) = (0.0, None);
+            let mut f = PROFILE_FIRST_STEP;
+            while f <= PROFILE_LAST_STEP {
+                if fall(sign * f) > PROFILE_DROP {
+                    outside = Some(f);
                     break;
                 }
-                *end = trial;
+                inside = f;
+                f *= 2.0;
             }
+            if let Some(mut out) = outside {
+                for _ in 0..PROFILE_BISECTIONS {
+                    let mid = 0.5 * (inside + out);
+                    if fall(sign * mid) > PROFILE_DROP {
+                        out = mid;
+                    } else {
+                        inside = mid;
+                    }
+                }
+            }
+            *end = value * (1.0 + sign * inside);
         }
         (value, ends[0], ends[1])
     };
@@ -646,6 +667,22 @@ mod tests {
         let expected = (0.6 / 80.2 * (0.01 + 0.99 * 0.5) + 0.4 * phi0 / (0.3 * 15.0)).ln()
             + 9.0 * (0.6f64 / 80.2).ln();
         assert!((l2 - expected).abs() < 1e-9, "{l2} {expected}");
+    }
+
+    #[test]
+    fn the_pilot_takes_the_five_percent_quantiles_behind_and_beside() {
+        // 40 points behind (|ξ| ≥ |η|) at ξ = −1 … −40, η = 0, and 40 beside
+        // at η = 1 … 40, ξ = −0.5: the 5 % quantile is the third of each
+        // (index 40/20 = 2): r 3, s 3. Four of each are too few.
+        let mut points: Vec<(f64, f64)> = (1..=40).map(|k| (-(k as f64), 0.0)).collect();
+        points.extend((1..=40).map(|k| (-0.5, k as f64)));
+        assert_eq!(pilot(&points), Some((3.0, 3.0)));
+        let few: Vec<(f64, f64)> = points
+            .iter()
+            .copied()
+            .filter(|p| p.0.abs() < 5.0 && p.1.abs() < 5.0)
+            .collect();
+        assert_eq!(pilot(&few), None);
     }
 
     #[test]

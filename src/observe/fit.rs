@@ -133,7 +133,7 @@ pub fn fit(ships: &[ShipSummary], source: &str) -> Result<FleetFit, FitError> {
     lambdas.sort_by(f64::total_cmp);
     let (lo, hi) = (lambdas[0], lambdas[n - 1]);
     let first = (lo / LAMBDA_BIN).floor() as i64;
-    let last = ((hi / LAMBDA_BIN).floor() as i64 + 1).max(first + 1);
+    let last = (hi / LAMBDA_BIN).floor() as i64 + 1;
     let edges_lambda: Vec<f64> = (first..=last).map(|k| k as f64 * LAMBDA_BIN).collect();
     let mut counts = vec![0u64; edges_lambda.len() - 1];
     for &l in &lambdas {
@@ -246,6 +246,13 @@ mod tests {
             f.fleet_toml
                 .contains("speed = { kind = \"fitted\", intercept = 0.207143, slope = 0.314286")
         );
+        // The median length is the second, λ = 2: 10^(0.207143 + 0.628571)
+        // = 10^0.835714 = 6.8504 kn fitted, 10^(0.520 + 0.576) = 12.4738 kn
+        // by eq. 4.
+        let median = f.speeds[1];
+        assert!((median.lpp_m - 100.0).abs() < 1e-9, "{median:?}");
+        assert!((median.fitted_kn - 6.8504).abs() < 1e-3, "{median:?}");
+        assert!((median.eq4_kn - 12.4738).abs() < 1e-3, "{median:?}");
         assert_eq!(fit(&ships[..2], "t").unwrap_err(), FitError::TooFew(2));
         let same = [ship(50.0, 10.0), ship(50.0, 11.0), ship(50.0, 12.0)];
         assert_eq!(fit(&same, "t").unwrap_err(), FitError::OneLength);

@@ -599,6 +599,26 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_median_speed_is_the_centre_of_its_tenth_of_a_knot() {
+        let mut h = SpeedHistogram::default();
+        assert!(h.median_kn().is_nan());
+        // 8.0, 8.04, 9.5 and 12.0 kn, and one not available: bins 80, 80,
+        // 95 and 120. The median is the first bin where more than half (2
+        // of 4) have been counted: 95, centred at 9.55 kn.
+        for v in [12.0, 8.0, f32::NAN, 9.5, 8.04] {
+            h.add(v);
+        }
+        assert_eq!(h.n, 4);
+        assert!((h.median_kn() - 9.55).abs() < 1e-9, "{}", h.median_kn());
+        h.add(8.01);
+        // Five: the third is in bin 80.
+        assert!((h.median_kn() - 8.05).abs() < 1e-9, "{}", h.median_kn());
+        // Beyond the top bin, counted in it.
+        h.add(99.0);
+        assert_eq!(h.counts[h.counts.len() - 1], 1);
+    }
+
+    #[test]
     fn headings_are_interpolated_on_the_shorter_arc() {
         assert_eq!(lerp_heading_deg(350.0, 10.0, 0.5), 0.0);
         assert_eq!(lerp_heading_deg(10.0, 350.0, 0.25), 5.0);

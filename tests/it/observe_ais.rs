@@ -263,3 +263,23 @@ fn a_file_out_of_time_order_gives_what_the_ordered_one_gives() {
     assert_eq!(sa.ships, sb.ships);
     assert_eq!((sa.reports_used, sa.samples), (sb.reports_used, sb.samples));
 }
+
+#[test]
+fn the_length_class_drops_the_rows_of_ships_outside_it() {
+    let fixture = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/ais/dma-2024.csv");
+    // KRONBORG is 60 m overall (Lpp 55.2 m by Table 3), MAERSK ESSEN 366 m.
+    let options = AisOptions {
+        min_sog_kn: 0.0,
+        lpp_class: Some("100:400".parse().unwrap()),
+        ..AisOptions::default()
+    };
+    let ais = read_observations(&fixture, &options, &mut |_, _| {})
+        .unwrap()
+        .ais
+        .unwrap();
+    use fairway::observe::ais::Drop;
+    assert_eq!(ais.ships.len(), 1, "{:?}", ais.ships);
+    assert_eq!(ais.ships[0].mmsi, 636_019_825);
+    assert_eq!(ais.dropped.get(&Drop::LppClass), Some(&3));
+    assert_eq!(ais.first_line.get(&Drop::LppClass), Some(&2));
+}

@@ -73,6 +73,13 @@ fn r_and_s_are_recovered_from_simulated_traffic() {
             "{e:?}"
         );
         assert!(e.warnings.is_empty());
+        // The peaks of the along-course density lie behind the leader, in
+        // metres, near the boundary.
+        assert!(!e.peaks_m.is_empty());
+        for &(xi, eta) in &e.peaks_m {
+            let rho = ((xi / r_true).powi(2) + (eta / s_true).powi(2)).sqrt();
+            assert!(xi < 0.0 && (0.8..1.3).contains(&rho), "{xi} {eta}: {rho}");
+        }
     }
 }
 
@@ -151,6 +158,17 @@ fn the_hole_estimator_is_within_ten_percent_at_300_pairs_and_five_at_1000() {
         }
     }
     println!("{table}");
+    // Profile-likelihood intervals from 1000 noisy pairs: around the
+    // estimate, neither empty nor wider than a fifth of it.
+    let noisy = with_position_errors(&exact, 5.0, 11);
+    let e = estimate(&noisy[..1000], Estimator::Hole, 1).expect("an estimate");
+    for (name, i) in [("r", e.r_m), ("s", e.s_m)] {
+        assert!(
+            i.ci_low < i.estimate && i.estimate < i.ci_high,
+            "{name}: {i:?}"
+        );
+        assert!(i.ci_high - i.ci_low < 0.2 * i.estimate, "{name}: {i:?}");
+    }
     for (n, er, es, none) in hole {
         let goal = match n {
             300 => 0.10,
