@@ -640,5 +640,12 @@ mod tests {
         assert!(jumps(&fix(0, 0.0), &fix(30, 0.01)));
         assert!(!jumps(&fix(0, 0.0), &fix(40, 0.01)));
         assert!((rough_distance_m(&fix(0, 0.0), &fix(0, 0.01)) - 1111.95).abs() < 0.1);
+        // 0.01° of longitude at 55° N: 1111.95 m · cos 55° = 637.79 m.
+        let east = Fix {
+            lon_deg: 0.01,
+            lat_deg: 55.0,
+            ..fix(0, 55.0)
+        };
+        assert!((rough_distance_m(&fix(0, 55.0), &east) - 637.79).abs() < 0.1);
     }
 }

@@ -23,6 +23,10 @@ use crate::common::{fairway, json};
 /// the file's text and the true tracks (bow positions in the fairway's
 /// frame) at the 30 s grid.
 fn simulated_ais(format: Format) -> (Vec<u8>, Vec<TrackPoint>) {
+    // One length: ships held exactly level with a leader (ξ = −1 µm) are
+    // common in saturated flow, and errors of millimetres that differ
+    // between ships would decide which of the two follows. The bow's place
+    // from the antenna is checked by hand below.
     let text = overrides::apply(
         DEFAULT_SCENARIO_TOML,
         &[
@@ -88,12 +92,16 @@ fn simulated_ais_in_both_formats_gives_the_runs_own_pairs() {
         let expected = pairs(&truth);
         assert!(expected.len() > 1000, "{} pairs", expected.len());
         // Every pair of the run is found in the file's within 0.3 m (six
-        // decimals of a degree are 0.11 m at most), and the other way round,
-        // except pairs within that of the window's edge, which rounding may
-        // take in or out.
+        // decimals of a degree are 0.11 m at most, the LOA's 0.1 m moves a
+        // bow by 0.05 m), and the other way round, except pairs within that
+        // of the window's edges, which rounding may take in or out: level
+        // with the leader's bow (ξ = 0; ships enter abreast), or at 20 or
+        // 10 follower lengths.
         let near_edge = |p: &Pair| {
             let (behind, side) = (20.0 * p.follower_lpp_m, 10.0 * p.follower_lpp_m);
-            (p.xi_m + behind).abs() < 0.3 || (p.eta_m.abs() - side).abs() < 0.3
+            p.xi_m.abs() < 0.3
+                || (p.xi_m + behind).abs() < 0.3
+                || (p.eta_m.abs() - side).abs() < 0.3
         };
         let unmatched = |from: &[Pair], to: &[Pair]| -> Vec<Pair> {
             from.iter()
@@ -282,4 +290,81 @@ fn the_length_class_drops_the_rows_of_ships_outside_it() {
     assert_eq!(ais.ships[0].mmsi, 636_019_825);
     assert_eq!(ais.dropped.get(&Drop::LppClass), Some(&3));
     assert_eq!(ais.first_line.get(&Drop::LppClass), Some(&2));
+}
+
+#[test]
+fn a_gap_longer_than_the_longest_is_not_bridged_and_a_missing_speed_is_kept_at_no_minimum() {
+    let dir = tempfile::tempdir().unwrap();
+    // One ship north at 10 kn (0.0025° of latitude in 30 s is 278 m, 18 kn
+    // allowed): reports at 0 and 30 s, a silence, then 600 and 630 s; the
+    // speed is missing on one row.
+    let text = "MMSI,BaseDateTime,LAT,LON,SOG,COG,Heading,Length\n\
+                1,2023-01-01T00:00:00,55.0000,12.0,10,0,0,100\n\
+                1,2023-01-01T00:00:30,55.0025,12.0,,0,0,100\n\
+                1,2023-01-01T00:10:00,55.0500,12.0,10,0,0,100\n\
+                1,2023-01-01T00:10:30,55.0525,12.0,10,0,0,100\n";
+    let path = write(dir.path(), "gap.csv", text.as_bytes());
+    let options = AisOptions {
+        min_sog_kn: 0.0,
+        ..AisOptions::default()
+    };
+    let ais = read_observations(&path, &options, &mut |_, _| {})
+        .unwrap()
+        .ais
+        .unwrap();
+    // 0, 30, 600 and 630 s: not the 18 grid times of the 570 s silence.
+    assert_eq!(ais.samples, 4);
+    assert_eq!(ais.reports_used, 4);
+    // With the default minimum of 2 kn the row without a speed goes.
+    let ais = read_observations(&path, &AisOptions::default(), &mut |_, _| {})
+        .unwrap()
+        .ais
+        .unwrap();
+    assert_eq!(ais.reports_used, 3);
+    assert_eq!(ais.samples, 2);
+}
+
+#[test]
+fn the_bow_is_placed_from_the_antenna_by_a_or_half_the_length() {
+    let dir = tempfile::tempdir().unwrap();
+    // Two ships on one course at 10 kn, north (heading 0) or east (90).
+    // The leader's antenna is at the frame's origin (its first report) with
+    // A = 40 m: bow 40 m ahead. The follower's antenna is 200 m astern, no
+    // A, 100 m long: bow 50 m ahead of it. So the follower's bow is
+    // 40 + 200 − 50 = 190 m behind the leader's, on its line.
+    for heading in [0, 90] {
+        // Metres to degrees at 55° N: 111 250 m a degree of latitude,
+        // 64 029 m of longitude (WGS84).
+        let (dlat, dlon) = if heading == 0 {
+            (1.0 / 111_250.0, 0.0)
+        } else {
+            (0.0, 1.0 / 64_029.0)
+        };
+        let row = |t: &str, mmsi: u32, back_m: f64, a: &str| {
+            let (lat, lon) = (55.0 - back_m * dlat, 12.0 - back_m * dlon);
+            format!(
+                "{t},Class A,{mmsi},{lat:.8},{lon:.8},Under way,0,10,{heading},{heading},Cargo,100,{a}\n"
+            )
+        };
+        let mut text = String::from(
+            "# Timestamp,Type of mobile,MMSI,Latitude,Longitude,Navigational status,ROT,SOG,COG,Heading,Ship type,Length,A\n",
+        );
+        // 154.3 m in 30 s is 10 kn.
+        for (t, ahead_m) in [("15/12/2026 08:00:00", 0.0), ("15/12/2026 08:00:30", 154.3)] {
+            text += &row(t, 211_000_001, -ahead_m, "40");
+            text += &row(t, 211_000_002, 200.0 - ahead_m, "");
+        }
+        let path = write(dir.path(), "two.csv", text.as_bytes());
+        let options = AisOptions {
+            min_sog_kn: 0.0,
+            ..AisOptions::default()
+        };
+        let obs = read_observations(&path, &options, &mut |_, _| {}).unwrap();
+        // 08:00:00 and 08:00:30 are both on the 30 s grid.
+        assert_eq!(obs.pairs.len(), 2, "{heading}: {:?}", obs.pairs);
+        for p in &obs.pairs {
+            assert!((p.xi_m + 190.0).abs() < 0.5, "{heading}: {p:?}");
+            assert!(p.eta_m.abs() < 0.5, "{heading}: {p:?}");
+        }
+    }
 }
