@@ -701,6 +701,8 @@ mod tests {
         assert!((edge_distance(-3.0, 0.0, 2.0, 1.0) - 5.0 / 6.0).abs() < 1e-12);
         assert!((edge_distance(-2.0, 0.0, 2.0, 1.0)).abs() < 1e-12);
         assert!((edge_distance(0.0, 0.5, 2.0, 1.0) + 0.75).abs() < 1e-12);
+        // At the bow itself no gradient: inside by the smaller semi-axis.
+        assert_eq!(edge_distance(0.0, 0.0, 2.0, 1.0), -1.0);
     }
 
     #[test]

@@ -53,6 +53,12 @@ fn r_and_s_are_recovered_from_simulated_traffic() {
     for estimator in [Estimator::Peaks, Estimator::Hole] {
         let e = estimate(&pairs, estimator, 7).expect("enough pairs");
         assert!(e.pairs > 1000, "{} pairs", e.pairs);
+        if estimator == Estimator::Hole {
+            // Followers on the edge to the metre: the hole finds it to 0.5 %
+            // (measured 0.0 %; the search's coarsest grid is 5.6 %).
+            assert!((e.r_m.estimate / r_true - 1.0).abs() < 0.005, "{e:?}");
+            assert!((e.s_m.estimate / s_true - 1.0).abs() < 0.005, "{e:?}");
+        }
         // Stated tolerance: 3 % on both semi-axes.
         assert!(
             (e.r_m.estimate / r_true - 1.0).abs() < 0.03,
