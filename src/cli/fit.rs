@@ -13,7 +13,7 @@ use fairway::output::store::{OutputKind, check_target, write_folder};
 use fairway::report::observe_table::render_fit;
 
 use super::observe::AisArgs;
-use super::{bytes_bar, print_json};
+use super::{print_json, reading};
 
 #[derive(Debug, Args)]
 pub struct FitArgs {
@@ -42,12 +42,7 @@ pub fn exec(args: &FitArgs) -> Result<ExitCode> {
     }
     let mut options = args.ais.options()?;
     options.lpp_class = args.lpp_class;
-    let bar = bytes_bar(0, "reading");
-    let ships = read_ships(&args.input, &options, &mut |read, total| {
-        bar.set_length(total);
-        bar.set_position(read);
-    });
-    bar.finish_and_clear();
+    let ships = reading(|progress| read_ships(&args.input, &options, progress));
     let mut ships = ships?;
     if let Some(class) = args.lpp_class {
         ships.retain(|s| class.contains(s.lpp_m));

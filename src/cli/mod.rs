@@ -106,17 +106,21 @@ pub fn progress_bar(total: u64, unit: &str) -> ProgressBar {
     bar
 }
 
-/// A progress bar over the `total` bytes of a file being read (hidden when
-/// stderr is no terminal).
-pub fn bytes_bar(total: u64, verb: &str) -> ProgressBar {
-    let bar = ProgressBar::new(total);
-    let template = format!(
-        "{{spinner}} {verb} [{{bar:40}}] {{bytes}}/{{total_bytes}} ({{bytes_per_sec}}, {{eta}})"
-    );
-    if let Ok(style) = ProgressStyle::with_template(&template) {
+/// Runs `read` with a progress bar over the bytes of the file it reads
+/// (`progress(read, total)`), hidden when stderr is no terminal and cleared
+/// when it returns.
+pub fn reading<T>(read: impl FnOnce(&mut dyn FnMut(u64, u64)) -> T) -> T {
+    let bar = ProgressBar::new(0);
+    let template = "{spinner} reading [{bar:40}] {bytes}/{total_bytes} ({bytes_per_sec}, {eta})";
+    if let Ok(style) = ProgressStyle::with_template(template) {
         bar.set_style(style.progress_chars("=> "));
     }
-    bar
+    let out = read(&mut |done, total| {
+        bar.set_length(total);
+        bar.set_position(done);
+    });
+    bar.finish_and_clear();
+    out
 }
 
 /// Standard output was closed by its reader: not an error to report.

@@ -15,7 +15,7 @@ use fairway::output::observe_files::observe_files;
 use fairway::output::store::{OutputKind, check_target, write_folder};
 use fairway::report::observe_table::render;
 
-use super::{bytes_bar, print_json, within};
+use super::{print_json, reading, within};
 use fairway::model::domain;
 
 /// How an AIS file is read: shared by `observe` and `fit`.
@@ -113,12 +113,7 @@ pub fn exec(args: &ObserveArgs) -> Result<ExitCode> {
         seed: args.seed,
         ais: args.ais.options()?,
     };
-    let bar = bytes_bar(0, "reading");
-    let analysis = analyse(&args.input, &options, &mut |read, total| {
-        bar.set_length(total);
-        bar.set_position(read);
-    });
-    bar.finish_and_clear();
+    let analysis = reading(|progress| analyse(&args.input, &options, progress));
     let analysis = analysis?;
     if let Some(dir) = &args.out {
         let input = args.input.display().to_string();

@@ -166,18 +166,29 @@ impl ShipType {
                 _ => Self::Other,
             };
         }
-        let lower = field.to_ascii_lowercase();
-        match lower.as_str() {
-            "" | "undefined" => Self::Unknown,
-            "cargo" => Self::Cargo,
-            "tanker" => Self::Tanker,
-            "passenger" => Self::Passenger,
-            "fishing" => Self::Fishing,
-            "tug" => Self::Tug,
-            "sailing" | "pleasure" => Self::Pleasure,
-            "hsc" => Self::HighSpeed,
-            _ if lower.starts_with("towing") => Self::Tug,
-            _ => Self::Other,
+        // Without allocating: this runs on every row.
+        let is = |name: &str| field.eq_ignore_ascii_case(name);
+        let towing = field
+            .get(..6)
+            .is_some_and(|head| head.eq_ignore_ascii_case("towing"));
+        if field.is_empty() || is("undefined") {
+            Self::Unknown
+        } else if is("cargo") {
+            Self::Cargo
+        } else if is("tanker") {
+            Self::Tanker
+        } else if is("passenger") {
+            Self::Passenger
+        } else if is("fishing") {
+            Self::Fishing
+        } else if is("tug") || towing {
+            Self::Tug
+        } else if is("sailing") || is("pleasure") {
+            Self::Pleasure
+        } else if is("hsc") {
+            Self::HighSpeed
+        } else {
+            Self::Other
         }
     }
 }
@@ -351,12 +362,10 @@ impl Columns {
     /// The report of one row, or why it is dropped (before any filter).
     pub fn report(&self, row: &csv::StringRecord) -> Result<Report, Drop> {
         if let Some(text) = self.mobile.and_then(|i| row.get(i)) {
-            let kind = text.trim().to_ascii_lowercase();
-            let ship = kind.is_empty()
-                || kind == "a"
-                || kind == "b"
-                || kind == "class a"
-                || kind == "class b";
+            let kind = text.trim();
+            let ship = ["", "a", "b", "class a", "class b"]
+                .iter()
+                .any(|k| kind.eq_ignore_ascii_case(k));
             if !ship {
                 return Err(Drop::NotAShip);
             }

@@ -354,8 +354,10 @@ impl Sink<'_> {
     /// fix if no successor can come within the longest gap.
     fn advance(&mut self, mmsi: u64, ship: &mut Ship, until_s: f64) {
         let ready = ship.pending.partition_point(|f| (f.t_s as f64) < until_s);
-        let fixes: Vec<Fix> = ship.pending.drain(..ready).collect();
-        for f in fixes {
+        // By index, without a copy of the ready fixes: this runs for every
+        // ship at every grid step.
+        for i in 0..ready {
+            let f = ship.pending[i];
             if ship.held.is_some_and(|h| h.t_s == f.t_s) {
                 self.summary.drop(Drop::Repeat, f.line, 1);
                 continue;
@@ -363,6 +365,7 @@ impl Sink<'_> {
             self.decide(mmsi, ship, Some(&f));
             ship.held = Some(f);
         }
+        ship.pending.drain(..ready);
         if ship
             .held
             .is_some_and(|h| h.t_s as f64 + self.options.max_gap_s < until_s)

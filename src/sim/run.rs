@@ -308,9 +308,9 @@ pub fn run_with_replay(
                         .enumerate()
                         .flat_map(|(d, sim)| {
                             let waterway = &sim.scenario().waterway;
+                            // Ships past the end have left at the step.
                             sim.ships()
                                 .iter()
-                                .filter(|s| s.x_m <= waterway.length_m())
                                 .map(move |s| ReplayShip::of(s, d as u8, waterway))
                         })
                         .collect(),
