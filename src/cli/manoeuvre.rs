@@ -26,6 +26,13 @@ pub struct ManoeuvreArgs {
     /// Turning-circle rudder angle, degrees, in (0, 45].
     #[arg(long = "rudder-deg", default_value_t = 35.0, allow_negative_numbers = true, value_parser = finite)]
     rudder_deg: f64,
+    /// Follow a bend of this lane radius, m, with the autopilot: the width
+    /// the track sweeps and the rudder it takes.
+    #[arg(long = "bend-radius-m", value_name = "M", allow_negative_numbers = true, value_parser = positive)]
+    bend_radius_m: Option<f64>,
+    /// The bend's turn, degrees (positive to port), with --bend-radius-m.
+    #[arg(long = "turn-deg", default_value_t = 30.0, allow_negative_numbers = true, value_parser = finite)]
+    turn_deg: f64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -33,7 +40,13 @@ pub struct ManoeuvreArgs {
 
 pub fn exec(args: &ManoeuvreArgs) -> Result<ExitCode> {
     let indices = indices(args.k_prime, args.t_prime)?;
-    let report = ManoeuvreReport::new(args.lpp_m, indices, args.speed_kn, args.rudder_deg)?;
+    let report = ManoeuvreReport::new(
+        args.lpp_m,
+        indices,
+        args.speed_kn,
+        args.rudder_deg,
+        args.bend_radius_m.map(|r| (r, args.turn_deg)),
+    )?;
     if args.json {
         print_json(&report)?;
     } else {

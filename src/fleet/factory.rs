@@ -7,6 +7,8 @@ use crate::fleet::particulars::{Residuals, ShipParticulars};
 use crate::fleet::ship::{Ship, Steering};
 use crate::fleet::speed::SpeedModel;
 use crate::geometry::bend::hull_sagitta_m;
+use crate::model::manoeuvring::nomoto::FirstOrder;
+use crate::model::manoeuvring::path_following::{Autopilot, Bend, Tracking, track_bend};
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::units::kn_to_mps;
 use crate::model::wind::drift::{SteadyWind, wind_effect};
@@ -32,6 +34,11 @@ pub struct ShipFactory {
     pub bend_radius_m: Option<f64>,
     /// Non-dimensional `(K′, T′)` given to every ship (Nomoto dynamics).
     pub nomoto: (f64, f64),
+    /// The bends each ship's autopilot steers through, on the inner bank's
+    /// radius (Nomoto dynamics on a fairway that bends; empty otherwise):
+    /// every ship's area and clearance then also hold its track's sweep
+    /// (`docs/simulator.md` §7.7).
+    pub steered_bends: Vec<Bend>,
     /// A steady wind, if any.
     pub wind: Option<SteadyWind>,
 }
@@ -62,10 +69,13 @@ impl ShipFactory {
         let speed_kn = speed_kn.unwrap_or_else(|| self.speed.sample_kn(lpp_m, rng));
         let particulars = ShipParticulars::sample(lpp_m, &self.particulars, rng);
         let mut area = BlockingArea::new(lpp_m, speed_kn, &self.blocking);
+        let desired_speed_mps = kn_to_mps(speed_kn);
+        let response = self.response(lpp_m, desired_speed_mps);
         let extra_m = self
             .wind
-            .map(|w| wind_effect(&w, &particulars.hull(), kn_to_mps(speed_kn)).extra_width_m)
+            .map(|w| wind_effect(&w, &particulars.hull(), desired_speed_mps).extra_width_m)
             .unwrap_or(0.0);
+        let track = self.tracking(&response, desired_speed_mps);
         area.s_m += extra_m;
         let clearance_m = self
             .bank_clearance_m
@@ -74,7 +84,11 @@ impl ShipFactory {
             .max((particulars.breadth_m + extra_m) / 2.0)
             + self
                 .bend_radius_m
-                .map_or(0.0, |r| hull_sagitta_m(particulars.loa_m, r).unwrap_or(r));
+                .map_or(0.0, |r| hull_sagitta_m(particulars.loa_m, r).unwrap_or(r))
+            + track.max_offset_m();
+        // The track's sweep widens the area after the clearance, which holds
+        // the farthest stray to each side instead.
+        area.s_m += track.swept_m();
         let (y_min_m, y_max_m) = if 2.0 * clearance_m <= self.width_m {
             (clearance_m, self.width_m - clearance_m)
         } else {
@@ -82,7 +96,6 @@ impl ShipFactory {
             // mixed fleet whose clearances overlap sails on the centre line.
             (self.width_m / 2.0, self.width_m / 2.0)
         };
-        let desired_speed_mps = kn_to_mps(speed_kn);
         Ship {
             id,
             x_m: 0.0,
@@ -100,13 +113,52 @@ impl ShipFactory {
             merge_y_m: None,
             entered_s: f64::NAN,
             steering: Steering {
-                k_per_s: self.nomoto.0 * desired_speed_mps / lpp_m,
-                t_s: self.nomoto.1 * lpp_m / desired_speed_mps,
+                k_per_s: response.k_per_s,
+                t_s: response.t_s,
                 decel_mps2: desired_speed_mps * desired_speed_mps
                     / (2.0 * particulars.stopping_distance_m),
                 ..Steering::default()
             },
         }
+    }
+
+    /// The K–T response of a ship of length `lpp_m` at `speed_mps`:
+    /// `K = K′ V / L`, `T = T′ L / V`.
+    pub fn response(&self, lpp_m: f64, speed_mps: f64) -> FirstOrder {
+        FirstOrder::from_nondimensional(self.nomoto.0, self.nomoto.1, lpp_m, speed_mps)
+    }
+
+    /// How a ship of `response` at `speed_mps` tracks the worst of the
+    /// steered bends under [`Autopilot::standard`], side by side; no
+    /// offset without steered bends.
+    pub fn tracking(&self, response: &FirstOrder, speed_mps: f64) -> Tracking {
+        self.steered_bends
+            .iter()
+            .fold(Tracking::NONE, |worst, bend| {
+                worst.worst(track_bend(
+                    response,
+                    speed_mps,
+                    bend,
+                    &Autopilot::standard(),
+                ))
+            })
+    }
+
+    /// The tracking of the fleet's ships at the corners of the (length,
+    /// speed) box, worst side by side: its sweep bounds every ship's, which
+    /// grows with the length and the speed.
+    pub fn worst_tracking(&self) -> Tracking {
+        let mut worst = Tracking::NONE;
+        if self.steered_bends.is_empty() {
+            return worst;
+        }
+        for lpp_m in [self.length.min_lpp_m(), self.length.max_lpp_m()] {
+            for v_kn in [self.speed.min_kn(lpp_m), self.speed.max_kn(lpp_m)] {
+                let v_mps = kn_to_mps(v_kn);
+                worst = worst.worst(self.tracking(&self.response(lpp_m, v_mps), v_mps));
+            }
+        }
+        worst
     }
 
     /// The largest `r` (m), `s` (m) and desired speed (m/s) any ship can
@@ -123,6 +175,11 @@ impl ShipFactory {
                 r_m = r_m.max(BlockingArea::new(lpp_m, v_kn, &self.blocking).r_m);
             }
         }
-        (r_m, r_m * self.blocking.s_over_r, kn_to_mps(speed_kn))
+        let swept_m = self.worst_tracking().swept_m();
+        (
+            r_m,
+            r_m * self.blocking.s_over_r + swept_m,
+            kn_to_mps(speed_kn),
+        )
     }
 }

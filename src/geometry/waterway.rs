@@ -158,10 +158,16 @@ impl Waterway {
     /// Plane position of the engine's place `(x_m, y_m)`, with the tangent
     /// heading there: the frame a bow's blocking area is turned to.
     pub fn plane(&self, x_m: f64, y_m: f64) -> ([f64; 2], Heading) {
+        self.plane_turned(x_m, y_m, 0.0)
+    }
+
+    /// Plane position of `(x_m, y_m)`, with the heading `heading_rad` off
+    /// the tangent there (a ship's own, under the Nomoto dynamics).
+    pub fn plane_turned(&self, x_m: f64, y_m: f64, heading_rad: f64) -> ([f64; 2], Heading) {
         let at = self.centreline.at(x_m);
         (
             at.offset(self.offset_m(y_m)),
-            Heading::from_rad(at.heading_rad),
+            Heading::from_rad(at.heading_rad + heading_rad),
         )
     }
 

@@ -111,6 +111,8 @@ pub const WIDTH_OVER_S: Bounds = Bounds::above(0.0, 10_000.0, "");
 pub const FAIRWAY_LENGTH_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
 /// Radius of the arcs that round a centreline's corners.
 pub const BEND_RADIUS_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
+/// The turn of one bend (`fairway manoeuvre --turn-deg`), either way.
+pub const BEND_TURN_DEG: Bounds = Bounds::closed(-179.0, 179.0, "°");
 /// A two-way fairway's separation zone between its two halves.
 pub const SEPARATION_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
 /// A two-way fairway's least lateral distance between opposing hulls.

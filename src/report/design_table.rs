@@ -121,5 +121,34 @@ pub fn render_manoeuvre(m: &ManoeuvreReport) -> String {
             "  (Table 2 values are for full rudder; compare at --rudder-deg 35)"
         );
     }
+    if let Some(b) = &m.bend {
+        let _ = writeln!(
+            out,
+            "  bend of radius {:.1} m turning {:.1}°, autopilot with the wheel-over V T = {:.1} m ahead:",
+            b.radius_m, b.turn_deg, b.lag_distance_m
+        );
+        let _ = writeln!(
+            out,
+            "    off the lane: {:.2} m to port, {:.2} m to starboard; swept width {:.2} m beyond the hull's",
+            b.port_m, b.starboard_m, b.swept_m
+        );
+        let _ = writeln!(
+            out,
+            "    rudder: steady {:.2}°, largest {:.2}°{}; largest heading off the tangent {:.2}°{}",
+            b.steady_rudder_deg,
+            b.max_rudder_deg,
+            if b.hard_over {
+                " (hard over: tighter than it can steer with rudder to spare)"
+            } else {
+                ""
+            },
+            b.max_heading_deg,
+            if b.settled {
+                ""
+            } else {
+                "; did not come back onto its lane"
+            }
+        );
+    }
     out
 }

@@ -223,6 +223,20 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         "\n  ships entered {}, exited {}, present {}; intrusions {}, clearance violations {}",
         s.ships_entered, s.ships_exited, s.ships_present, s.intrusions, s.clearance_violations
     );
+    if let Some(b) = &s.steering_in_bends {
+        let _ = writeln!(
+            text,
+            "  autopilot in the bends (Nomoto): the reference ship sweeps {:.2} m about its lane \
+             (strays up to {:.2} m, rudder up to {:.1}°), the fleet's largest {:.2} m; \
+             moves cut back by the plane rule {}, of them hard stops (beyond braking) {}",
+            b.reference_swept_m,
+            b.reference_offset_m,
+            b.reference_max_rudder_deg,
+            b.largest_swept_m,
+            b.cutbacks,
+            b.hard_stops
+        );
+    }
     for warning in out.theory.warnings.iter().chain(&out.summary.warnings) {
         let _ = writeln!(text, "warning: {warning}");
     }

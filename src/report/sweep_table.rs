@@ -7,8 +7,11 @@ use crate::sweep::shard::Status;
 use crate::sweep::summary::GridSummary;
 
 /// Renders the grid points of a sweep whose axes are `axis_keys`.
+/// A column of hard stops (summed over the replicates) is added when any
+/// run had one (`docs/simulator.md` §7.7).
 pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
     let mut out = String::new();
+    let hard = rows.iter().any(|r| r.hard_stops > 0);
     for key in axis_keys {
         let label = key.rsplit('.').next().unwrap_or(key);
         let _ = write!(out, "{label:>14} ");
@@ -18,6 +21,10 @@ pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
         "{:>3} {:>7} {:>8} {:>20} {:>9} {:>9} {:>7} {:>7} {:>7}",
         "n", "Lpp_m", "W/s", "flow/h (95% CI)", "eq10/h", "strip/h", "÷eq10", "÷strip", "ρrs"
     );
+    if hard {
+        out.pop();
+        let _ = writeln!(out, " {:>10}", "hard stops");
+    }
     let mean = |row: &GridSummary, name: &str| row.estimate(name).map_or(f64::NAN, |e| e.mean);
     for row in rows {
         for cell in &row.axis_values {
@@ -43,6 +50,10 @@ pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
             mean(row, "ratio_to_strip"),
             mean(row, "packing_rs")
         );
+        if hard {
+            out.pop();
+            let _ = writeln!(out, " {:>10}", row.hard_stops);
+        }
     }
     out
 }

@@ -226,7 +226,29 @@ impl Scenario {
             bend_radius_m: self.waterway.inner_bank_radius_m(),
             wind: self.wind,
             nomoto: self.nomoto_indices,
+            steered_bends: self.steered_bends(),
         }
+    }
+
+    /// The bends the autopilot steers through under the Nomoto dynamics:
+    /// each corner's turn on the inner bank's radius, the tightest lane
+    /// (`docs/simulator.md` §7.7); none under the kinematic rule.
+    pub fn steered_bends(&self) -> Vec<crate::model::manoeuvring::path_following::Bend> {
+        let Some(radius_m) = self.waterway.inner_bank_radius_m() else {
+            return Vec::new();
+        };
+        if self.dynamics != Dynamics::Nomoto {
+            return Vec::new();
+        }
+        self.waterway
+            .centreline()
+            .corners()
+            .iter()
+            .map(|c| crate::model::manoeuvring::path_following::Bend {
+                radius_m,
+                turn_rad: c.turn_rad,
+            })
+            .collect()
     }
 
     /// Ships the fairway holds at close packing, `W L ρ_max` of the

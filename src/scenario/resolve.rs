@@ -277,8 +277,9 @@ pub const DEFAULT_MERGE_LATERAL_SPEED_MPS: f64 = 0.5;
 pub const STRAIGHT_ENTRANCE_IN_R: f64 = 2.0;
 
 /// What the engine does not do on a fairway that narrows or bends: the
-/// Nomoto dynamics (they steer along the x axis) and the strip lattice
-/// (laid out for one width); and every ship must fit the narrowest band.
+/// Nomoto dynamics on a fairway that narrows (they have no merging), bends
+/// the fleet cannot steer, and the strip lattice (laid out for one width);
+/// and every ship must fit the narrowest band.
 fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
     let waterway = &scenario.waterway;
     if waterway.is_uniform_straight() {
@@ -294,12 +295,15 @@ fn check_path(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(),
             .unwrap_or(0..0)
     };
     if scenario.dynamics == Dynamics::Nomoto {
-        return Err(ctx.err(
-            path_span(),
-            "behaviour.dynamics",
-            "the Nomoto dynamics run on straight fairways of one width only; use \"kinematic\" \
-             on a fairway that bends or narrows",
-        ));
+        if !waterway.width().is_constant() {
+            return Err(ctx.err(
+                path_span(),
+                "behaviour.dynamics",
+                "the Nomoto dynamics run on fairways of one width (straight or bending); use \
+                 \"kinematic\" on a fairway that narrows",
+            ));
+        }
+        check_steerable(scenario, file, ctx)?;
     }
     if scenario.time.initial == InitialState::Lattice
         || scenario.entry.policy == EntryPolicy::Lattice
@@ -705,6 +709,50 @@ fn largest_clearance_m(scenario: &Scenario) -> (f64, f64) {
         0.0
     };
     (clearance_m, sag_m)
+}
+
+/// Under the Nomoto dynamics every bend must be one the autopilot steers
+/// every ship through with rudder to spare (`docs/simulator.md` §7.7): at
+/// the corners of the fleet's (length, speed) box, on the inner bank's
+/// radius, the rudder never goes hard over and the ship comes back onto
+/// its lane.
+fn check_steerable(
+    scenario: &Scenario,
+    file: &ScenarioFile,
+    ctx: &Ctx,
+) -> Result<(), ScenarioError> {
+    let factory = scenario.factory();
+    let worst = factory.worst_tracking();
+    if !worst.hard_over && worst.settled {
+        return Ok(());
+    }
+    let span = file
+        .fairway
+        .bend_radius_m
+        .as_ref()
+        .map_or(0..0, Spanned::span);
+    let radius_m = scenario.waterway.inner_bank_radius_m().unwrap_or(f64::NAN);
+    let longest = factory.length.max_lpp_m();
+    Err(ctx.err(
+        span,
+        "fairway.bend_radius_m",
+        format!(
+            "a bend of inner-bank radius {radius_m:.1} m is tighter than the fleet's ships can \
+             steer under the Nomoto dynamics: following it, the autopilot {} (Lpp up to \
+             {longest} m, K′ {:.3}, T′ {:.3}); use a larger bend_radius_m or \
+             dynamics = \"kinematic\"",
+            if worst.hard_over {
+                format!(
+                    "puts the rudder hard over ({:.0}°)",
+                    crate::model::manoeuvring::manoeuvre::TURNING_RUDDER_DEG
+                )
+            } else {
+                "does not bring the ship back onto its lane".to_string()
+            },
+            scenario.nomoto_indices.0,
+            scenario.nomoto_indices.1,
+        ),
+    ))
 }
 
 /// Every bend must be one the fleet can steer: the inner bank's radius at

@@ -8,7 +8,7 @@ use serde::Serialize;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::theory::CapacityTheory;
 use crate::scenario::{DemandModel, Direction, Scenario, SectionTheory};
-use crate::sim::engine::Simulation;
+use crate::sim::engine::{Counters, Simulation};
 use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::relative::RelativePosition;
 use crate::sim::measure::series::{
@@ -167,6 +167,10 @@ pub struct RunSummary {
     /// narrows.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub bottleneck: Option<Bottleneck>,
+    /// The autopilot in the bends and the plane rule's cut-backs, under the
+    /// Nomoto dynamics on a fairway that bends.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steering_in_bends: Option<BendSteering>,
     /// The theory of every section, on a fairway that bends or narrows.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub sections: Vec<crate::scenario::SectionTheory>,
@@ -491,6 +495,7 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
             strip_ships_per_h: 2.0 * b.strip_ships_per_h,
             ..b
         }),
+        steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
         sections: d
             .sections
             .iter()
@@ -539,6 +544,70 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
                 ships: up.ships,
             },
         ],
+    }
+}
+
+/// Under the Nomoto dynamics on a fairway that bends
+/// (`docs/simulator.md` §7.7): how far the autopilot lets ships stray in
+/// the bends, which their areas and clearances hold, and how often the
+/// plane rule cut a move back.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct BendSteering {
+    /// The reference ship's swept width about its lane in the worst bend
+    /// (on the inner bank's radius), m: added to its area's `s`.
+    pub reference_swept_m: f64,
+    /// Its farthest stray to either side, m: added to its clearance.
+    pub reference_offset_m: f64,
+    /// The same sweep at the corners of the fleet's (length, speed) box,
+    /// the largest any ship has, m.
+    pub largest_swept_m: f64,
+    /// Largest rudder the reference ship's autopilot takes in a bend, °.
+    pub reference_max_rudder_deg: f64,
+    /// Moves the plane rule cut back.
+    pub cutbacks: u64,
+    /// Those that slowed a ship by more than a step of its braking.
+    pub hard_stops: u64,
+}
+
+impl BendSteering {
+    /// For `scenario` with the run's `counters`; `None` unless it steers
+    /// through bends.
+    fn of(scenario: &Scenario, counters: &Counters) -> Option<Self> {
+        let factory = scenario.factory();
+        if factory.steered_bends.is_empty() {
+            return None;
+        }
+        let speed_mps = crate::model::units::kn_to_mps(scenario.reference.speed_kn);
+        let reference = factory.tracking(
+            &factory.response(scenario.reference.lpp_m, speed_mps),
+            speed_mps,
+        );
+        Some(Self {
+            reference_swept_m: reference.swept_m(),
+            reference_offset_m: reference.max_offset_m(),
+            largest_swept_m: factory.worst_tracking().swept_m(),
+            reference_max_rudder_deg: reference.max_rudder_rad.to_degrees(),
+            cutbacks: counters.cutbacks,
+            hard_stops: counters.hard_stops,
+        })
+    }
+
+    /// Both directions of a two-way run: the larger sweeps, the cut-backs
+    /// summed.
+    fn both(d: Option<Self>, u: Option<Self>) -> Option<Self> {
+        match (d, u) {
+            (Some(d), Some(u)) => Some(Self {
+                reference_swept_m: d.reference_swept_m.max(u.reference_swept_m),
+                reference_offset_m: d.reference_offset_m.max(u.reference_offset_m),
+                largest_swept_m: d.largest_swept_m.max(u.largest_swept_m),
+                reference_max_rudder_deg: d
+                    .reference_max_rudder_deg
+                    .max(u.reference_max_rudder_deg),
+                cutbacks: d.cutbacks + u.cutbacks,
+                hard_stops: d.hard_stops + u.hard_stops,
+            }),
+            (d, u) => d.or(u),
+        }
     }
 }
 
@@ -744,6 +813,7 @@ fn finish(
                 width_m: s.usable_width_m,
                 strip_ships_per_h: s.strip_ships_per_h,
             }),
+        steering_in_bends: BendSteering::of(scenario, &counters),
         gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings, all_gates),
         sections,
         directions: Vec::new(),

@@ -8,7 +8,8 @@ use crate::model::domain::{self, Bounds};
 use crate::model::manoeuvring::manoeuvre::{
     ManoeuvreShip, TurningCircle, ZigZag, default_indices, turning_circle, zigzag,
 };
-use crate::model::manoeuvring::nomoto::norrbin_p;
+use crate::model::manoeuvring::nomoto::{FirstOrder, norrbin_p};
+use crate::model::manoeuvring::path_following::{Autopilot, Bend, steady_rudder_rad, track_bend};
 use crate::model::manoeuvring::rudder::{
     Hull, NkInputs, dnv, murahashi_yamada_stability, murahashi_yamada_turning, nk,
 };
@@ -118,6 +119,70 @@ pub struct ManoeuvreReport {
     pub zigzag: ZigZag,
     /// Fujii's Table 2 turning values for this length (medians).
     pub table2: Table2Turning,
+    /// The autopilot following a bend, if one was asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bend: Option<BendReport>,
+}
+
+/// The ship's autopilot following a lane through one bend
+/// (`docs/models.md` §2.7).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct BendReport {
+    /// The lane's radius, m.
+    pub radius_m: f64,
+    /// Its turn, degrees (positive to port).
+    pub turn_deg: f64,
+    /// The steady rudder of that radius, `L / (K′ ρ)`, degrees.
+    pub steady_rudder_deg: f64,
+    /// The lag distance `V T` (the wheel-over point ahead), m.
+    pub lag_distance_m: f64,
+    /// Farthest the bow strays to port of the lane, m.
+    pub port_m: f64,
+    /// Farthest it strays to starboard, m.
+    pub starboard_m: f64,
+    /// Width the bow's track sweeps about the lane, m.
+    pub swept_m: f64,
+    /// Largest heading off the lane's tangent, degrees.
+    pub max_heading_deg: f64,
+    /// Largest rudder angle, degrees.
+    pub max_rudder_deg: f64,
+    /// Whether the rudder went hard over: tighter than the ship can steer
+    /// with rudder to spare.
+    pub hard_over: bool,
+    /// Whether the ship came back onto its lane.
+    pub settled: bool,
+}
+
+impl BendReport {
+    /// `model` at `speed_mps` through a bend of `radius_m` turning by
+    /// `turn_deg`, under the engine's autopilot.
+    pub fn new(
+        model: &FirstOrder,
+        speed_mps: f64,
+        radius_m: f64,
+        turn_deg: f64,
+    ) -> Result<Self, DesignError> {
+        let radius_m = within("--bend-radius-m", radius_m, domain::BEND_RADIUS_M)?;
+        let turn_deg = within("--turn-deg", turn_deg, domain::BEND_TURN_DEG)?;
+        let bend = Bend {
+            radius_m,
+            turn_rad: turn_deg.to_radians(),
+        };
+        let t = track_bend(model, speed_mps, &bend, &Autopilot::standard());
+        Ok(Self {
+            radius_m,
+            turn_deg,
+            steady_rudder_deg: steady_rudder_rad(model, speed_mps, radius_m).to_degrees(),
+            lag_distance_m: speed_mps * model.t_s,
+            port_m: t.port_m,
+            starboard_m: t.starboard_m,
+            swept_m: t.swept_m(),
+            max_heading_deg: t.max_heading_rad.to_degrees(),
+            max_rudder_deg: t.max_rudder_rad.to_degrees(),
+            hard_over: t.hard_over,
+            settled: t.settled,
+        })
+    }
 }
 
 /// Why a manoeuvre cannot be simulated.
@@ -196,12 +261,14 @@ pub fn within(name: &'static str, value: f64, bounds: Bounds) -> Result<f64, Des
 }
 
 impl ManoeuvreReport {
-    /// Simulates the turning circle at `rudder_deg` and a 10°/10° zig-zag.
+    /// Simulates the turning circle at `rudder_deg` and a 10°/10° zig-zag;
+    /// and, given `(radius_m, turn_deg)`, the autopilot following a bend.
     pub fn new(
         lpp_m: f64,
         indices: Option<(f64, f64)>,
         speed_kn: Option<f64>,
         rudder_deg: f64,
+        bend: Option<(f64, f64)>,
     ) -> Result<Self, DesignError> {
         within("--lpp", lpp_m, domain::LPP_M)?;
         within("--rudder-deg", rudder_deg, domain::RUDDER_DEG)?;
@@ -271,6 +338,11 @@ impl ManoeuvreReport {
                 tactical_diameter_m: TACTICAL_DIAMETER.median(lambda),
                 turning_radius_m: TURNING_RADIUS.median(lambda),
             },
+            bend: bend
+                .map(|(radius_m, turn_deg)| {
+                    BendReport::new(&model, ship.speed_mps, radius_m, turn_deg)
+                })
+                .transpose()?,
         })
     }
 }

@@ -77,6 +77,9 @@ pub struct RunMetrics {
     pub intrusions: u64,
     /// Ship-steps outside the bank clearance.
     pub clearance_violations: u64,
+    /// Nomoto moves the plane rule cut back beyond the ship's braking, on a
+    /// fairway that bends (`docs/simulator.md` §7.7).
+    pub hard_stops: u64,
     /// Eq. 10, ships/h.
     #[serde(serialize_with = "display")]
     pub eq10_ships_per_h: f64,
@@ -173,6 +176,7 @@ impl RunMetrics {
             ships_present: s.ships_present,
             intrusions: s.intrusions,
             clearance_violations: s.clearance_violations,
+            hard_stops: s.steering_in_bends.map_or(0, |b| b.hard_stops),
             eq10_ships_per_h: t.eq10_ships_per_h,
             eq10_low_ships_per_h: t.eq10_low_ships_per_h,
             eq10_high_ships_per_h: t.eq10_high_ships_per_h,
@@ -204,8 +208,9 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 44);
-    /// assert_eq!((columns[0], columns[37], columns[43]), ("replicate", "dt_s", "queue_mean"));
+    /// assert_eq!(columns.len(), 45);
+    /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
+    /// assert_eq!(columns[44], "queue_mean");
     /// ```
     pub fn columns() -> &'static [&'static str] {
         crate::columns::of::<Self>()
@@ -422,7 +427,7 @@ mod tests {
 
     fn metrics() -> RunMetrics {
         let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
-                    446,398,48,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
+                    446,398,48,0,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
                     0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03";
         csv::StringRecord::from(text.split(',').collect::<Vec<_>>())
             .deserialize(None)

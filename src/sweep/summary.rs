@@ -58,6 +58,8 @@ pub struct GridSummary {
     pub saturated_runs: u64,
     /// Intrusions summed over the replicates.
     pub intrusions: u64,
+    /// Hard stops summed over the replicates.
+    pub hard_stops: u64,
 }
 
 impl GridSummary {
@@ -100,6 +102,7 @@ pub fn summarize(records: &[RunRecord]) -> Vec<GridSummary> {
                 }),
                 saturated_runs: group.iter().filter(|r| r.metrics.saturated).count() as u64,
                 intrusions: group.iter().map(|r| r.metrics.intrusions).sum(),
+                hard_stops: group.iter().map(|r| r.metrics.hard_stops).sum(),
             }
         })
         .collect()
@@ -118,6 +121,7 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
     }
     header.push("saturated_runs".into());
     header.push("intrusions".into());
+    header.push("hard_stops".into());
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(&header)?;
     for row in rows {
@@ -130,6 +134,7 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
         }
         cells.push(row.saturated_runs.to_string());
         cells.push(row.intrusions.to_string());
+        cells.push(row.hard_stops.to_string());
         writer.write_record(&cells)?;
     }
     writer

@@ -48,6 +48,60 @@ fn rudder_json_has_every_rule() {
 }
 
 #[test]
+fn manoeuvre_follows_a_bend_and_ships_that_turn_worse_sweep_wider() {
+    // Without --bend-radius-m the JSON has no `bend`.
+    assert!(
+        json(&["manoeuvre", "--lpp", "100", "--json"])
+            .pointer("/bend")
+            .is_none()
+    );
+    let bend = |lpp: &str, turn: &str| {
+        json(&[
+            "manoeuvre",
+            "--lpp",
+            lpp,
+            "--bend-radius-m",
+            "1000",
+            "--turn-deg",
+            turn,
+            "--json",
+        ])
+    };
+    let v = bend("100", "30");
+    // The steady rudder L / (K′ ρ) with the fitted K′ 1.752 (docs/models.md
+    // §2.6): 100 / (1.752 · 1000) rad = 3.27°; the lag distance T′ L.
+    assert!(
+        (number(&v, "/bend/steady_rudder_deg") - (100.0_f64 / (1.752 * 1000.0)).to_degrees()).abs()
+            < 0.01
+    );
+    assert!((number(&v, "/bend/lag_distance_m") - 300.6).abs() < 0.1);
+    let (port, starboard) = (number(&v, "/bend/port_m"), number(&v, "/bend/starboard_m"));
+    assert!((number(&v, "/bend/swept_m") - (port + starboard)).abs() < 1e-12);
+    // A turn to port runs wide to starboard at the entry; 11.6 m in all.
+    assert!(
+        starboard > port && (port + starboard - 11.58).abs() < 0.01,
+        "{port} {starboard}"
+    );
+    assert_eq!(
+        v.pointer("/bend/hard_over"),
+        Some(&serde_json::Value::Bool(false))
+    );
+    // The same bend to starboard is its mirror.
+    let m = bend("100", "-30");
+    assert_eq!(number(&m, "/bend/port_m"), starboard);
+    assert_eq!(number(&m, "/bend/starboard_m"), port);
+    // 25 m sweeps a centimetre or so; 200 m puts the rudder hard over.
+    assert!(number(&bend("25", "30"), "/bend/swept_m") < 0.1);
+    let big = bend("200", "30");
+    assert!(number(&big, "/bend/swept_m") > 50.0);
+    assert_eq!(
+        big.pointer("/bend/hard_over"),
+        Some(&serde_json::Value::Bool(true))
+    );
+    assert!((number(&big, "/bend/max_rudder_deg") - 35.0).abs() < 1e-6);
+}
+
+#[test]
 fn manoeuvre_json_reports_the_turning_circle() {
     let v = json(&[
         "manoeuvre",
@@ -83,7 +137,7 @@ fn manoeuvre_json_reports_the_turning_circle() {
 
 #[test]
 fn bad_designer_input_is_a_clear_error() {
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (
             &[
                 "rudder",
@@ -137,6 +191,18 @@ fn bad_designer_input_is_a_clear_error() {
             "--rudder-deg must be from 1 to 45 °, got 60",
         ),
         (&["manoeuvre", "--lpp", "abc"], "is not a number"),
+        (
+            &[
+                "manoeuvre",
+                "--lpp",
+                "100",
+                "--bend-radius-m",
+                "1000",
+                "--turn-deg",
+                "200",
+            ],
+            "--turn-deg must be from -179 to 179 °, got 200",
+        ),
     ];
     for (args, needle) in cases {
         let out = fairway(args);

@@ -165,3 +165,82 @@ proptest::proptest! {
         proptest::prop_assert_eq!(c.conservation_failures, 0);
     }
 }
+
+/// A fairway 600 m wide with a 60° bend to port of radius `radius_m`, for
+/// fixed ships of `lpp_m`, under `dynamics`.
+fn bend_text(lpp_m: f64, radius_m: f64, dynamics: &str) -> String {
+    format!(
+        "name = \"bend\"\nseed = 3\n[fairway]\nwidth_m = 600.0\n\
+         centreline_m = [[0.0, 0.0], [5000.0, 0.0], [7500.0, 4330.127]]\nbend_radius_m = {radius_m}\n\
+         [fleet]\nlength = {{ kind = \"fixed\", lpp_m = {lpp_m} }}\n\
+         speed = {{ kind = \"regression\", residual_sd = 0.0 }}\n[blocking]\nspeed_exponent = 0.0\n\
+         [behaviour]\ndynamics = \"{dynamics}\"\n[time]\ndt_s = 2.0\nwarmup_h = 0.2\nmeasure_h = 0.2\n"
+    )
+}
+
+#[test]
+fn nomoto_refuses_a_bend_its_autopilot_takes_hard_over() {
+    // 100 m ships on an inner bank of 700 − 300 = 400 m: Table 2's D_p
+    // (the kinematic check) allows it, but following it the autopilot puts
+    // the rudder hard over (35°; `fairway manoeuvre --lpp 100
+    // --bend-radius-m 400 --turn-deg 60`).
+    let kinematic = resolve::parse("bend.toml", &bend_text(100.0, 700.0, "kinematic"));
+    assert!(kinematic.is_ok(), "{kinematic:?}");
+    let e = resolve::parse("bend.toml", &bend_text(100.0, 700.0, "nomoto")).unwrap_err();
+    assert_eq!(e.key, "fairway.bend_radius_m");
+    let text = e.to_string();
+    assert!(
+        text.contains("hard over (35°)") && text.contains("400.0 m"),
+        "{text}"
+    );
+    // On an inner bank of 1300 m it steers with rudder to spare.
+    assert!(resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "nomoto")).is_ok());
+    // A fairway that narrows is still refused under the Nomoto dynamics.
+    let narrowing = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    let text = fairway::scenario::overrides::apply(
+        &narrowing,
+        &["behaviour.dynamics=\"nomoto\"".to_string()],
+    )
+    .unwrap();
+    let e = resolve::parse("narrowing.toml", &text).unwrap_err();
+    assert!(e.to_string().contains("narrows"), "{e}");
+}
+
+#[test]
+fn nomoto_ships_in_bends_widen_area_and_clearance_by_their_autopilots_sweep() {
+    use fairway::model::manoeuvring::path_following::{Autopilot, track_bend};
+    let kinematic = resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "kinematic")).unwrap();
+    let nomoto = resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "nomoto")).unwrap();
+    use rand::SeedableRng;
+    let rng = || rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let a = kinematic.factory().spawn(0, &mut rng());
+    let b = nomoto.factory().spawn(0, &mut rng());
+    // The sweep of this ship's K–T response through the 60° bend on the
+    // inner bank's radius, 1600 − 300 = 1300 m.
+    let bends = nomoto.steered_bends();
+    assert_eq!(bends.len(), 1);
+    assert!((bends[0].radius_m - 1300.0).abs() < 1e-9);
+    assert!((bends[0].turn_rad - 60f64.to_radians()).abs() < 1e-6);
+    assert!(kinematic.steered_bends().is_empty());
+    let track = track_bend(
+        &fairway::model::manoeuvring::nomoto::FirstOrder {
+            k_per_s: b.steering.k_per_s,
+            t_s: b.steering.t_s,
+        },
+        b.desired_speed_mps,
+        &bends[0],
+        &Autopilot::standard(),
+    );
+    assert!(
+        track.swept_m() > 1.0 && track.starboard_m > track.port_m,
+        "{track:?}"
+    );
+    assert!((b.s_m - a.s_m - track.swept_m()).abs() < 1e-9);
+    let offset_m = track.port_m.max(track.starboard_m);
+    assert!((b.bank_clearance_m - a.bank_clearance_m - offset_m).abs() < 1e-9);
+    assert!((b.y_min_m - a.y_min_m - offset_m).abs() < 1e-9);
+    assert_eq!(
+        (a.r_m, a.lpp_m, a.desired_speed_mps),
+        (b.r_m, b.lpp_m, b.desired_speed_mps)
+    );
+}

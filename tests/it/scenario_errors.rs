@@ -17,16 +17,23 @@ fn line_of(text: &str, needle: &str) -> usize {
 
 #[test]
 fn the_shipped_scenarios_are_valid() {
-    for path in [
-        "scenarios/keihin-canal.toml",
-        "scenarios/fairway-1km-mixed.toml",
-        "scenarios/narrowing.toml",
-        "scenarios/bend-study.toml",
-        "scenarios/approach.toml",
-    ] {
-        let text = std::fs::read_to_string(path).unwrap();
-        parse(path, &text).unwrap_or_else(|e| panic!("{e}"));
+    // Every file in scenarios/, and every grid point of the sweeps (each is
+    // validated as a scenario when the sweep loads).
+    let mut seen = 0;
+    for entry in std::fs::read_dir("scenarios").unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(&path).unwrap();
+        parse(&name, &text).unwrap_or_else(|e| panic!("{e}"));
+        if text.contains("[sweep]") {
+            fairway::sweep::grid::Sweep::load(&name, &text).unwrap_or_else(|e| panic!("{e}"));
+        }
+        seen += 1;
     }
+    assert!(seen >= 12, "{seen} scenarios");
 }
 
 #[test]

@@ -52,7 +52,7 @@ fn run_checked(scenario: &Scenario, steps: u32) -> Simulation {
         let ships = sim.ships();
         let areas: Vec<PlaneArea> = ships
             .iter()
-            .map(|s| PlaneArea::at(waterway, s.x_m, s.y_m, s.r_m, s.s_m))
+            .map(|s| PlaneArea::of_ship(waterway, s))
             .collect();
         for (i, s) in ships.iter().enumerate() {
             let (p, _) = waterway.plane(s.x_m, s.y_m);
@@ -196,6 +196,53 @@ proptest! {
         let s = scenario(&fairway, "dt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5");
         let sim = run_checked(&s, 3000);
         prop_assert!(sim.counters().exited > 5, "{:?}", sim.counters());
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+
+    /// Random bends under the Nomoto dynamics, mixed lengths, speed scatter,
+    /// steering or not: zero intrusions in the plane (each area turned to
+    /// the tangent and the ship's own heading), no bow nearer a bank than
+    /// its clearance, every ship accounted for; a move the plane rule cuts
+    /// back is counted, and a hard stop is one of those.
+    #[test]
+    fn nomoto_bends_keep_the_rule_and_the_banks(
+        seed in 0u64..1_000_000,
+        radius_m in 800.0f64..3000.0,
+        turn_deg in prop_oneof![-80.0f64..-15.0, 15.0f64..80.0],
+        width_m in 250.0f64..500.0,
+        lambda_max in 1.3f64..1.7,
+        speed_sd in 0.0f64..0.1,
+        dt_s in 0.5f64..2.5,
+        lateral_speed_mps in prop_oneof![Just(0.0), 0.1f64..1.0],
+    ) {
+        let t = turn_deg.to_radians();
+        let fairway = format!(
+            "width_m = {width_m}\ncentreline_m = [[0.0, 0.0], [4000.0, 0.0], [{}, {}]]\nbend_radius_m = {radius_m}",
+            4000.0 + 2500.0 * t.cos(),
+            2500.0 * t.sin()
+        );
+        let text = scenario_text(&fairway, &format!("dt_s = {dt_s}\nwarmup_h = 0.3\nmeasure_h = 0.3"))
+            .replace("seed = 7", &format!("seed = {seed}"))
+            .replace(
+                "length = { kind = \"fixed\", lpp_m = 25.0 }",
+                &format!("length = {{ kind = \"lambda_uniform\", lambda_min = 1.2, lambda_max = {lambda_max} }}"),
+            )
+            .replace("residual_sd = 0.0", &format!("residual_sd = {speed_sd}"))
+            .replace(
+                "lateral_speed_mps = 0.5",
+                &format!("lateral_speed_mps = {lateral_speed_mps}\ndynamics = \"nomoto\""),
+            );
+        let s = parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+        let steps = (0.6 * 3600.0 / dt_s) as u32;
+        let sim = run_checked(&s, steps);
+        let c = sim.counters();
+        // Slow ships of the speed scatter take most of the run to pass the
+        // bend at 4 km and leave at 6.5 km.
+        prop_assert!(c.entered > 10 && c.exited > 0, "{c:?}");
+        prop_assert!(c.hard_stops <= c.cutbacks, "{c:?}");
     }
 }
 
@@ -520,11 +567,20 @@ fn a_bend_radius_sweep_plots_capacity_against_r_over_r() {
     let header: Vec<&str> = runs.lines().next().unwrap().split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
     let (i, c) = (col("intrusions"), col("clearance_violations"));
+    let (d, h) = (col("behaviour.dynamics"), col("hard_stops"));
     let rows: Vec<Vec<&str>> = runs
         .lines()
         .skip(1)
         .map(|l| l.split(',').collect())
         .collect();
-    assert_eq!(rows.len(), 4);
+    // Two radii × two dynamics × two replicates.
+    assert_eq!(rows.len(), 8);
     assert!(rows.iter().all(|r| r[i] == "0" && r[c] == "0"));
+    // Hard stops only where the Nomoto ships are cut back, and some at R = 2r.
+    assert!(
+        rows.iter()
+            .filter(|r| r[d] == "kinematic")
+            .all(|r| r[h] == "0")
+    );
+    assert!(rows.iter().any(|r| r[d] == "nomoto" && r[h] != "0"));
 }

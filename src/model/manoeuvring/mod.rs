@@ -11,6 +11,7 @@
 pub mod avoidance;
 pub mod manoeuvre;
 pub mod nomoto;
+pub mod path_following;
 pub mod rudder;
 pub mod safe_speed;
 pub mod steering;

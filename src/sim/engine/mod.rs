@@ -68,6 +68,12 @@ pub struct Counters {
     pub ship_updates: u64,
     /// Steps in the window that ended with an empty queue.
     pub empty_queue_steps_in_window: u64,
+    /// Nomoto moves cut back to keep the rule in the plane, on a fairway
+    /// that bends (`docs/simulator.md` §7.7).
+    pub cutbacks: u64,
+    /// Those of them that slowed the ship by more than a step of its
+    /// braking: stops harder than it can make.
+    pub hard_stops: u64,
 }
 
 /// The state of one run.
@@ -367,7 +373,25 @@ impl Simulation {
             // reading it back from the ship just written would stall (the two
             // stores cannot forward to one wider load).
             let (x1_m, y1_m) = if steered {
-                let m = steered_move(&self.ships, &self.grid, &self.motion, idx, &around);
+                let mut m = steered_move(&self.ships, &self.grid, &self.motion, idx, &around);
+                // On a fairway that bends, every move is checked in the plane:
+                // near an arc the curvilinear plan is not the rule, and a ship
+                // cut back there stops harder than the ships behind planned
+                // on, which may cut them back in turn, on a straight leg too.
+                if let Some(path) = self.motion.path.as_deref().filter(|w| w.has_bends()) {
+                    let planned = m;
+                    let hard;
+                    (m, hard) = plane::steered_back_off(
+                        &self.ships,
+                        &self.grid,
+                        &self.motion,
+                        path,
+                        idx,
+                        m,
+                    );
+                    self.counters.hard_stops += u64::from(hard);
+                    self.counters.cutbacks += u64::from(planned != m);
+                }
                 let ship = &mut self.ships[idx];
                 ship.x_m += m.advance_m;
                 ship.y_m = m.y_m;
@@ -407,12 +431,11 @@ impl Simulation {
                 // coordinates: on one straight leg the curvilinear rule is it.
                 let reach_m = self.motion.max_r_m * self.motion.reach_factor
                     + 2.0 * self.motion.max_speed_mps * self.motion.dt_s;
-                let x_m = self.ships[idx].x_m;
                 if let Some(path) = self
                     .motion
                     .path
                     .as_deref()
-                    .filter(|w| w.centreline().bends_within(x_m - reach_m, x_m + reach_m))
+                    .filter(|w| w.centreline().bends_within(x0_m - reach_m, x0_m + reach_m))
                 {
                     chosen =
                         plane::back_off(&self.ships, &self.grid, &self.motion, path, idx, chosen);

@@ -10,7 +10,7 @@
 //! that has moved kept this one's bow out of its area.
 
 use super::grid::Grid;
-use super::motion::{MotionParams, Move};
+use super::motion::{MotionParams, Move, SteeredMove};
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
@@ -39,7 +39,19 @@ impl PlaneArea {
     /// The area of a ship with semi-axes `r_m`, `s_m` at the engine's
     /// `(x_m, y_m)`.
     pub fn at(waterway: &Waterway, x_m: f64, y_m: f64, r_m: f64, s_m: f64) -> Self {
-        let (p, heading) = waterway.plane(x_m, y_m);
+        Self::turned(waterway, x_m, y_m, r_m, s_m, 0.0)
+    }
+
+    /// The same, turned by `heading_rad` off the tangent.
+    pub fn turned(
+        waterway: &Waterway,
+        x_m: f64,
+        y_m: f64,
+        r_m: f64,
+        s_m: f64,
+        heading_rad: f64,
+    ) -> Self {
+        let (p, heading) = waterway.plane_turned(x_m, y_m, heading_rad);
         Self {
             area: PlacedArea {
                 x_m: p[0],
@@ -60,11 +72,25 @@ impl PlaneArea {
             .to_bow_frame(other.area.x_m - a.x_m, other.area.y_m - a.y_m);
         xi <= 0.0 && (xi / a.r_m).powi(2) + (eta / a.s_m).powi(2) < 1.0 - PLANE_ROUNDING
     }
+
+    /// Ship `ship`'s area, turned to the tangent and its own heading.
+    pub fn of_ship(waterway: &Waterway, ship: &Ship) -> Self {
+        Self::turned(
+            waterway,
+            ship.x_m,
+            ship.y_m,
+            ship.r_m,
+            ship.s_m,
+            ship.steering.heading_rad,
+        )
+    }
 }
 
-/// Whether ship `idx` at `(x_m, y_m)` keeps the rule in the plane with
-/// every neighbour (at their current positions): no bow in its area, its
-/// bow in no area.
+/// Whether ship `idx` at `(x_m, y_m)` with heading `heading_rad` off the
+/// tangent keeps the rule in the plane with every neighbour (at their
+/// current positions and headings): no bow in its area, its bow in no
+/// area.
+#[allow(clippy::too_many_arguments)]
 pub fn plane_clear(
     ships: &[Ship],
     grid: &Grid,
@@ -73,9 +99,10 @@ pub fn plane_clear(
     idx: usize,
     x_m: f64,
     y_m: f64,
+    heading_rad: f64,
 ) -> bool {
     let me = &ships[idx];
-    let mine = PlaneArea::at(waterway, x_m, y_m, me.r_m, me.s_m);
+    let mine = PlaneArea::turned(waterway, x_m, y_m, me.r_m, me.s_m, heading_rad);
     let step_m = p.max_speed_mps * p.dt_s;
     let reach_x_m = p.max_r_m.max(me.r_m) * p.reach_factor + 2.0 * step_m;
     let reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + 2.0 * step_m;
@@ -87,7 +114,14 @@ pub fn plane_clear(
         y_m + reach_y_m,
         |other| {
             if clear && other.index as usize != idx {
-                let theirs = PlaneArea::at(waterway, other.x_m, other.y_m, other.r_m, other.s_m);
+                let theirs = PlaneArea::turned(
+                    waterway,
+                    other.x_m,
+                    other.y_m,
+                    other.r_m,
+                    other.s_m,
+                    ships[other.index as usize].steering.heading_rad,
+                );
                 clear = !mine.holds(&theirs) && !theirs.holds(&mine);
             }
         },
@@ -107,24 +141,106 @@ pub fn back_off(
     chosen: Move,
 ) -> Move {
     let me = &ships[idx];
-    let ok = |m: &Move| plane_clear(ships, grid, p, waterway, idx, me.x_m + m.advance_m, m.y_m);
-    if ok(&chosen) {
+    let heading_rad = me.steering.heading_rad;
+    let ys = [chosen.y_m, me.y_m];
+    let ok = |advance_m: f64, k: usize| {
+        plane_clear(
+            ships,
+            grid,
+            p,
+            waterway,
+            idx,
+            me.x_m + advance_m,
+            ys[k],
+            heading_rad,
+        )
+    };
+    if ok(chosen.advance_m, 0) {
         return chosen;
     }
-    for y_m in [chosen.y_m, me.y_m] {
-        let mut advance_m = chosen.advance_m;
+    let (advance_m, k) = largest_clear(chosen.advance_m, ok).unwrap_or((0.0, 1));
+    Move {
+        advance_m,
+        y_m: ys[k],
+    }
+}
+
+/// A Nomoto ship's move `chosen` if it keeps the plane rule; otherwise the
+/// largest fraction `λ` of it that does (its advance, its move across, its
+/// speed and its escape's sweep all times `λ`, to within
+/// [`BACK_OFF_HALVINGS`] bisections), with the chosen steering, else with
+/// the old one; at worst no move. The second value says whether the ship
+/// then slowed by more than a step of its braking: a stop harder than it
+/// can make, which the ships behind did not plan on
+/// (`docs/simulator.md` §7.7).
+pub fn steered_back_off(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    waterway: &Waterway,
+    idx: usize,
+    chosen: SteeredMove,
+) -> (SteeredMove, bool) {
+    let me = &ships[idx];
+    let steerings = [chosen.steering, me.steering];
+    let across_m = [chosen.y_m - me.y_m, 0.0];
+    let clear = |lambda: f64, k: usize| {
+        plane_clear(
+            ships,
+            grid,
+            p,
+            waterway,
+            idx,
+            me.x_m + lambda * chosen.advance_m,
+            me.y_m + lambda * across_m[k],
+            steerings[k].heading_rad,
+        )
+    };
+    if clear(1.0, 0) {
+        return (chosen, false);
+    }
+    let k = usize::from(!clear(0.0, 0));
+    let lambda = if k == 1 && !clear(0.0, 1) {
+        0.0
+    } else {
+        let (mut lo, mut hi) = (0.0, 1.0);
         for _ in 0..BACK_OFF_HALVINGS {
-            advance_m *= 0.5;
-            let m = Move { advance_m, y_m };
-            if ok(&m) {
-                return m;
+            let mid = 0.5 * (lo + hi);
+            if clear(mid, k) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    };
+    let mut steering = steerings[k];
+    steering.escape_lo_m *= lambda;
+    steering.escape_hi_m *= lambda;
+    let moved = SteeredMove {
+        advance_m: lambda * chosen.advance_m,
+        y_m: me.y_m + lambda * across_m[k],
+        speed_mps: lambda * chosen.speed_mps,
+        steering,
+    };
+    let slowest_mps = me.speed_mps - me.steering.decel_mps2 * p.dt_s;
+    (moved, moved.speed_mps < slowest_mps)
+}
+
+/// The largest of the halvings of `advance_m` (the first
+/// [`BACK_OFF_HALVINGS`]) that `ok` accepts, first at place 0 (the chosen
+/// one) and then at place 1 (the old one), with that place; `None` if none.
+fn largest_clear(advance_m: f64, ok: impl Fn(f64, usize) -> bool) -> Option<(f64, usize)> {
+    for k in 0..2 {
+        let mut a = advance_m;
+        for _ in 0..BACK_OFF_HALVINGS {
+            a *= 0.5;
+            if ok(a, k) {
+                return Some((a, k));
             }
         }
     }
-    Move {
-        advance_m: 0.0,
-        y_m: me.y_m,
-    }
+    None
 }
 
 /// Ordered pairs with a bow inside another's area, in the plane: the audit
@@ -133,7 +249,7 @@ pub fn back_off(
 pub fn count_plane_intrusions(grid: &Grid, ships: &[Ship], waterway: &Waterway) -> u64 {
     let areas: Vec<PlaneArea> = ships
         .iter()
-        .map(|s| PlaneArea::at(waterway, s.x_m, s.y_m, s.r_m, s.s_m))
+        .map(|s| PlaneArea::of_ship(waterway, s))
         .collect();
     let mut count = 0;
     grid.for_each_neighbour_pair(|a, b| {
@@ -141,4 +257,115 @@ pub fn count_plane_intrusions(grid: &Grid, ships: &[Ship], waterway: &Waterway) 
         count += u64::from(a.holds(b)) + u64::from(b.holds(a));
     });
     count
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fleet::ship::Steering;
+    use crate::geometry::centreline::Centreline;
+    use crate::geometry::width::WidthProfile;
+
+    /// A 400 m fairway, 2 km east, then 90° to port on R = 1000 m.
+    fn bend() -> Waterway {
+        let c =
+            Centreline::new(&[[0.0, 0.0], [3000.0, 0.0], [3000.0, 3000.0]], Some(1000.0)).unwrap();
+        Waterway::new(c, WidthProfile::constant(400.0))
+    }
+
+    fn ship(id: u64, x_m: f64, y_m: f64, speed_mps: f64) -> Ship {
+        Ship {
+            id,
+            x_m,
+            y_m,
+            speed_mps,
+            desired_speed_mps: 5.0,
+            lpp_m: 25.0,
+            loa_m: 26.0,
+            breadth_m: 5.0,
+            r_m: 200.0,
+            s_m: 100.0,
+            y_min_m: 50.0,
+            y_max_m: 350.0,
+            bank_clearance_m: 50.0,
+            merge_y_m: None,
+            entered_s: 0.0,
+            steering: Steering {
+                k_per_s: 0.1,
+                t_s: 10.0,
+                decel_mps2: 0.5,
+                escape_hi_m: 8.0,
+                ..Steering::default()
+            },
+        }
+    }
+
+    fn params() -> MotionParams {
+        MotionParams {
+            dt_s: 1.0,
+            lateral_speed_mps: 0.0,
+            max_r_m: 200.0,
+            max_s_m: 100.0,
+            max_speed_mps: 5.0,
+            path: None,
+            reach_factor: 1.25,
+        }
+    }
+
+    fn cut(follower_speed_mps: f64, advance_m: f64) -> (Ship, SteeredMove, bool) {
+        let w = bend();
+        // The leader 600 m into the arc, 100 m to port (the inner side, on
+        // a lane of radius 900 m); the follower behind it on the same lane,
+        // its bow 230 m behind by chainage. The plane area, turned to the
+        // leader's tangent, reaches about 219 m of chainage back on that
+        // lane (ξ = 900 sin φ, η = 900 (1 − cos φ)), the curvilinear one
+        // 200 m: a move of 15 m is clear in the engine's coordinates and
+        // not in the plane.
+        let ships = [
+            ship(0, 2600.0, 300.0, 0.0),
+            ship(1, 2370.0, 300.0, follower_speed_mps),
+        ];
+        let mut grid = Grid::new(6000.0, 400.0, 250.0, 125.0);
+        grid.rebuild(&ships);
+        let chosen = SteeredMove {
+            advance_m,
+            y_m: 300.0,
+            speed_mps: advance_m,
+            steering: ships[1].steering,
+        };
+        let (m, hard) = steered_back_off(&ships, &grid, &params(), &w, 1, chosen);
+        (ships[1], m, hard)
+    }
+
+    #[test]
+    fn a_move_into_a_plane_area_is_cut_to_its_edge_and_hard_only_beyond_braking() {
+        let w = bend();
+        let leader = PlaneArea::of_ship(&w, &ship(0, 2600.0, 300.0, 0.0));
+        let at = |x_m: f64| PlaneArea::turned(&w, x_m, 300.0, 200.0, 100.0, 0.0);
+        // The follower at 2370 m is outside, at 2385 m inside.
+        assert!(!leader.holds(&at(2370.0)) && leader.holds(&at(2385.0)));
+        assert!(!leader.holds(&at(2600.0 - 219.5)) && leader.holds(&at(2600.0 - 218.5)));
+        for (speed_mps, advance_m) in [(15.0, 15.0), (4.0, 15.0)] {
+            let (me, m, hard) = cut(speed_mps, advance_m);
+            let lambda = m.advance_m / advance_m;
+            assert!(lambda > 0.0 && lambda < 1.0, "{m:?}");
+            // On the edge, to within the 24 bisections of 15 m (1 µm).
+            assert!(!leader.holds(&at(me.x_m + m.advance_m)));
+            assert!(leader.holds(&at(me.x_m + m.advance_m + 2e-6)));
+            assert_eq!(m.speed_mps, lambda * advance_m);
+            assert_eq!(m.steering.escape_hi_m, lambda * 8.0);
+            // Hard only if slower than a step of braking (0.5 m/s) allows.
+            assert_eq!(hard, m.speed_mps < speed_mps - 0.5, "{speed_mps}: {m:?}");
+        }
+        // From 15 m/s the cut to about 11 m/s is a hard stop; from 4 m/s
+        // the same cut is an acceleration held back.
+        assert!(cut(15.0, 15.0).2 && !cut(4.0, 15.0).2);
+    }
+
+    #[test]
+    fn a_move_that_keeps_the_plane_rule_is_not_cut() {
+        let (_, m, hard) = cut(3.0, 3.0);
+        assert_eq!(m.advance_m, 3.0);
+        assert!(!hard);
+    }
 }
