@@ -91,3 +91,34 @@ impl Ship {
         y_m.clamp(self.y_min_m, self.y_max_m)
     }
 }
+
+#[cfg(test)]
+impl Ship {
+    /// A 25 m ship for the engine's unit tests: bow at `(x_m, 100 m)`, area
+    /// 200 × 100 m, band 50–150 m, `K` 0.1 /s, `T` 10 s, braking 0.5 m/s².
+    pub(crate) fn for_tests(id: u64, x_m: f64, speed_mps: f64) -> Ship {
+        Ship {
+            id,
+            x_m,
+            y_m: 100.0,
+            speed_mps,
+            desired_speed_mps: 5.0,
+            lpp_m: 25.0,
+            loa_m: 26.0,
+            breadth_m: 5.0,
+            r_m: 200.0,
+            s_m: 100.0,
+            y_min_m: 50.0,
+            y_max_m: 150.0,
+            bank_clearance_m: 0.0,
+            merge_y_m: None,
+            entered_s: 0.0,
+            steering: Steering {
+                k_per_s: 0.1,
+                t_s: 10.0,
+                decel_mps2: 0.5,
+                ..Steering::default()
+            },
+        }
+    }
+}

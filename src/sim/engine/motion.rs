@@ -593,32 +593,9 @@ pub fn steered_move(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fleet::ship::Steering;
 
     fn ship(id: u64, x_m: f64, speed_mps: f64) -> Ship {
-        Ship {
-            id,
-            x_m,
-            y_m: 100.0,
-            speed_mps,
-            desired_speed_mps: 5.0,
-            lpp_m: 25.0,
-            loa_m: 26.0,
-            breadth_m: 5.0,
-            r_m: 200.0,
-            s_m: 100.0,
-            y_min_m: 50.0,
-            y_max_m: 150.0,
-            bank_clearance_m: 0.0,
-            merge_y_m: None,
-            entered_s: 0.0,
-            steering: Steering {
-                k_per_s: 0.1,
-                t_s: 10.0,
-                decel_mps2: 0.5,
-                ..Steering::default()
-            },
-        }
+        Ship::for_tests(id, x_m, speed_mps)
     }
 
     #[test]

@@ -274,29 +274,16 @@ mod tests {
     }
 
     fn ship(id: u64, x_m: f64, y_m: f64, speed_mps: f64) -> Ship {
+        let base = Ship::for_tests(id, x_m, speed_mps);
         Ship {
-            id,
-            x_m,
             y_m,
-            speed_mps,
-            desired_speed_mps: 5.0,
-            lpp_m: 25.0,
-            loa_m: 26.0,
-            breadth_m: 5.0,
-            r_m: 200.0,
-            s_m: 100.0,
-            y_min_m: 50.0,
             y_max_m: 350.0,
             bank_clearance_m: 50.0,
-            merge_y_m: None,
-            entered_s: 0.0,
             steering: Steering {
-                k_per_s: 0.1,
-                t_s: 10.0,
-                decel_mps2: 0.5,
                 escape_hi_m: 8.0,
-                ..Steering::default()
+                ..base.steering
             },
+            ..base
         }
     }
 
