@@ -287,7 +287,7 @@ impl ManoeuvreReport {
             ),
             None => (
                 default_indices(lpp_m),
-                "fitted to Fujii Table 2: D_A, D_t, D_T at 35°, least squares in logs (eq. 4 speed); D_p not fitted",
+                "fitted to Fujii Table 2: D_A, D_t, D_T at 35°, the largest log error made least (eq. 4 speed); D_p not fitted",
             ),
         };
         let ship = ManoeuvreShip {

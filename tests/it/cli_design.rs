@@ -68,18 +68,19 @@ fn manoeuvre_follows_a_bend_and_ships_that_turn_worse_sweep_wider() {
         ])
     };
     let v = bend("100", "30");
-    // The steady rudder L / (K′ ρ) with the fitted K′ 1.752 (docs/models.md
-    // §2.6): 100 / (1.752 · 1000) rad = 3.27°; the lag distance T′ L.
+    // The steady rudder L / (K′ ρ) with the fitted K′ 1.6321 (docs/models.md
+    // §2.6): 100 / (1.6321 · 1000) rad = 3.51°; the lag distance T′ L.
     assert!(
-        (number(&v, "/bend/steady_rudder_deg") - (100.0_f64 / (1.752 * 1000.0)).to_degrees()).abs()
+        (number(&v, "/bend/steady_rudder_deg") - (100.0_f64 / (1.6321 * 1000.0)).to_degrees())
+            .abs()
             < 0.01
     );
-    assert!((number(&v, "/bend/lag_distance_m") - 300.6).abs() < 0.1);
+    assert!((number(&v, "/bend/lag_distance_m") - 243.5).abs() < 0.1);
     let (port, starboard) = (number(&v, "/bend/port_m"), number(&v, "/bend/starboard_m"));
     assert!((number(&v, "/bend/swept_m") - (port + starboard)).abs() < 1e-12);
-    // A turn to port runs wide to starboard at the entry; 11.6 m in all.
+    // A turn to port runs wide to starboard at the entry; 9.3 m in all.
     assert!(
-        starboard > port && (port + starboard - 11.58).abs() < 0.01,
+        starboard > port && (port + starboard - 9.34).abs() < 0.01,
         "{port} {starboard}"
     );
     assert_eq!(
@@ -93,7 +94,7 @@ fn manoeuvre_follows_a_bend_and_ships_that_turn_worse_sweep_wider() {
     // 25 m sweeps a centimetre or so; 200 m puts the rudder hard over.
     assert!(number(&bend("25", "30"), "/bend/swept_m") < 0.1);
     let big = bend("200", "30");
-    assert!(number(&big, "/bend/swept_m") > 50.0);
+    assert!(number(&big, "/bend/swept_m") > 45.0);
     assert_eq!(
         big.pointer("/bend/hard_over"),
         Some(&serde_json::Value::Bool(true))
@@ -120,19 +121,20 @@ fn manoeuvre_json_reports_the_turning_circle() {
     assert!((number(&v, "/analytic_radius_m") - 81.851).abs() < 1e-3);
     assert!((number(&v, "/steady_radius_m") / number(&v, "/analytic_radius_m") - 1.0).abs() < 1e-4);
     assert!(number(&v, "/zigzag/first_overshoot_deg") > 0.0);
-    // Defaults are the least-squares fit to D_A, D_t and D_T (docs/models.md
-    // §2.6): at 100 m 0.951, 1.124 and 0.930 of Table 2; D_p is not fitted.
+    // Defaults are the minimax fit to D_A, D_t and D_T (docs/models.md
+    // §2.6): at 100 m 0.915, 1.093 and 0.915 of Table 2, each within 10 %;
+    // D_p is not fitted.
     let d = json(&["manoeuvre", "--lpp", "100", "--json"]);
     for (key, ratio) in [
-        ("advance_m", 0.9511),
-        ("transfer_m", 1.1235),
-        ("tactical_diameter_m", 0.9303),
+        ("advance_m", 0.9147),
+        ("transfer_m", 1.0932),
+        ("tactical_diameter_m", 0.9147),
     ] {
         let got = number(&d, &format!("/{key}")) / number(&d, &format!("/table2/{key}"));
         assert!((got - ratio).abs() < 1e-4, "{key}: {got}");
     }
     let radius = number(&d, "/analytic_radius_m") / number(&d, "/table2/turning_radius_m");
-    assert!((radius - 0.4791).abs() < 1e-4, "{radius}");
+    assert!((radius - 0.5144).abs() < 1e-4, "{radius}");
 }
 
 #[test]

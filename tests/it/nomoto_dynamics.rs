@@ -71,13 +71,13 @@ fn kinematic_stays_the_default() {
 
 #[test]
 fn nomoto_ships_steer_with_the_table2_fit_of_the_reference_length() {
-    // 25 m ships: K′ 1.3495, T′ 0.8221 (docs/models.md §2.6), fitted once
+    // 25 m ships: K′ 1.3311, T′ 0.4788 (docs/models.md §2.6), fitted once
     // at resolve; dimensional K = K′ V / L and T = T′ L / V at each ship's
     // own speed.
     let case = Case::fixed(600.0, "earliest");
     let scenario = nomoto(&case);
     let (k_prime, t_prime) = scenario.nomoto_indices;
-    assert!((k_prime - 1.3495).abs() < 1e-4 && (t_prime - 0.8221).abs() < 1e-4);
+    assert!((k_prime - 1.3311).abs() < 1e-4 && (t_prime - 0.4788).abs() < 1e-4);
     let kinematic = resolve::parse("kinematic.toml", &case.toml()).unwrap();
     assert_eq!(kinematic.nomoto_indices, (0.0, 1.0));
     let mut sim = Simulation::new(&scenario);
@@ -118,7 +118,7 @@ fn nomoto_ships_never_enter_an_area_steering_or_not() {
             &["behaviour.lateral_speed_mps=0"],
             383,
         ),
-        ("scenarios/fairway-1km-mixed.toml", &[], 388),
+        ("scenarios/fairway-1km-mixed.toml", &[], 390),
     ];
     for (file, sets, crossings) in cases {
         let s = nomoto_run(file, sets);

@@ -7,7 +7,8 @@
 //! Default indices `K′`, `T′` for a ship of a given length are fitted to
 //! Fujii's Table 2 turning regressions (`docs/models.md` §1.3, §2.6): the
 //! simulated advance, transfer and tactical diameter at 35° rudder to
-//! `D_A`, `D_t` and `D_T`, least squares in logs ([`fit_indices`]). The
+//! `D_A`, `D_t` and `D_T`, the largest log error made least
+//! ([`fit_indices`]). The
 //! steady radius `D_p` is not fitted: it exceeds `D_T/2`, which no turn of
 //! growing curvature allows; the CLI reports its mismatch.
 //!
@@ -237,11 +238,15 @@ pub struct IndexFit {
 const FIT_ITERATIONS: usize = 60;
 
 /// `K′` and `T′` for a ship of length `lpp_m` at the eq. 4 speed, fitted
-/// to Fujii's Table 2 (`docs/models.md` §2.6): the least-squares fit in
-/// logs of the simulated advance, transfer and tactical diameter at 35°
-/// rudder (the rudder moved at the rule's gear rate) to `D_A`, `D_t` and
-/// `D_T`, by Levenberg–Marquardt on `(ln K′, ln T′)` from the circle of
-/// diameter `D_T` and `T′ = 1`.
+/// to Fujii's Table 2 (`docs/models.md` §2.6): the simulated advance,
+/// transfer and tactical diameter at 35° rudder (the rudder moved at the
+/// rule's gear rate) against `D_A`, `D_t` and `D_T`, the largest of the
+/// three log errors made as small as it goes (minimax). First the
+/// least-squares fit in logs, by Levenberg–Marquardt on `(ln K′, ln T′)`
+/// from the circle of diameter `D_T` and `T′ = 1`; then Newton steps to
+/// the indices where the three errors are equal in size
+/// ([`equal_errors`]), kept if that lowers the largest (from 25 m up; at
+/// 12.5 m the least-squares fit stays).
 pub fn fit_indices(lpp_m: f64) -> IndexFit {
     let lambda = lambda_from_lpp(lpp_m);
     let delta = TURNING_RUDDER_DEG.to_radians();
@@ -309,6 +314,13 @@ pub fn fit_indices(lpp_m: f64) -> IndexFit {
             _ => damping *= 10.0,
         }
     }
+    // The least-squares fit leaves its largest error on one row; the
+    // minimax fit equalises the three in size, with the signs they have
+    // there (advance and tactical diameter short, transfer long: the
+    // alternation of a Chebyshev fit of three rows by two indices).
+    if let Some((q, rq)) = equal_errors(p, &r, &residuals) {
+        (p, r) = (q, rq);
+    }
     let [k_prime, t_prime] = p.map(f64::exp);
     IndexFit {
         k_prime,
@@ -321,6 +333,60 @@ pub fn fit_indices(lpp_m: f64) -> IndexFit {
             .steady_radius_m(regression_speed_mps(lpp_m), delta)
             / TURNING_RADIUS.median(lambda),
     }
+}
+
+/// Newton steps on `(ln K′, ln T′)` from `p` (errors `r`) towards the
+/// indices whose three log errors are equal in size with the signs of `r`
+/// (`r_A = σ_A e`, `r_t = σ_t e`, `r_T = σ_T e`): the minimax fit when all
+/// three rows are active. `None` if the signs are not those of an
+/// alternation (one of them differs from the other two), the steps do not
+/// converge, or the result is no better in its largest error.
+fn equal_errors(
+    p: [f64; 2],
+    r: &[f64; 3],
+    residuals: &dyn Fn([f64; 2]) -> Option<[f64; 3]>,
+) -> Option<([f64; 2], [f64; 3])> {
+    let sign = r.map(f64::signum);
+    if sign[0] != sign[2] || sign[1] == sign[0] {
+        return None;
+    }
+    // F(p) = (σ_A r_A − σ_T r_T, σ_t r_t − σ_T r_T) = 0.
+    let f = |r: &[f64; 3]| {
+        [
+            sign[0] * r[0] - sign[2] * r[2],
+            sign[1] * r[1] - sign[2] * r[2],
+        ]
+    };
+    let worst = |r: &[f64; 3]| r.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let (mut q, mut rq) = (p, *r);
+    for _ in 0..FIT_ITERATIONS {
+        let fq = f(&rq);
+        if fq[0].abs().max(fq[1].abs()) < 1e-12 {
+            break;
+        }
+        let h = 1e-6;
+        let mut jac = [[0.0; 2]; 2];
+        for k in 0..2 {
+            let mut e = q;
+            e[k] += h;
+            let fe = f(&residuals(e)?);
+            for i in 0..2 {
+                jac[i][k] = (fe[i] - fq[i]) / h;
+            }
+        }
+        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+        let step = [
+            -(jac[1][1] * fq[0] - jac[0][1] * fq[1]) / det,
+            -(jac[0][0] * fq[1] - jac[1][0] * fq[0]) / det,
+        ];
+        if !(step[0].is_finite() && step[1].is_finite()) {
+            return None;
+        }
+        q = [q[0] + step[0], q[1] + step[1]];
+        rq = residuals(q)?;
+    }
+    let fq = f(&rq);
+    (fq[0].abs().max(fq[1].abs()) < 1e-9 && worst(&rq) < worst(r)).then_some((q, rq))
 }
 
 /// Default `K′` and `T′` for a ship of length `lpp_m`: [`fit_indices`].
@@ -490,11 +556,14 @@ mod tests {
     }
 
     #[test]
-    fn the_fit_minimises_the_squared_log_ratios_of_the_three_rows() {
-        // Any nearby pair of indices fits D_A, D_t and D_T worse.
+    fn the_fit_minimises_the_largest_log_ratio_of_the_three_rows() {
+        // At 100 m the three log ratios are equal in size (advance and
+        // tactical diameter short, transfer long), and any nearby pair of
+        // indices makes the largest of them larger; the least-squares fit
+        // it starts from leaves a larger one (transfer +12.35 %).
         let lpp_m = 100.0;
         let fit = fit_indices(lpp_m);
-        let cost = |k_prime: f64, t_prime: f64| {
+        let logs = |k_prime: f64, t_prime: f64| {
             let s = ManoeuvreShip {
                 lpp_m,
                 speed_mps: regression_speed_mps(lpp_m),
@@ -509,25 +578,40 @@ mod tests {
                 c.transfer_m / TRANSFER.median(lambda),
                 c.tactical_diameter_m / TACTICAL_DIAMETER.median(lambda),
             ]
-            .iter()
-            .map(|x| x.ln().powi(2))
-            .sum::<f64>()
+            .map(f64::ln)
         };
-        let best = cost(fit.k_prime, fit.t_prime);
+        let worst = |l: [f64; 3]| l.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let at = logs(fit.k_prime, fit.t_prime);
+        assert!(
+            (at[0] + at[1]).abs() < 1e-9 && (at[2] + at[1]).abs() < 1e-9,
+            "{at:?}"
+        );
+        assert!(at[1] > 0.0);
         let ratios = [fit.advance_ratio, fit.transfer_ratio, fit.tactical_ratio];
-        assert!((best - ratios.iter().map(|x| x.ln().powi(2)).sum::<f64>()).abs() < 1e-12);
-        for (dk, dt) in [(1.01, 1.0), (0.99, 1.0), (1.0, 1.01), (1.0, 0.99)] {
-            assert!(cost(fit.k_prime * dk, fit.t_prime * dt) > best, "{dk} {dt}");
+        assert!((worst(at) - worst(ratios.map(f64::ln))).abs() < 1e-12);
+        for (dk, dt) in [
+            (1.01, 1.0),
+            (0.99, 1.0),
+            (1.0, 1.01),
+            (1.0, 0.99),
+            (1.01, 1.01),
+            (0.99, 0.99),
+        ] {
+            assert!(
+                worst(logs(fit.k_prime * dk, fit.t_prime * dt)) > worst(at),
+                "{dk} {dt}"
+            );
         }
+        assert!(worst(logs(1.7522, 3.0061)) > 1.12_f64.ln());
     }
 
     #[test]
     fn the_fitted_turn_reproduces_table2_as_documented() {
         // docs/models.md §2.6: (Lpp, K′, T′, D_A, D_t, D_T ratios) of the fit.
         let expected = [
-            (25.0, 1.3495, 0.8221, 0.9308, 1.2187, 0.8829),
-            (100.0, 1.7522, 3.0061, 0.9511, 1.1235, 0.9303),
-            (200.0, 2.1254, 4.5651, 0.9702, 1.0774, 0.9543),
+            (25.0, 1.3311, 0.4788, 0.8582, 1.1652, 0.8582),
+            (100.0, 1.6321, 2.4352, 0.9147, 1.0932, 0.9147),
+            (200.0, 1.9487, 3.8225, 0.9445, 1.0588, 0.9445),
         ];
         for (lpp_m, k_prime, t_prime, advance, transfer, tactical) in expected {
             let f = fit_indices(lpp_m);

@@ -395,7 +395,7 @@ mod tests {
         // heading, so the rudder runs to 35° at the rule's rate; bow along
         // the mid-step heading) at the manoeuvre model's 0.02 s: advance and
         // transfer at 90° and the tactical diameter at 180° are the model's
-        // (`fairway manoeuvre --lpp 100`: 314.95, 170.05, 294.18 m).
+        // (`fairway manoeuvre --lpp 100`: 302.89, 165.47, 289.26 m).
         use crate::model::manoeuvring::manoeuvre::{self, DT_S, ManoeuvreShip};
         let fit = manoeuvre::fit_indices(100.0);
         let speed_mps = crate::model::units::kn_to_mps(
@@ -439,9 +439,9 @@ mod tests {
         );
         assert!((at[0].1 - circle.transfer_m).abs() < 1e-9);
         assert!((at[1].1 - circle.tactical_diameter_m).abs() < 1e-9);
-        assert!((circle.advance_m - 314.95).abs() < 0.01, "{circle:?}");
-        assert!((circle.transfer_m - 170.05).abs() < 0.01);
-        assert!((circle.tactical_diameter_m - 294.18).abs() < 0.01);
+        assert!((circle.advance_m - 302.89).abs() < 0.01, "{circle:?}");
+        assert!((circle.transfer_m - 165.47).abs() < 0.01);
+        assert!((circle.tactical_diameter_m - 289.26).abs() < 0.01);
     }
 
     proptest::proptest! {
