@@ -627,6 +627,11 @@ mod tests {
                 assert!((g - w).abs() < 1e-4, "{lpp_m} m: {got:?}");
             }
             assert_eq!(default_indices(lpp_m), (f.k_prime, f.t_prime));
+            // The target: each row within 10 % of Table 2, met from 100 m up.
+            let within = [advance, transfer, tactical]
+                .iter()
+                .all(|r| (r - 1.0).abs() < 0.1);
+            assert_eq!(within, lpp_m >= 100.0, "{lpp_m} m");
         }
     }
 
