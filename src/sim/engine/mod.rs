@@ -9,6 +9,7 @@
 
 pub mod audit;
 pub mod demand;
+mod earliest;
 pub mod entry;
 pub mod escape;
 pub mod grid;
