@@ -54,7 +54,8 @@ impl NearIndex {
         self.by_y
             .sort_by(|&a, &b| near[a].area.y_m.total_cmp(&near[b].area.y_m));
         self.ys_m.clear();
-        self.ys_m.extend(self.by_y.iter().map(|&i| near[i].area.y_m));
+        self.ys_m
+            .extend(self.by_y.iter().map(|&i| near[i].area.y_m));
         self.max_s_m = near.iter().map(|n| n.area.s_m).fold(own_s_m, f64::max);
         self.window_m = self.max_s_m * (1.0 + 1e-9) + 1e-6;
     }
@@ -695,6 +696,31 @@ pub(super) mod tests {
     }
 
     #[test]
+    fn a_ship_placed_level_with_a_binding_ship_leaves_the_first_ones_speed() {
+        // A band of one y, 50 m. One ship 205 m in at 50 m, at 5 m/s, holds
+        // it until its edge passes the entrance, at 59 s of a step that
+        // ends at 60 s. Then one is placed at the same place at 1 m/s: the
+        // bound is the same, and ties go to the ship first in `near`, so
+        // the position stays free from 59 s (not 55 s) for the search kept
+        // across the step as for the one from scratch.
+        let ship = Ship {
+            y_max_m: 50.0,
+            ..entering(100.0)
+        };
+        let mut near = vec![near(205.0, 50.0)];
+        let mut search = EarliestSearch::default();
+        let first = search.find(&ship, &near, 60.0, 500.0);
+        assert!((first.1.free_since_s - 59.0).abs() < 1e-6, "{first:?}");
+        near.push(NearShip {
+            speed_mps: 1.0,
+            ..near[0]
+        });
+        let kept = search.find(&ship, &near, 60.0, 500.0);
+        assert_eq!(kept, first);
+        assert_eq!(earliest_by_scan(&ship, &near, 60.0, 500.0), first);
+    }
+
+    #[test]
     fn earliest_takes_a_place_free_already_over_one_nearer_the_bank_that_frees_later() {
         // 500 m wide, band 50–450 m. A ship 205 m in at 50 m (r 200 m, at
         // 5 m/s) holds the starboard band end until its area's edge passes
@@ -777,5 +803,4 @@ pub(super) mod tests {
             assert!(boundary_crossings(&a, &b, 100.0, |_, _| false).is_empty());
         }
     }
-
 }

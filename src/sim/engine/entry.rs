@@ -243,7 +243,6 @@ impl EntryPlanner {
     }
 }
 
-
 #[cfg(test)]
 mod tests {
     use super::super::earliest::tests::{entering, near};
