@@ -114,27 +114,6 @@ impl PlacedArea {
         }
         bound
     }
-
-    /// The least bound this area sets on any follower, at any `y` and for
-    /// any `own_s_m`: `(x − r) − margin`, at most
-    /// [`PlacedArea::max_follower_bow_x_m`] bit for bit (the depth
-    /// `r √(1 − u²)` rounds to at most `r`, since the square root is at
-    /// most 1, and each subtraction rounds monotonically). A search for
-    /// the smallest bound can skip an area whose least bound is not below
-    /// the best so far, with no division or root.
-    ///
-    /// ```
-    /// use fairway::blocking::rule::PlacedArea;
-    /// let leader = PlacedArea { x_m: 500.0, y_m: 0.0, r_m: 200.0, s_m: 110.0 };
-    /// let least = leader.least_follower_bow_x_m();
-    /// assert!((least - 300.0).abs() < 1e-5);
-    /// for y in [-120.0, -50.0, 0.0, 30.0, 109.9] {
-    ///     assert!(least <= leader.max_follower_bow_x_m(y, 110.0));
-    /// }
-    /// ```
-    pub fn least_follower_bow_x_m(&self) -> f64 {
-        self.x_m - self.r_m - BOUNDARY_MARGIN_M
-    }
 }
 
 impl PlacedArea {

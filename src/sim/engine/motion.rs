@@ -107,9 +107,7 @@ fn bound_at(
             } else {
                 other.x_m >= me.x_m && other.index as usize != idx
             };
-            // No bound of this area (nor of its sweep across, which has the
-            // same x and r) can be below its least: skip the root.
-            if counts && other.area().least_follower_bow_x_m() < bound {
+            if counts {
                 let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
                 // Ships earlier in the front-to-back order (ahead, or level
                 // and first) sweep an area on the way to their merge y that
