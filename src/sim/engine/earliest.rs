@@ -233,6 +233,9 @@ pub(super) struct EarliestSearch {
     /// boundary with those of the ships after it in that order, each
     /// tagged with that ship's `y`, in the order of the ships.
     crossings: Vec<Vec<(f64, Candidate)>>,
+    /// Scratch lists, kept for their allocations.
+    ys_m: Vec<f64>,
+    found: Vec<(f64, Candidate)>,
 }
 
 impl EarliestSearch {
@@ -272,67 +275,82 @@ impl EarliestSearch {
         (c.bound_m >= 0.0).then_some(c)
     }
 
-    /// The four edge candidates of near ship `a`.
-    fn edges_of(&self, ship: &Ship, near: &[NearShip], a: &NearShip, t1_s: f64) -> Vec<Candidate> {
-        let mut out = Vec::with_capacity(4);
+    /// Adds the four edge candidates of near ship `a` to `out`.
+    fn push_edges(
+        &self,
+        ship: &Ship,
+        near: &[NearShip],
+        a: &NearShip,
+        t1_s: f64,
+        out: &mut Vec<Candidate>,
+    ) {
         for offset in [a.area.s_m, ship.s_m] {
             for y_m in [a.area.y_m - offset, a.area.y_m + offset] {
                 out.extend(self.candidate(ship, near, y_m, t1_s));
             }
         }
-        out
     }
 
-    /// The crossings of `a` and `b` (`a` first in the order of `y`), each
-    /// tagged with `b`'s `y`; a crossing is not searched for where one ship
-    /// holds the whole stretch it could lie in behind the entrance line
-    /// (inside the band, so that no clamping moves it out).
-    fn crossings_of(
+    /// Adds the crossings of `a` and `b` (`a` first in the order of `y`)
+    /// to `out`, each tagged with `b`'s `y`; a crossing is not searched for
+    /// where one ship holds the whole stretch it could lie in behind the
+    /// entrance line (inside the band, so that no clamping moves it out).
+    /// `ys_m` is scratch.
+    fn push_crossings(
         &self,
         ship: &Ship,
         near: &[NearShip],
         (a, b): (&PlacedArea, &PlacedArea),
         t1_s: f64,
-    ) -> Vec<(f64, Candidate)> {
+        ys_m: &mut Vec<f64>,
+        out: &mut Vec<(f64, Candidate)>,
+    ) {
         let blocked = |from_m: f64, to_m: f64| {
             from_m >= ship.y_min_m
                 && to_m <= ship.y_max_m
                 && self.index.blocks_all(near, from_m, to_m)
         };
-        boundary_crossings(a, b, ship.s_m, blocked)
-            .into_iter()
-            .filter_map(|y_m| self.candidate(ship, near, y_m, t1_s))
-            .map(|c| (b.y_m, c))
-            .collect()
+        ys_m.clear();
+        boundary_crossings(a, b, ship.s_m, blocked, ys_m);
+        out.extend(
+            ys_m.iter()
+                .filter_map(|&y_m| self.candidate(ship, near, y_m, t1_s))
+                .map(|c| (b.y_m, c)),
+        );
     }
 
-    /// The search from scratch.
+    /// The search from scratch, in the lists of the last one.
     fn search(&mut self, ship: &Ship, near: &[NearShip], t1_s: f64) {
         self.index.rebuild(near, ship.s_m);
-        let band: Vec<Candidate> = [ship.y_min_m, ship.y_max_m]
-            .into_iter()
-            .filter_map(|y_m| self.candidate(ship, near, y_m, t1_s))
-            .collect();
-        let edges: Vec<Candidate> = near
-            .iter()
-            .flat_map(|a| self.edges_of(ship, near, a, t1_s))
-            .collect();
+        let mut band = std::mem::take(&mut self.band);
+        band.clear();
+        for y_m in [ship.y_min_m, ship.y_max_m] {
+            band.extend(self.candidate(ship, near, y_m, t1_s));
+        }
+        let mut edges = std::mem::take(&mut self.edges);
+        edges.clear();
+        for a in near {
+            self.push_edges(ship, near, a, t1_s, &mut edges);
+        }
         // Pairs of areas can only cross where they overlap across the
         // fairway: in order of y, stop once they are too far apart.
         let reach_m = 2.0 * self.index.max_s_m;
+        let mut lists = std::mem::take(&mut self.crossings);
+        lists.truncate(near.len());
+        lists.resize_with(near.len(), Vec::new);
+        let mut ys_m = std::mem::take(&mut self.ys_m);
         let by_y = &self.index.by_y;
-        let crossings = (0..by_y.len())
-            .map(|k| {
-                let a = &near[by_y[k]].area;
-                by_y[k + 1..]
-                    .iter()
-                    .map(|&j| &near[j].area)
-                    .take_while(|b| b.y_m - a.y_m < reach_m)
-                    .flat_map(|b| self.crossings_of(ship, near, (a, b), t1_s))
-                    .collect()
-            })
-            .collect();
-        (self.band, self.edges, self.crossings) = (band, edges, crossings);
+        for (k, list) in lists.iter_mut().enumerate() {
+            list.clear();
+            let a = &near[by_y[k]].area;
+            for b in by_y[k + 1..].iter().map(|&j| &near[j].area) {
+                if b.y_m - a.y_m >= reach_m {
+                    break;
+                }
+                self.push_crossings(ship, near, (a, b), t1_s, &mut ys_m, list);
+            }
+        }
+        (self.band, self.edges, self.crossings, self.ys_m) = (band, edges, lists, ys_m);
     }
 
     /// Takes in the ship just appended to `near`.
@@ -349,10 +367,13 @@ impl EarliestSearch {
             list.retain_mut(|(_, c)| keep(c));
         }
         let at = self.index.push_last(near);
-        let edges = self.edges_of(ship, near, &new, t1_s);
-        self.edges.extend(edges);
+        let mut edges = std::mem::take(&mut self.edges);
+        self.push_edges(ship, near, &new, t1_s, &mut edges);
+        self.edges = edges;
         let reach_m = 2.0 * self.index.max_s_m;
         let b = &new.area;
+        let mut ys_m = std::mem::take(&mut self.ys_m);
+        let mut found = std::mem::take(&mut self.found);
         // With each ship before it in the order of y and within reach,
         // among that ship's pairs after every ship of its y or lower.
         for k in (0..at).rev() {
@@ -360,23 +381,27 @@ impl EarliestSearch {
             if b.y_m - a.y_m >= reach_m {
                 break;
             }
-            let found = self.crossings_of(ship, near, (a, b), t1_s);
+            found.clear();
+            self.push_crossings(ship, near, (a, b), t1_s, &mut ys_m, &mut found);
             let list = &mut self.crossings[k];
             let place = list.partition_point(|(y, _)| y.total_cmp(&b.y_m) != Ordering::Greater);
-            list.splice(place..place, found);
+            list.splice(place..place, found.drain(..));
         }
         // Its own pairs with the ships after it.
-        let own: Vec<_> = self.index.by_y[at + 1..]
-            .iter()
-            .map(|&j| &near[j].area)
-            .take_while(|c| c.y_m - b.y_m < reach_m)
-            .flat_map(|c| self.crossings_of(ship, near, (b, c), t1_s))
-            .collect();
+        let mut own = Vec::new();
+        for c in self.index.by_y[at + 1..].iter().map(|&j| &near[j].area) {
+            if c.y_m - b.y_m >= reach_m {
+                break;
+            }
+            self.push_crossings(ship, near, (b, c), t1_s, &mut ys_m, &mut own);
+        }
         self.crossings.insert(at, own);
+        (self.ys_m, self.found) = (ys_m, found);
     }
 }
 
-/// Lateral positions where the entry bounds of two areas cross.
+/// Lateral positions where the entry bounds of two areas cross, pushed
+/// onto `out`.
 /// `blocked(from, to)` tells that no position in `[from, to]` can enter,
 /// so that the crossing there is not searched for.
 fn boundary_crossings(
@@ -384,8 +409,8 @@ fn boundary_crossings(
     b: &PlacedArea,
     own_s_m: f64,
     blocked: impl Fn(f64, f64) -> bool,
-) -> Vec<f64> {
-    let mut out = Vec::new();
+    out: &mut Vec<f64>,
+) {
     let (lo, hi) = if a.y_m <= b.y_m { (a, b) } else { (b, a) };
     // Edge of `lo` rising to the right meets edge of `hi` falling to the left.
     let from = lo.y_m.max(hi.y_m - hi.s_m);
@@ -430,7 +455,6 @@ fn boundary_crossings(
             out.push(edge.y_m + eta);
         }
     }
-    out
 }
 
 #[cfg(test)]
@@ -464,12 +488,24 @@ pub(super) mod tests {
                 .map(|&j| &near[j].area)
                 .take_while(|b| b.y_m - a.y_m < reach_m)
             {
-                for y_m in boundary_crossings(a, b, ship.s_m, |_, _| false) {
+                for y_m in crossings(a, b, ship.s_m, |_, _| false) {
                     consider(y_m);
                 }
             }
         }
         best.position(ship)
+    }
+
+    /// [`boundary_crossings`] as a list.
+    fn crossings(
+        a: &PlacedArea,
+        b: &PlacedArea,
+        own_s_m: f64,
+        blocked: impl Fn(f64, f64) -> bool,
+    ) -> Vec<f64> {
+        let mut out = Vec::new();
+        boundary_crossings(a, b, own_s_m, blocked, &mut out);
+        out
     }
 
     /// The search from scratch on a 500 m fairway at the step's end 60 s.
@@ -555,7 +591,7 @@ pub(super) mod tests {
     #[test]
     fn crossing_of_two_equal_areas_is_midway() {
         // Two areas at the same x, 150 m apart across: the crossing is at 75 m.
-        let ys = boundary_crossings(
+        let ys = crossings(
             &area_at(300.0, 0.0),
             &area_at(300.0, 150.0),
             110.0,
@@ -573,7 +609,7 @@ pub(super) mod tests {
         // there 133.2106 m, well off the overlap's middle (75 m).
         let (a, b) = (area_at(300.0, 0.0), area_at(250.0, 150.0));
         for (lo, hi) in [(a, b), (b, a)] {
-            let ys = boundary_crossings(&lo, &hi, 110.0, |_, _| false);
+            let ys = crossings(&lo, &hi, 110.0, |_, _| false);
             assert!((ys[0] - 60.702_902).abs() < 1e-6, "{ys:?}");
             let bound_m = a.max_follower_bow_x_m(ys[0], 0.0);
             assert!((bound_m - 133.210_603).abs() < 1e-5, "{bound_m}");
@@ -776,14 +812,14 @@ pub(super) mod tests {
         };
         let eta = 100.0 * (1.0f64 - 0.0625).sqrt();
         for (a, b) in [(edge, level), (level, edge)] {
-            let ys = boundary_crossings(&a, &b, 100.0, |_, _| false);
+            let ys = crossings(&a, &b, 100.0, |_, _| false);
             assert_eq!(ys.len(), 2, "{ys:?}");
             assert!((ys[0] - (200.0 - eta)).abs() < 1e-9, "{ys:?}");
             assert!((ys[1] - (200.0 + eta)).abs() < 1e-9, "{ys:?}");
         }
         // A ship behind as wide as the entering one sets no such limit.
         assert!(
-            boundary_crossings(
+            crossings(
                 &edge,
                 &PlacedArea {
                     s_m: 100.0,
@@ -800,7 +836,7 @@ pub(super) mod tests {
         let ahead = PlacedArea { x_m: 205.0, ..edge };
         let on_line = PlacedArea { x_m: 0.0, ..level };
         for (a, b) in [(ahead, on_line), (on_line, ahead)] {
-            assert!(boundary_crossings(&a, &b, 100.0, |_, _| false).is_empty());
+            assert!(crossings(&a, &b, 100.0, |_, _| false).is_empty());
         }
     }
 }
