@@ -699,20 +699,11 @@ pub(super) mod tests {
             own in 0usize..3,
             y_probe in 0.0f64..500.0,
         ) {
-            let sizes = [(160.0, 80.0), (200.0, 100.0), (240.0, 120.0)];
             let near: Vec<NearShip> = ships
                 .iter()
-                .map(|&(x, y, size, v)| NearShip {
-                    area: PlacedArea {
-                        x_m: x as f64 * 10.0,
-                        y_m: y as f64 * 10.0,
-                        r_m: sizes[size].0,
-                        s_m: sizes[size].1,
-                    },
-                    speed_mps: v as f64,
-                })
+                .map(|&(x, y, size, v)| drawn(x, y, size, v))
                 .collect();
-            let ship = entering(sizes[own].1);
+            let ship = entering(SIZES[own].1);
             let index = NearIndex::new(&near, ship.s_m);
             for y_m in [y_probe, (y_probe / 10.0).round() * 10.0] {
                 let fast = index.binding(&near, y_m, ship.s_m);
