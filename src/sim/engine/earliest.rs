@@ -178,21 +178,19 @@ impl Best {
     }
 }
 
-/// A candidate position (clamped to the band) with the bound there and the
-/// opening it leaves.
+/// A candidate position (clamped to the band) with the opening that the
+/// bound there leaves.
 #[derive(Debug, Clone, Copy)]
 struct Candidate {
     y_m: f64,
-    bound_m: f64,
     open: Opening,
 }
 
 impl Candidate {
-    fn new(y_m: f64, (bound_m, speed_mps): (f64, f64), t1_s: f64) -> Self {
+    fn new(y_m: f64, binding: (f64, f64), t1_s: f64) -> Self {
         Self {
             y_m,
-            bound_m,
-            open: opening_from((bound_m, speed_mps), t1_s),
+            open: opening_from(binding, t1_s),
         }
     }
 
@@ -201,7 +199,7 @@ impl Candidate {
     /// `near`).
     fn include(&mut self, ship: &NearShip, own_s_m: f64, t1_s: f64) {
         let b = ship.area.max_follower_bow_x_m(self.y_m, own_s_m);
-        if b < self.bound_m {
+        if b < self.open.bound_m {
             *self = Self::new(self.y_m, (b, ship.speed_mps), t1_s);
         }
     }
@@ -272,7 +270,7 @@ impl EarliestSearch {
     fn candidate(&self, ship: &Ship, near: &[NearShip], y_m: f64, t1_s: f64) -> Option<Candidate> {
         let y_m = ship.clamp_y_m(y_m);
         let c = Candidate::new(y_m, self.index.binding(near, y_m, ship.s_m), t1_s);
-        (c.bound_m >= 0.0).then_some(c)
+        (c.open.bound_m >= 0.0).then_some(c)
     }
 
     /// Adds the four edge candidates of near ship `a` to `out`.
@@ -359,7 +357,7 @@ impl EarliestSearch {
         let own_s_m = ship.s_m;
         let mut keep = |c: &mut Candidate| {
             c.include(&new, own_s_m, t1_s);
-            c.bound_m >= 0.0
+            c.open.bound_m >= 0.0
         };
         self.band.retain_mut(&mut keep);
         self.edges.retain_mut(&mut keep);
