@@ -458,6 +458,7 @@ fn boundary_crossings(
 #[cfg(test)]
 pub(super) mod tests {
     use super::*;
+    use crate::blocking::rule::BOUNDARY_MARGIN_M;
     use crate::sim::engine::entry::{binding, opening};
 
     /// The search from scratch as written before its candidates were kept
@@ -743,6 +744,32 @@ pub(super) mod tests {
         let kept = search.find(&ship, &near, 60.0, 500.0);
         assert_eq!(kept, first);
         assert_eq!(earliest_by_scan(&ship, &near, 60.0, 500.0), first);
+    }
+
+    #[test]
+    fn a_place_whose_bound_is_the_entrance_line_itself_is_taken() {
+        // A band of one y, 250 m, for a ship of s 200 m. A ship with its bow
+        // at the margin, 1e-6 m in, 150 m across (beyond its own s, 100 m,
+        // within the entering ship's): the entering bow may not draw level,
+        // so its bound is 1e-6 − 1e-6 = 0 exactly, the entrance line. That
+        // place is taken, on the line, free from the step's end.
+        let ship = Ship {
+            y_min_m: 250.0,
+            y_max_m: 250.0,
+            ..entering(200.0)
+        };
+        let near = [NearShip {
+            area: PlacedArea {
+                x_m: BOUNDARY_MARGIN_M,
+                y_m: 400.0,
+                r_m: 200.0,
+                s_m: 100.0,
+            },
+            speed_mps: 5.0,
+        }];
+        let (y_m, open) = earliest(&ship, &near);
+        assert_eq!((y_m, open.bound_m, open.free_since_s), (250.0, 0.0, 60.0));
+        assert_eq!(earliest_by_scan(&ship, &near, 60.0, 500.0), (y_m, open));
     }
 
     #[test]
