@@ -530,7 +530,9 @@ pub(super) mod tests {
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(512))]
         /// Ships enter one after another within a step, each appended to
-        /// the near ships: at every attempt the search kept across the step
+        /// the near ships, all within an area's length of the entrance and
+        /// moving (so that the bounds bind and the times differ): at every
+        /// attempt the search kept across the step
         /// places the ship where the search from scratch does, bit for bit.
         /// Most attempts are for a ship of the same size and band (the
         /// search is then updated); some for another size or band, at
@@ -538,9 +540,9 @@ pub(super) mod tests {
         /// again).
         #[test]
         fn the_search_kept_across_a_step_places_as_the_search_from_scratch(
-            ships in proptest::collection::vec((0u32..40, 0u32..50, 0usize..3, 0u32..6), 0..30),
+            ships in proptest::collection::vec((0u32..26, 0u32..50, 0usize..3, 1u32..6), 0..30),
             attempts in proptest::collection::vec(
-                (0usize..8, 0usize..5, (0u32..3, 0u32..50, 0usize..3, 0u32..6), proptest::bool::ANY),
+                (0usize..8, 0usize..5, (0u32..3, 0u32..50, 0usize..3, 1u32..6), proptest::bool::ANY),
                 1..10,
             ),
         ) {
