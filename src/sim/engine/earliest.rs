@@ -775,6 +775,104 @@ pub(super) mod tests {
     }
 
     #[test]
+    fn where_no_place_is_free_the_bound_lies_behind_the_line() {
+        // A band of one y, 50 m, held by a ship 10 m in there: the search
+        // reports the band's lower end with a bound behind the line, so
+        // that the ship waits (it is not placed on the line).
+        let ship = Ship {
+            y_max_m: 50.0,
+            ..entering(100.0)
+        };
+        let (y_m, open) = earliest(&ship, &[near(10.0, 50.0)]);
+        assert_eq!((y_m, open.free_since_s), (50.0, f64::INFINITY));
+        assert!(open.bound_m < 0.0, "{open:?}");
+    }
+
+    #[test]
+    fn the_search_starts_again_when_near_grew_by_more_than_one_ship_or_by_a_wider_one() {
+        // Two ships 10 m in at the band's ends: 150 m (s from the lower
+        // one) is free already and nearest a bank.
+        let ship = entering(100.0);
+        let mut search = EarliestSearch::default();
+        search.find(&ship, &[], 60.0, 500.0);
+        let two = [near(10.0, 50.0), near(10.0, 450.0)];
+        let found = search.find(&ship, &two, 60.0, 500.0);
+        assert_eq!((found.0, found.1.free_since_s), (150.0, f64::NEG_INFINITY));
+        assert_eq!(found, earliest_by_scan(&ship, &two, 60.0, 500.0));
+        // One ship wider than any before, 10 m in mid-fairway (s 300 m,
+        // r 600 m): it holds the whole band, and nothing is free.
+        let mut search = EarliestSearch::default();
+        search.find(&ship, &[], 60.0, 500.0);
+        let wide = [NearShip {
+            area: PlacedArea {
+                x_m: 10.0,
+                y_m: 250.0,
+                r_m: 600.0,
+                s_m: 300.0,
+            },
+            speed_mps: 5.0,
+        }];
+        let found = search.find(&ship, &wide, 60.0, 500.0);
+        assert!(found.1.bound_m < 0.0, "{found:?}");
+        assert_eq!(found, earliest_by_scan(&ship, &wide, 60.0, 500.0));
+    }
+
+    #[test]
+    fn a_crossing_with_a_ship_at_y_zero_is_kept_across_the_step() {
+        // Equal areas (r 200, s 100 m) 300 m in at y 0 and 150 m, the
+        // second placed after the first; band 60–90 m. The best place is
+        // their crossing, midway at 75 m: bound 300 − 200 √(1 − 0.75²) =
+        // 167.7124 m, free since 60 − 167.7124 / 5 = 26.4575 s.
+        let ship = Ship {
+            y_min_m: 60.0,
+            y_max_m: 90.0,
+            ..entering(100.0)
+        };
+        let a = NearShip {
+            area: PlacedArea {
+                x_m: 300.0,
+                y_m: 0.0,
+                r_m: 200.0,
+                s_m: 100.0,
+            },
+            speed_mps: 5.0,
+        };
+        let b = NearShip {
+            area: PlacedArea {
+                y_m: 150.0,
+                ..a.area
+            },
+            ..a
+        };
+        let mut search = EarliestSearch::default();
+        search.find(&ship, &[a], 60.0, 500.0);
+        let (y_m, open) = search.find(&ship, &[a, b], 60.0, 500.0);
+        assert!((y_m - 75.0).abs() < 1e-9, "{y_m}");
+        assert!((open.bound_m - 167.712_43).abs() < 1e-5, "{open:?}");
+        assert!((open.free_since_s - 26.457_51).abs() < 1e-5, "{open:?}");
+        assert_eq!((y_m, open), earliest_by_scan(&ship, &[a, b], 60.0, 500.0));
+    }
+
+    #[test]
+    fn a_crossing_next_to_the_lower_centre_is_found() {
+        // r 200, s 100 m; bows at (300, 0) and (273.49, 50): the edges
+        // cross where 300 − 200 √(1 − (y/100)²) = 273.49 − 200 √(1 −
+        // ((y − 50)/100)²), at y = 0.2470 m (both sides 100.0006 m), just
+        // above the lower centre.
+        let lo = PlacedArea {
+            s_m: 100.0,
+            ..area_at(300.0, 0.0)
+        };
+        let hi = PlacedArea {
+            s_m: 100.0,
+            ..area_at(273.49, 50.0)
+        };
+        let ys = crossings(&lo, &hi, 100.0, |_, _| false);
+        assert_eq!(ys.len(), 1, "{ys:?}");
+        assert!((ys[0] - 0.247_031).abs() < 1e-5, "{ys:?}");
+    }
+
+    #[test]
     fn earliest_takes_a_place_free_already_over_one_nearer_the_bank_that_frees_later() {
         // 500 m wide, band 50–450 m. A ship 205 m in at 50 m (r 200 m, at
         // 5 m/s) holds the starboard band end until its area's edge passes
