@@ -19,6 +19,7 @@ use serde::Serialize;
 
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::particulars::{Residuals, ShipParticulars};
+use crate::model::manoeuvring::path_following::Bend;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::traffic::theory::{CapacityCase, CapacityTheory, TheoryError};
 use crate::model::units::kn_to_mps;
@@ -233,7 +234,7 @@ impl Scenario {
     /// The bends the autopilot steers through under the Nomoto dynamics:
     /// each corner's turn on the inner bank's radius, the tightest lane
     /// (`docs/simulator.md` §7.7); none under the kinematic rule.
-    pub fn steered_bends(&self) -> Vec<crate::model::manoeuvring::path_following::Bend> {
+    pub fn steered_bends(&self) -> Vec<Bend> {
         let Some(radius_m) = self.waterway.inner_bank_radius_m() else {
             return Vec::new();
         };
@@ -244,7 +245,7 @@ impl Scenario {
             .centreline()
             .corners()
             .iter()
-            .map(|c| crate::model::manoeuvring::path_following::Bend {
+            .map(|c| Bend {
                 radius_m,
                 turn_rad: c.turn_rad,
             })

@@ -13,9 +13,8 @@
 
 use crate::fleet::ship::Steering;
 use crate::model::manoeuvring::nomoto::FirstOrder;
+use crate::model::manoeuvring::path_following::AUTOPILOT_GAIN;
 
-/// Gain of the heading autopilot, rudder per radian of heading error.
-pub const AUTOPILOT_GAIN: f64 = 2.0;
 /// Largest rudder angle, rad: the 35° of the standard turning circle.
 pub const MAX_RUDDER_RAD: f64 =
     crate::model::manoeuvring::manoeuvre::TURNING_RUDDER_DEG.to_radians();
