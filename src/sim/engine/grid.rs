@@ -37,6 +37,13 @@ impl GridItem {
     }
 }
 
+/// Cells per largest area along and across. A query's rectangle is a
+/// little over an area each way; in cells of half an area it covers about
+/// a third less ground beyond it than in cells of a whole area, and so
+/// visits fewer ships (measured: a half is faster than a whole, a third or
+/// a quarter slower, their cells costing more than the ships they skip).
+pub const CELLS_PER_AREA: usize = 2;
+
 /// Ships bucketed by the cell of their position at the last rebuild.
 #[derive(Debug, Clone, Default)]
 pub struct Grid {
@@ -45,22 +52,24 @@ pub struct Grid {
     inv_cell_y: f64,
     cells_x: usize,
     cells_y: usize,
-    /// `starts[c]..starts[c + 1]` indexes `items` for cell `c`.
+    /// `starts[c]..starts[c + 1]` indexes `items` for cell `c` (one more
+    /// entry at the end serves the rebuild).
     starts: Vec<u32>,
     items: Vec<GridItem>,
     /// Slot in `items` of each ship index.
     slot_of: Vec<u32>,
-    /// Cell of each ship, and fill cursors: scratch kept between rebuilds.
+    /// Cell of each ship: scratch kept between rebuilds.
     cell_of: Vec<u32>,
-    fill: Vec<u32>,
 }
 
 impl Grid {
-    /// A grid over `[0, length_m] × [0, width_m]` with cells of the given
-    /// size (clamped to at least 1 m).
-    pub fn new(length_m: f64, width_m: f64, cell_x_m: f64, cell_y_m: f64) -> Self {
-        let cell_x_m = cell_x_m.max(1.0);
-        let cell_y_m = cell_y_m.max(1.0);
+    /// A grid over `[0, length_m] × [0, width_m]` for areas of at most
+    /// `area_x_m × area_y_m` (clamped to at least 1 m): cells of a
+    /// [`CELLS_PER_AREA`]-th of that each way.
+    pub fn new(length_m: f64, width_m: f64, area_x_m: f64, area_y_m: f64) -> Self {
+        let per_area = CELLS_PER_AREA as f64;
+        let cell_x_m = area_x_m.max(1.0) / per_area;
+        let cell_y_m = area_y_m.max(1.0) / per_area;
         let cells_x = (length_m / cell_x_m).ceil().max(1.0) as usize + 1;
         let cells_y = (width_m / cell_y_m).ceil().max(1.0) as usize + 1;
         Self {
@@ -68,7 +77,7 @@ impl Grid {
             inv_cell_y: 1.0 / cell_y_m,
             cells_x,
             cells_y,
-            starts: vec![0; cells_x * cells_y + 1],
+            starts: vec![0; cells_x * cells_y + 2],
             ..Self::default()
         }
     }
@@ -97,22 +106,23 @@ impl Grid {
         for ship in ships {
             let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
             self.cell_of.push(c as u32);
-            self.starts[c + 1] += 1;
+            self.starts[c + 2] += 1;
         }
         // The running total in a register: summing in place would chain each
-        // cell's load on the store before it.
+        // cell's load on the store before it. Counted one cell up, the sums
+        // put the start of cell `c` at `starts[c + 1]`: the cursor that
+        // fills it, which ends at its end, the start of the next.
         let mut total = 0;
         for start in &mut self.starts {
             total += *start;
             *start = total;
         }
-        self.fill.clear();
-        self.fill.extend_from_slice(&self.starts);
         self.items.resize(ships.len(), GridItem::default());
         self.slot_of.resize(ships.len(), 0);
         for (i, (ship, &cell)) in ships.iter().zip(&self.cell_of).enumerate() {
-            let slot = self.fill[cell as usize];
-            self.fill[cell as usize] += 1;
+            let cursor = &mut self.starts[cell as usize + 1];
+            let slot = *cursor;
+            *cursor += 1;
             self.items[slot as usize] = GridItem {
                 x_m: ship.x_m,
                 y_m: ship.y_m,
@@ -156,30 +166,32 @@ impl Grid {
 }
 
 impl Grid {
-    /// Calls `visit(a, b)` once for every unordered pair of ships in the same
-    /// or adjacent cells (8-neighbourhood). With cells at least `r × s` of
-    /// the largest area, every pair that could intrude is among them.
+    /// Calls `visit(a, b)` once for every unordered pair of ships whose
+    /// cells lie at most [`CELLS_PER_AREA`] cells apart each way. With cells
+    /// of that fraction of the largest area, every pair that could intrude
+    /// is among them.
     ///
-    /// Each ship is paired with the ships after it in its cell and in the
-    /// cell above, and with those of the three neighbouring cells of the next
-    /// column: half the neighbourhood, so each pair is taken once. Cells are
-    /// stored column by column, so both sets are one contiguous run of
-    /// `items` each, and empty cells cost nothing.
+    /// Each ship is paired with the ships after it in its column up to
+    /// `CELLS_PER_AREA` cells above it, and with those of the next
+    /// `CELLS_PER_AREA` columns up to that many cells either way: half the
+    /// neighbourhood, so each pair is taken once. Cells are stored column
+    /// by column, so each set is one contiguous run of `items`, and empty
+    /// cells cost nothing.
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
-        let cells_y = self.cells_y;
+        let (cells_x, cells_y) = (self.cells_x, self.cells_y);
+        let k = CELLS_PER_AREA;
         for (slot, a) in self.items.iter().enumerate() {
             let c = a.cell as usize;
             let (cx, cy) = (c / cells_y, c % cells_y);
-            // This cell after `a`, and the cell above it in this column.
-            let up = if cy + 1 < cells_y { c + 2 } else { c + 1 };
+            let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
+            // This column after `a`, up to `k` cells above it.
+            let up = cx * cells_y + hi + 1;
             for b in &self.items[slot + 1..self.starts[up] as usize] {
                 visit(a, b);
             }
-            if cx + 1 < self.cells_x {
-                let next = c + cells_y;
-                let lo = if cy > 0 { next - 1 } else { next };
-                let hi = if cy + 1 < cells_y { next + 2 } else { next + 1 };
-                let run = self.starts[lo] as usize..self.starts[hi] as usize;
+            for next in cx + 1..=(cx + k).min(cells_x - 1) {
+                let run = self.starts[next * cells_y + lo] as usize
+                    ..self.starts[next * cells_y + hi + 1] as usize;
                 for b in &self.items[run] {
                     visit(a, b);
                 }
@@ -227,7 +239,7 @@ mod tests {
 
     #[test]
     fn neighbour_pairs_are_each_pair_of_nearby_ships_once() {
-        let mut ships: Vec<Ship> = (0..150)
+        let mut ships: Vec<Ship> = (0..250)
             .map(|k| ship_at((k * 37 % 500) as f64 * 10.0, (k * 53 % 100) as f64 * 10.0))
             .collect();
         // Two ships beyond the grid's far corner, clamped into its last cell.
@@ -243,22 +255,28 @@ mod tests {
         pairs.sort();
         pairs.dedup();
         assert_eq!(pairs.len(), n, "a pair was visited twice");
-        // Only pairs of the same or adjacent cells (200 m × 110 m) are visited.
+        // Only pairs at most `CELLS_PER_AREA` cells apart each way are
+        // visited, the cells a `CELLS_PER_AREA`-th of 200 m × 110 m, the
+        // last row and column holding every ship beyond.
+        let k = CELLS_PER_AREA as f64;
+        let (cell_x_m, cell_y_m) = (200.0 / k, 110.0 / k);
+        let (last_x, last_y) = ((5000.0 / cell_x_m).ceil(), (1000.0 / cell_y_m).ceil());
         let cell = |s: &Ship| {
-            let (cx, cy) = ((s.x_m / 200.0) as i64, (s.y_m / 110.0) as i64);
-            (cx.min(25), cy.min(10))
+            let (cx, cy) = ((s.x_m / cell_x_m).floor(), (s.y_m / cell_y_m).floor());
+            (cx.min(last_x), cy.min(last_y))
         };
         for &(i, j) in &pairs {
             let ((ax, ay), (bx, by)) = (cell(&ships[i as usize]), cell(&ships[j as usize]));
-            assert!((ax - bx).abs() <= 1 && (ay - by).abs() <= 1, "{i} {j}");
+            assert!((ax - bx).abs() <= k && (ay - by).abs() <= k, "{i} {j}");
         }
-        // A sample this dense has several pairs per ship.
-        assert!(n > 2 * ships.len(), "{n}");
-        // Every pair closer than one cell in each direction is among them.
+        // Every pair closer than an area in each direction is among them,
+        // and a sample this dense has more such pairs than ships.
+        let mut close = 0;
         for i in 0..ships.len() {
             for j in i + 1..ships.len() {
                 let (a, b) = (&ships[i], &ships[j]);
                 if (a.x_m - b.x_m).abs() < 200.0 && (a.y_m - b.y_m).abs() < 110.0 {
+                    close += 1;
                     assert!(
                         pairs.binary_search(&(i as u32, j as u32)).is_ok(),
                         "{i} {j}"
@@ -266,6 +284,8 @@ mod tests {
                 }
             }
         }
+        assert!(close > ships.len(), "{close}");
+        assert!(n > close, "{n} {close}");
     }
 
     #[test]

@@ -244,8 +244,8 @@ fn largest_clear(advance_m: f64, ok: impl Fn(f64, usize) -> bool) -> Option<(f64
 }
 
 /// Ordered pairs with a bow inside another's area, in the plane: the audit
-/// on a fairway that bends. `grid` holds the current positions, with cells
-/// at least `reach_factor` times the largest area.
+/// on a fairway that bends. `grid` holds the current positions, and was
+/// made for areas `reach_factor` times the largest.
 pub fn count_plane_intrusions(grid: &Grid, ships: &[Ship], waterway: &Waterway) -> u64 {
     let areas: Vec<PlaneArea> = ships
         .iter()
