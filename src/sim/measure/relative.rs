@@ -97,23 +97,52 @@ fn pose(ship: &Ship) -> BowPose {
 
 /// Samples every follower that has a leader ahead within the window, in the
 /// leader's bow frame. `ships` must be sorted front to back.
+///
+/// A leader inside the window lies within its diagonal of the follower's
+/// bow, whatever the headings, so within that much along and across. The
+/// ships are put in strips across of the fleet's largest diagonal, each in
+/// front-to-back order, and a follower's candidates are the ships ahead of
+/// it in order, within its diagonal along, in its own strip and the two
+/// beside it: the cost per ship does not grow with the width. They are
+/// offered in the order of a scan of all the ships ahead (nearest in the
+/// order first), so that of two leaders at the same distance the same one
+/// is taken.
 pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
     // Each ship's heading turned into its cosine and sine once per sample.
     let poses: Vec<BowPose> = ships.iter().map(pose).collect();
+    let diagonal_lpp = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP);
+    let largest_lpp_m = ships.iter().map(|s| s.lpp_m).fold(0.0, f64::max);
+    let strip_m = diagonal_lpp * largest_lpp_m * (1.0 + 1e-9);
+    let y0_m = ships.iter().map(|s| s.y_m).fold(f64::INFINITY, f64::min);
+    // `as usize` saturates: a strip width of 0 (no ships) or a NaN puts
+    // every ship in strip 0, which is only slower.
+    let strip_of = |y_m: f64| ((y_m - y0_m) / strip_m) as usize;
+    let strips_n = ships.iter().map(|s| strip_of(s.y_m) + 1).max().unwrap_or(0);
+    let mut strips: Vec<Vec<usize>> = vec![Vec::new(); strips_n];
+    for (i, ship) in ships.iter().enumerate() {
+        strips[strip_of(ship.y_m)].push(i);
+    }
+    let mut candidates: Vec<usize> = Vec::new();
     for (i, follower) in ships.iter().enumerate() {
         if out.len() >= MAX_SAMPLES {
             return;
         }
-        // Broad phase on bow x: a leader inside the window lies within its
-        // diagonal, whatever the headings.
-        let reach_m = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * follower.lpp_m;
-        let candidates = ships[..i]
-            .iter()
-            .zip(&poses[..i])
-            .rev()
-            .take_while(|(l, _)| l.x_m - follower.x_m <= reach_m)
-            .map(|(l, p)| (l, *p));
-        if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], candidates) {
+        let reach_m = diagonal_lpp * follower.lpp_m;
+        let own = strip_of(follower.y_m);
+        candidates.clear();
+        for strip in &strips[own.saturating_sub(1)..(own + 2).min(strips_n)] {
+            // The ships before this one in the order, nearest first.
+            let ahead = &strip[..strip.partition_point(|&j| j < i)];
+            candidates.extend(
+                ahead
+                    .iter()
+                    .rev()
+                    .take_while(|&&j| ships[j].x_m - follower.x_m <= reach_m),
+            );
+        }
+        candidates.sort_unstable_by(|a, b| b.cmp(a));
+        let offered = candidates.iter().map(|&j| (&ships[j], poses[j]));
+        if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], offered) {
             out.push(RelativePosition {
                 t_s,
                 follower_id: follower.id,
@@ -130,18 +159,14 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
 
-    #[test]
-    fn samples_are_in_the_leaders_bow_frame_when_it_is_turned() {
-        // The leader heads 90° (towards +y) with its bow at (1000, 100); the
-        // follower's bow at (980, 40) is 60 m behind it along that heading
-        // and 20 m to its port side (−x, for a ship heading +y): ξ = −60,
-        // η = +20. In the fairway frame it would have read Δx = −20,
-        // Δy = −60.
-        let base = Ship {
-            id: 0,
-            x_m: 1000.0,
-            y_m: 100.0,
+    /// A 25 m ship with its bow at `(x_m, y_m)`.
+    fn ship_at(id: u64, x_m: f64, y_m: f64) -> Ship {
+        Ship {
+            id,
+            x_m,
+            y_m,
             speed_mps: 4.0,
             desired_speed_mps: 4.0,
             lpp_m: 25.0,
@@ -155,7 +180,106 @@ mod tests {
             merge_y_m: None,
             entered_s: 0.0,
             steering: Default::default(),
-        };
+        }
+    }
+
+    /// The samples by a scan of every ship ahead: the oracle of the strips.
+    fn sample_by_scan(ships: &[Ship], t_s: f64) -> Vec<RelativePosition> {
+        let poses: Vec<BowPose> = ships.iter().map(pose).collect();
+        let mut out = Vec::new();
+        for (i, follower) in ships.iter().enumerate() {
+            let reach_m = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * follower.lpp_m;
+            let candidates = ships[..i]
+                .iter()
+                .zip(&poses[..i])
+                .rev()
+                .take_while(|(l, _)| l.x_m - follower.x_m <= reach_m)
+                .map(|(l, p)| (l, *p));
+            if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], candidates) {
+                out.push(RelativePosition {
+                    t_s,
+                    follower_id: follower.id,
+                    leader_id: leader.id,
+                    xi_m,
+                    eta_m,
+                    follower_lpp_m: follower.lpp_m,
+                    leader_lpp_m: leader.lpp_m,
+                });
+            }
+        }
+        out
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+        /// On fairways up to 20 km wide, with mixed lengths, headings and
+        /// ships on a lattice (leaders at equal distances), the strips
+        /// give the scan's samples exactly, and as many.
+        #[test]
+        fn strips_across_sample_as_a_scan_of_every_ship_ahead(
+            ships in prop::collection::vec(
+                (0u32..400, 0u32..400, prop::sample::select(vec![12.5, 25.0, 100.0]),
+                 prop::sample::select(vec![0.0, 0.0, 0.3, -1.2, 3.0])),
+                1..120,
+            ),
+            pitch_m in prop::sample::select(vec![5.0, 50.0]),
+        ) {
+            let mut ships: Vec<Ship> = ships
+                .into_iter()
+                .enumerate()
+                .map(|(k, (i, j, lpp_m, heading_rad))| {
+                    let mut ship = ship_at(k as u64, f64::from(i) * pitch_m, f64::from(j) * pitch_m);
+                    ship.lpp_m = lpp_m;
+                    ship.steering.heading_rad = heading_rad;
+                    ship
+                })
+                .collect();
+            ships.sort_by(|a, b| b.x_m.total_cmp(&a.x_m));
+            let mut out = Vec::new();
+            sample(&ships, 7.0, &mut out);
+            let oracle = sample_by_scan(&ships, 7.0);
+            prop_assert_eq!(out, oracle);
+        }
+    }
+
+    #[test]
+    fn on_a_wide_lattice_each_follower_takes_the_leader_the_scan_takes() {
+        // 40 rows 100 m apart (4 km, seven strips of 559 m) by 30 ships
+        // 200 m apart, odd rows staggered by 100 m: a follower has two
+        // leaders at the same distance, ahead and to either side, and
+        // takes the one nearer in the order, as the scan does.
+        let mut ships: Vec<Ship> = (0..40)
+            .flat_map(|row| {
+                (0..30).map(move |k| {
+                    let stagger_m = if row % 2 == 1 { 100.0 } else { 0.0 };
+                    ship_at(
+                        row * 30 + k,
+                        f64::from(k as u32) * 200.0 + stagger_m,
+                        f64::from(row as u32) * 100.0,
+                    )
+                })
+            })
+            .collect();
+        ships.sort_by(|a, b| b.x_m.total_cmp(&a.x_m));
+        let mut out = Vec::new();
+        sample(&ships, 1.0, &mut out);
+        assert_eq!(out, sample_by_scan(&ships, 1.0));
+        // Every ship but the front ones has a leader, most of them one of
+        // the two diagonally ahead, √(100² + 100²) = 141 m off, nearer than
+        // the one 200 m ahead in its row.
+        assert!(out.len() >= 40 * 29, "{}", out.len());
+        let diagonal = out.iter().filter(|p| p.eta_m != 0.0).count();
+        assert!(diagonal > 1000, "{diagonal}");
+    }
+
+    #[test]
+    fn samples_are_in_the_leaders_bow_frame_when_it_is_turned() {
+        // The leader heads 90° (towards +y) with its bow at (1000, 100); the
+        // follower's bow at (980, 40) is 60 m behind it along that heading
+        // and 20 m to its port side (−x, for a ship heading +y): ξ = −60,
+        // η = +20. In the fairway frame it would have read Δx = −20,
+        // Δy = −60.
+        let base = ship_at(0, 1000.0, 100.0);
         let mut leader = base;
         leader.steering.heading_rad = std::f64::consts::FRAC_PI_2;
         let follower = Ship {
