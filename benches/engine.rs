@@ -1,8 +1,9 @@
 //! Engine cost on one thread: one step of saturated fairways with
 //! about 100, 1 000, 10 000 and 100 000 ships present, and of 20 km long
 //! saturated fairways 1, 2, 5 and 10 km wide, the blocking test
-//! (analytic fast path against the parry query), a full Keihin run, and a
-//! step of a fairway with a bend against the same fairway straight.
+//! (analytic fast path against the parry query), a full Keihin run, full
+//! runs of the 20 km fairways 1 and 10 km wide, and a step of a fairway
+//! with a bend against the same fairway straight.
 //! Throughput is in ship-updates (ship-steps), so criterion's "elem/s" is
 //! ship-updates per second.
 
@@ -13,7 +14,7 @@ use fairway::scenario::{DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, override
 use fairway::sim::engine::Simulation;
 
 mod common;
-use common::lattice_started;
+use common::{lattice_scenario, lattice_started};
 use parry2d::math::{Pose, Vector};
 use parry2d::query::PointQuery;
 use std::hint::black_box;
@@ -98,6 +99,34 @@ fn blocking_test(c: &mut Criterion) {
     group.finish();
 }
 
+/// Whole runs of the 20 km long saturated fairways 1 and 10 km wide,
+/// warm-started on the strip lattice, for 1 h with the window open for the
+/// last 45 min: the step with everything a run measures in its window
+/// (the relative positions among it), per ship-update.
+fn full_runs_by_width(c: &mut Criterion) {
+    let mut group = c.benchmark_group("engine/full_run_20km_by_width");
+    group.sample_size(10);
+    for width_km in [1, 10] {
+        let sets = [
+            "time.warmup_h=0.25".to_string(),
+            "time.measure_h=0.75".into(),
+        ];
+        let scenario = lattice_scenario(width_km as f64 * 1000.0, 20_000.0, &sets);
+        let updates = fairway::sim::run::run(&scenario, &mut |_, _| {})
+            .summary
+            .ship_updates;
+        group.throughput(Throughput::Elements(updates));
+        group.bench_function(format!("{width_km}km"), |b| {
+            b.iter_batched(
+                || scenario.clone(),
+                |s| fairway::sim::run::run(&s, &mut |_, _| {}),
+                BatchSize::SmallInput,
+            )
+        });
+    }
+    group.finish();
+}
+
 fn keihin_run(c: &mut Criterion) {
     let scenario = resolve::parse(DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML).unwrap();
     let updates = fairway::sim::run::run(&scenario, &mut |_, _| {})
@@ -158,6 +187,7 @@ criterion_group!(
     steps_by_width,
     blocking_test,
     keihin_run,
+    full_runs_by_width,
     bend_vs_straight
 );
 criterion_main!(benches);

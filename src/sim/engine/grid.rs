@@ -37,12 +37,14 @@ impl GridItem {
     }
 }
 
-/// Cells per largest area along and across. A query's rectangle is a
-/// little over an area each way; in cells of half an area it covers about
-/// a third less ground beyond it than in cells of a whole area, and so
-/// visits fewer ships (measured: a half is faster than a whole, a third or
-/// a quarter slower, their cells costing more than the ships they skip).
-pub const CELLS_PER_AREA: usize = 2;
+/// Rows of cells per largest area across (cells are one largest area long).
+/// A query's rectangle is about two areas across; in rows of a third of an
+/// area it covers a sixth of its width more beyond it, against half in rows
+/// of a whole area, and so visits fewer ships. Measured against whole
+/// cells: thirds across are as fast as halves on wide fairways and do not
+/// slow the narrow Keihin canal, where halves did; cells cut along too
+/// were slower.
+pub const ROWS_PER_AREA: usize = 3;
 
 /// Ships bucketed by the cell of their position at the last rebuild.
 #[derive(Debug, Clone, Default)]
@@ -64,12 +66,11 @@ pub struct Grid {
 
 impl Grid {
     /// A grid over `[0, length_m] × [0, width_m]` for areas of at most
-    /// `area_x_m × area_y_m` (clamped to at least 1 m): cells of a
-    /// [`CELLS_PER_AREA`]-th of that each way.
+    /// `area_x_m × area_y_m` (clamped to at least 1 m): cells of
+    /// `area_x_m` along and a [`ROWS_PER_AREA`]-th of `area_y_m` across.
     pub fn new(length_m: f64, width_m: f64, area_x_m: f64, area_y_m: f64) -> Self {
-        let per_area = CELLS_PER_AREA as f64;
-        let cell_x_m = area_x_m.max(1.0) / per_area;
-        let cell_y_m = area_y_m.max(1.0) / per_area;
+        let cell_x_m = area_x_m.max(1.0);
+        let cell_y_m = area_y_m.max(1.0) / ROWS_PER_AREA as f64;
         let cells_x = (length_m / cell_x_m).ceil().max(1.0) as usize + 1;
         let cells_y = (width_m / cell_y_m).ceil().max(1.0) as usize + 1;
         Self {
@@ -167,31 +168,30 @@ impl Grid {
 
 impl Grid {
     /// Calls `visit(a, b)` once for every unordered pair of ships whose
-    /// cells lie at most [`CELLS_PER_AREA`] cells apart each way. With cells
-    /// of that fraction of the largest area, every pair that could intrude
-    /// is among them.
+    /// cells lie in the same or the next column and at most
+    /// [`ROWS_PER_AREA`] rows apart. With cells of an area along and that
+    /// fraction of one across, every pair that could intrude is among them.
     ///
     /// Each ship is paired with the ships after it in its column up to
-    /// `CELLS_PER_AREA` cells above it, and with those of the next
-    /// `CELLS_PER_AREA` columns up to that many cells either way: half the
-    /// neighbourhood, so each pair is taken once. Cells are stored column
-    /// by column, so each set is one contiguous run of `items`, and empty
-    /// cells cost nothing.
+    /// `ROWS_PER_AREA` rows above it, and with those of the next column up
+    /// to that many rows either way: half the neighbourhood, so each pair
+    /// is taken once. Cells are stored column by column, so both sets are
+    /// one contiguous run of `items` each, and empty cells cost nothing.
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
-        let (cells_x, cells_y) = (self.cells_x, self.cells_y);
-        let k = CELLS_PER_AREA;
+        let cells_y = self.cells_y;
+        let k = ROWS_PER_AREA;
         for (slot, a) in self.items.iter().enumerate() {
             let c = a.cell as usize;
             let (cx, cy) = (c / cells_y, c % cells_y);
             let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
-            // This column after `a`, up to `k` cells above it.
+            // This column after `a`, up to `k` rows above it.
             let up = cx * cells_y + hi + 1;
             for b in &self.items[slot + 1..self.starts[up] as usize] {
                 visit(a, b);
             }
-            for next in cx + 1..=(cx + k).min(cells_x - 1) {
-                let run = self.starts[next * cells_y + lo] as usize
-                    ..self.starts[next * cells_y + hi + 1] as usize;
+            if cx + 1 < self.cells_x {
+                let next = (cx + 1) * cells_y;
+                let run = self.starts[next + lo] as usize..self.starts[next + hi + 1] as usize;
                 for b in &self.items[run] {
                     visit(a, b);
                 }
@@ -255,11 +255,11 @@ mod tests {
         pairs.sort();
         pairs.dedup();
         assert_eq!(pairs.len(), n, "a pair was visited twice");
-        // Only pairs at most `CELLS_PER_AREA` cells apart each way are
-        // visited, the cells a `CELLS_PER_AREA`-th of 200 m × 110 m, the
-        // last row and column holding every ship beyond.
-        let k = CELLS_PER_AREA as f64;
-        let (cell_x_m, cell_y_m) = (200.0 / k, 110.0 / k);
+        // Only pairs at most a column and `ROWS_PER_AREA` rows apart are
+        // visited, the cells 200 m long and a `ROWS_PER_AREA`-th of 110 m
+        // across, the last row and column holding every ship beyond.
+        let k = ROWS_PER_AREA as f64;
+        let (cell_x_m, cell_y_m) = (200.0f64, 110.0 / k);
         let (last_x, last_y) = ((5000.0 / cell_x_m).ceil(), (1000.0 / cell_y_m).ceil());
         let cell = |s: &Ship| {
             let (cx, cy) = ((s.x_m / cell_x_m).floor(), (s.y_m / cell_y_m).floor());
@@ -267,7 +267,7 @@ mod tests {
         };
         for &(i, j) in &pairs {
             let ((ax, ay), (bx, by)) = (cell(&ships[i as usize]), cell(&ships[j as usize]));
-            assert!((ax - bx).abs() <= k && (ay - by).abs() <= k, "{i} {j}");
+            assert!((ax - bx).abs() <= 1.0 && (ay - by).abs() <= k, "{i} {j}");
         }
         // Every pair closer than an area in each direction is among them,
         // and a sample this dense has more such pairs than ships.
