@@ -245,7 +245,7 @@ const FIT_ITERATIONS: usize = 60;
 /// least-squares fit in logs, by Levenberg–Marquardt on `(ln K′, ln T′)`
 /// from the circle of diameter `D_T` and `T′ = 1`; then Newton steps to
 /// the indices where the three errors are equal in size
-/// ([`equal_errors`]), kept if that lowers the largest (from 25 m up; at
+/// (`equal_errors`), kept if that lowers the largest (from 25 m up; at
 /// 12.5 m the least-squares fit stays).
 pub fn fit_indices(lpp_m: f64) -> IndexFit {
     let lambda = lambda_from_lpp(lpp_m);
