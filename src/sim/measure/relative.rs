@@ -35,6 +35,21 @@ pub struct RelativePosition {
     pub leader_lpp_m: f64,
 }
 
+impl RelativePosition {
+    /// The sample at `t_s` of `follower` at `(ξ, η)` in `leader`'s frame.
+    fn of(t_s: f64, follower: &Ship, leader: &Ship, (xi_m, eta_m): (f64, f64)) -> Self {
+        Self {
+            t_s,
+            follower_id: follower.id,
+            leader_id: leader.id,
+            xi_m,
+            eta_m,
+            follower_lpp_m: follower.lpp_m,
+            leader_lpp_m: leader.lpp_m,
+        }
+    }
+}
+
 /// A ship as the pairing sees it: bow position, heading and length.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BowPose {
@@ -143,15 +158,7 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
         candidates.sort_unstable_by(|a, b| b.cmp(a));
         let offered = candidates.iter().map(|&j| (&ships[j], poses[j]));
         if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], offered) {
-            out.push(RelativePosition {
-                t_s,
-                follower_id: follower.id,
-                leader_id: leader.id,
-                xi_m,
-                eta_m,
-                follower_lpp_m: follower.lpp_m,
-                leader_lpp_m: leader.lpp_m,
-            });
+            out.push(RelativePosition::of(t_s, follower, leader, (xi_m, eta_m)));
         }
     }
 }
@@ -196,15 +203,7 @@ mod tests {
                 .take_while(|(l, _)| l.x_m - follower.x_m <= reach_m)
                 .map(|(l, p)| (l, *p));
             if let Some((leader, xi_m, eta_m)) = nearest_leader(&poses[i], candidates) {
-                out.push(RelativePosition {
-                    t_s,
-                    follower_id: follower.id,
-                    leader_id: leader.id,
-                    xi_m,
-                    eta_m,
-                    follower_lpp_m: follower.lpp_m,
-                    leader_lpp_m: leader.lpp_m,
-                });
+                out.push(RelativePosition::of(t_s, follower, leader, (xi_m, eta_m)));
             }
         }
         out
