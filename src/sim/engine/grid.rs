@@ -244,6 +244,12 @@ mod tests {
             .collect();
         // Two ships beyond the grid's far corner, clamped into its last cell.
         ships.extend([ship_at(6000.0, 5000.0), ship_at(6050.0, 5020.0)]);
+        // Pairs at the edges of a neighbourhood (rows of 36.7 m): three
+        // rows apart and 85 m across, up and down into the next column,
+        // and in the same column.
+        ships.extend([ship_at(2190.0, 30.0), ship_at(2210.0, 115.0)]);
+        ships.extend([ship_at(2590.0, 115.0), ship_at(2610.0, 30.0)]);
+        ships.extend([ship_at(3010.0, 30.0), ship_at(3020.0, 115.0)]);
         let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
         grid.rebuild(&ships);
         let mut pairs = Vec::new();
@@ -255,6 +261,10 @@ mod tests {
         pairs.sort();
         pairs.dedup();
         assert_eq!(pairs.len(), n, "a pair was visited twice");
+        assert!(
+            pairs.iter().all(|(i, j)| i != j),
+            "a ship paired with itself"
+        );
         // Only pairs at most a column and `ROWS_PER_AREA` rows apart are
         // visited, the cells 200 m long and a `ROWS_PER_AREA`-th of 110 m
         // across, the last row and column holding every ship beyond.
