@@ -7,10 +7,15 @@
 //! Throughput is in ship-updates (ship-steps), so criterion's "elem/s" is
 //! ship-updates per second.
 
-use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{
+    BatchSize, BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main,
+};
 use fairway::blocking::rule::PlacedArea;
 use fairway::blocking::shapes::{HALF_ELLIPSE_EDGES, half_ellipse_polygon};
-use fairway::scenario::{DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, overrides, resolve};
+use fairway::scenario::{
+    DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, Scenario, overrides, resolve,
+};
 use fairway::sim::engine::Simulation;
 
 mod common;
@@ -112,36 +117,32 @@ fn full_runs_by_width(c: &mut Criterion) {
             "time.measure_h=0.75".into(),
         ];
         let scenario = lattice_scenario(width_km as f64 * 1000.0, 20_000.0, &sets);
-        let updates = fairway::sim::run::run(&scenario, &mut |_, _| {})
-            .summary
-            .ship_updates;
-        group.throughput(Throughput::Elements(updates));
-        group.bench_function(format!("{width_km}km"), |b| {
-            b.iter_batched(
-                || scenario.clone(),
-                |s| fairway::sim::run::run(&s, &mut |_, _| {}),
-                BatchSize::SmallInput,
-            )
-        });
+        bench_full_run(&mut group, &format!("{width_km}km"), &scenario);
     }
     group.finish();
 }
 
-fn keihin_run(c: &mut Criterion) {
-    let scenario = resolve::parse(DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML).unwrap();
-    let updates = fairway::sim::run::run(&scenario, &mut |_, _| {})
+/// One whole run of `scenario` as bench `name`, its throughput the run's
+/// ship-updates.
+fn bench_full_run(group: &mut BenchmarkGroup<'_, WallTime>, name: &str, scenario: &Scenario) {
+    let updates = fairway::sim::run::run(scenario, &mut |_, _| {})
         .summary
         .ship_updates;
-    let mut group = c.benchmark_group("engine/keihin_full_run");
     group.throughput(Throughput::Elements(updates));
-    group.sample_size(10);
-    group.bench_function("earliest", |b| {
+    group.bench_function(name, |b| {
         b.iter_batched(
             || scenario.clone(),
             |s| fairway::sim::run::run(&s, &mut |_, _| {}),
             BatchSize::SmallInput,
         )
     });
+}
+
+fn keihin_run(c: &mut Criterion) {
+    let scenario = resolve::parse(DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML).unwrap();
+    let mut group = c.benchmark_group("engine/keihin_full_run");
+    group.sample_size(10);
+    bench_full_run(&mut group, "earliest", &scenario);
     group.finish();
 }
 

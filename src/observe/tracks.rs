@@ -14,7 +14,7 @@
 
 use super::{ObserveError, Pair};
 use crate::model::frame::Heading;
-use crate::sim::measure::relative::{BowPose, WINDOW_BEHIND_LPP, WINDOW_SIDE_LPP, nearest_leader};
+use crate::sim::measure::relative::{BowPose, nearest_leader, window_diagonal_lpp};
 
 /// One track point.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Deserialize)]
@@ -167,9 +167,7 @@ pub fn pairs(points: &[TrackPoint]) -> Vec<Pair> {
     let mut out = Vec::new();
     let mut by_x: Vec<usize> = Vec::new();
     let mut near: Vec<usize> = Vec::new();
-    // A leader in the window lies within its diagonal (widened past
-    // rounding) of the follower, in x and in y.
-    let diagonal_lpp = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * (1.0 + 1e-9);
+    let diagonal_lpp = window_diagonal_lpp();
     for group in sorted.chunk_by(|a, b| a.t_s == b.t_s) {
         // Broad phase on x, then y. The candidates keep the group's order,
         // so that ties go as a scan of the whole group would send them.

@@ -27,9 +27,9 @@ fn pair_intrudes_turned(a: &GridItem, b: &GridItem, headings: &[Heading]) -> u64
 /// Number of ordered pairs `(i, j)` with ship `i`'s bow inside ship `j`'s
 /// area. `grid` must have been rebuilt from the current positions, and
 /// made for areas at least as large as every area. Each unordered pair of
-/// ships in neighbouring cells ([`Grid::for_each_neighbour_pair`]) is tested
-/// once. Areas turn with the ships' headings
-/// when any ship has one (the Nomoto dynamics).
+/// ships in neighbouring cells ([`Grid::for_each_neighbour_pair`]) is
+/// tested once. Areas turn with the ships' headings when any ship has one
+/// (the Nomoto dynamics).
 pub fn count_intrusions(grid: &Grid, ships: &[Ship]) -> u64 {
     let mut count = 0;
     if ships.iter().all(|s| s.steering.heading_rad == 0.0) {

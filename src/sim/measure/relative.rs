@@ -12,6 +12,14 @@ pub const WINDOW_BEHIND_LPP: f64 = 20.0;
 /// How far to each side a leader is looked for, in follower lengths.
 pub const WINDOW_SIDE_LPP: f64 = 10.0;
 
+/// The window's diagonal in follower lengths, widened past rounding: a
+/// leader inside the window lies within this many follower lengths of its
+/// bow, along and across, whatever the headings (the broad phases of the
+/// engine's samples and of observed tracks).
+pub fn window_diagonal_lpp() -> f64 {
+    WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP) * (1.0 + 1e-9)
+}
+
 /// Most samples a run keeps (about 14 MB); sampling stops there, so memory
 /// stays bounded on huge fairways. The run summary says when it stopped.
 pub const MAX_SAMPLES: usize = 250_000;
@@ -127,15 +135,18 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
     let poses: Vec<BowPose> = ships.iter().map(pose).collect();
     let diagonal_lpp = WINDOW_BEHIND_LPP.hypot(WINDOW_SIDE_LPP);
     let largest_lpp_m = ships.iter().map(|s| s.lpp_m).fold(0.0, f64::max);
-    let strip_m = diagonal_lpp * largest_lpp_m * (1.0 + 1e-9);
+    let strip_m = window_diagonal_lpp() * largest_lpp_m;
     let y0_m = ships.iter().map(|s| s.y_m).fold(f64::INFINITY, f64::min);
-    // `as usize` saturates: a strip width of 0 (no ships) or a NaN puts
-    // every ship in strip 0, which is only slower.
-    let strip_of = |y_m: f64| ((y_m - y0_m) / strip_m) as usize;
-    let strips_n = ships.iter().map(|s| strip_of(s.y_m) + 1).max().unwrap_or(0);
+    // Each ship's strip (`as usize` saturates: a NaN would put a ship in
+    // strip 0, which is only slower).
+    let strip_of: Vec<usize> = ships
+        .iter()
+        .map(|s| ((s.y_m - y0_m) / strip_m) as usize)
+        .collect();
+    let strips_n = strip_of.iter().max().map_or(0, |&k| k + 1);
     let mut strips: Vec<Vec<usize>> = vec![Vec::new(); strips_n];
-    for (i, ship) in ships.iter().enumerate() {
-        strips[strip_of(ship.y_m)].push(i);
+    for (i, &k) in strip_of.iter().enumerate() {
+        strips[k].push(i);
     }
     let mut candidates: Vec<usize> = Vec::new();
     for (i, follower) in ships.iter().enumerate() {
@@ -143,7 +154,7 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
             return;
         }
         let reach_m = diagonal_lpp * follower.lpp_m;
-        let own = strip_of(follower.y_m);
+        let own = strip_of[i];
         candidates.clear();
         for strip in &strips[own.saturating_sub(1)..(own + 2).min(strips_n)] {
             // The ships before this one in the order, nearest first.
