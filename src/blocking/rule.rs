@@ -75,7 +75,14 @@ impl PlacedArea {
     /// `r √(1 − (η/s)²)`, or `None` where `|η| ≥ s`.
     pub fn depth_at_m(&self, eta_m: f64) -> Option<f64> {
         let u = eta_m / self.s_m;
-        (u.abs() < 1.0).then(|| self.r_m * (1.0 - u * u).sqrt())
+        (u.abs() < 1.0).then(|| self.depth_of_m(u))
+    }
+
+    /// `r √(1 − u²)` at `u = η/s`: the depth where `|u| < 1` (NaN where
+    /// `|u| > 1`).
+    #[inline(always)]
+    fn depth_of_m(&self, u: f64) -> f64 {
+        self.r_m * (1.0 - u * u).sqrt()
     }
 
     /// Largest bow position `x` that a ship with across-course semi-axis
@@ -106,13 +113,50 @@ impl PlacedArea {
             return f64::INFINITY;
         }
         let mut bound = f64::INFINITY;
-        if let Some(depth_m) = self.depth_at_m(eta_m) {
-            bound = self.x_m - depth_m - BOUNDARY_MARGIN_M;
+        let u = eta_m / self.s_m;
+        if u.abs() < 1.0 {
+            bound = self.edge_bound_m(u);
         }
         if eta_m.abs() < own_s_m {
-            bound = bound.min(self.x_m - BOUNDARY_MARGIN_M);
+            bound = bound.min(self.level_bound_m());
         }
         bound
+    }
+
+    /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, with both limits
+    /// computed and the one that applies chosen by selects. Where the case
+    /// varies from one ship to the next, as among the ships ahead of a
+    /// follower, a branch on it costs more than the division and root it
+    /// skips (measured in the step benches); where it does not, the
+    /// branches are cheaper.
+    #[inline(always)]
+    pub fn max_follower_bow_x_selected_m(&self, y_m: f64, own_s_m: f64) -> f64 {
+        let eta_m = y_m - self.y_m;
+        let u = eta_m / self.s_m;
+        // Where `|u| ≥ 1` the root may be NaN; it is never chosen.
+        let edge_m = if u.abs() < 1.0 {
+            self.edge_bound_m(u)
+        } else {
+            f64::INFINITY
+        };
+        let level_m = if eta_m.abs() < own_s_m {
+            self.level_bound_m()
+        } else {
+            f64::INFINITY
+        };
+        if level_m < edge_m { level_m } else { edge_m }
+    }
+
+    /// The bound behind this area's edge at `u = η/s` (`|u| < 1`).
+    #[inline(always)]
+    fn edge_bound_m(&self, u: f64) -> f64 {
+        self.x_m - self.depth_of_m(u) - BOUNDARY_MARGIN_M
+    }
+
+    /// The bound of a follower that may not draw level with this bow.
+    #[inline(always)]
+    fn level_bound_m(&self) -> f64 {
+        self.x_m - BOUNDARY_MARGIN_M
     }
 }
 
@@ -263,6 +307,48 @@ mod tests {
                 assert!(!a.contains(bound, y_m), "y {y_m}: bound {bound} inside");
                 assert!(a.contains(bound + 1e-3, y_m) || bound + 1e-3 > a.x_m);
             }
+        }
+    }
+
+    /// The two limits of [`PlacedArea::max_follower_bow_x_m`] as its doc
+    /// states them, case by case, from the depth.
+    fn bound_case_by_case(a: &PlacedArea, y_m: f64, own_s_m: f64) -> f64 {
+        let eta_m = y_m - a.y_m;
+        let mut bound = f64::INFINITY;
+        if let Some(depth_m) = a.depth_at_m(eta_m) {
+            bound = a.x_m - depth_m - BOUNDARY_MARGIN_M;
+        }
+        if eta_m.abs() < own_s_m {
+            bound = bound.min(a.x_m - BOUNDARY_MARGIN_M);
+        }
+        bound
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn both_forms_of_the_follower_bound_are_the_bound_case_by_case(
+            x_m in -1e4f64..1e4,
+            y_m in -1e3f64..1e3,
+            r_m in 1f64..2e3,
+            s_m in 1f64..1e3,
+            own_s_m in 0f64..1e3,
+            // Across as a fraction of either semi-axis, the edges exactly
+            // among them.
+            fraction in proptest::prop_oneof![
+                proptest::sample::select(vec![0.0, 0.5, 1.0 - 1e-16, 1.0, 1.0 + 1e-15, 2.0]),
+                -2.5f64..2.5,
+            ],
+            of_own in proptest::bool::ANY,
+            side in proptest::sample::select(vec![-1.0, 1.0]),
+        ) {
+            let a = PlacedArea { x_m, y_m, r_m, s_m };
+            let across_m = side * fraction * if of_own { own_s_m } else { s_m };
+            let follower_y_m = y_m + across_m;
+            let expected = bound_case_by_case(&a, follower_y_m, own_s_m).to_bits();
+            let branches = a.max_follower_bow_x_m(follower_y_m, own_s_m);
+            let selects = a.max_follower_bow_x_selected_m(follower_y_m, own_s_m);
+            proptest::prop_assert_eq!(branches.to_bits(), expected);
+            proptest::prop_assert_eq!(selects.to_bits(), expected);
         }
     }
 

@@ -6,6 +6,7 @@ use super::grid::{Grid, GridItem};
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 use crate::model::frame::Heading;
+use crate::scenario::Dynamics;
 
 /// How many of the two bows lie inside the other's area, for aligned areas
 /// (the kinematic model): only the ship behind can be inside the other's.
@@ -29,10 +30,11 @@ fn pair_intrudes_turned(a: &GridItem, b: &GridItem, headings: &[Heading]) -> u64
 /// made for areas at least as large as every area. Each unordered pair of
 /// ships in neighbouring cells ([`Grid::for_each_neighbour_pair`]) is
 /// tested once. Areas turn with the ships' headings when any ship has one
-/// (the Nomoto dynamics).
-pub fn count_intrusions(grid: &Grid, ships: &[Ship]) -> u64 {
+/// (the Nomoto dynamics); kinematic ships never turn, and their headings
+/// are not read.
+pub fn count_intrusions(grid: &Grid, ships: &[Ship], dynamics: Dynamics) -> u64 {
     let mut count = 0;
-    if ships.iter().all(|s| s.steering.heading_rad == 0.0) {
+    if dynamics == Dynamics::Kinematic || ships.iter().all(|s| s.steering.heading_rad == 0.0) {
         grid.for_each_neighbour_pair(|a, b| count += pair_intrudes(a, b));
     } else {
         let headings: Vec<Heading> = ships.iter().map(Ship::heading).collect();

@@ -92,6 +92,11 @@ impl Grid {
         (((y_m - self.y0_m) * self.inv_cell_y) as usize).min(self.cells_y - 1)
     }
 
+    /// The cell of a bow at `(x_m, y_m)`.
+    fn cell(&self, x_m: f64, y_m: f64) -> u32 {
+        (self.column(x_m) * self.cells_y + self.row(y_m)) as u32
+    }
+
     /// The same grid over `[0, length_m] × [y0_m, y0_m + width_m]`: for a
     /// waterway whose `y` runs below 0 where it is wider than at the
     /// entrance.
@@ -102,29 +107,35 @@ impl Grid {
 
     /// Re-buckets every ship by its current position.
     pub fn rebuild(&mut self, ships: &[Ship]) {
-        self.starts.iter_mut().for_each(|s| *s = 0);
-        self.cell_of.clear();
-        for ship in ships {
-            let c = self.column(ship.x_m) * self.cells_y + self.row(ship.y_m);
-            self.cell_of.push(c as u32);
-            self.starts[c + 2] += 1;
+        self.starts.fill(0);
+        // The cells first, in one pass that only reads the grid's fields
+        // (the list is taken out of the grid for it, and put back at the
+        // end); then the counts, from the compact list.
+        let mut cell_of = std::mem::take(&mut self.cell_of);
+        cell_of.clear();
+        cell_of.extend(ships.iter().map(|ship| self.cell(ship.x_m, ship.y_m)));
+        // Disjoint borrows: the stores below cannot alias each other or the
+        // grid's own fields, so nothing is reloaded per ship.
+        let (starts, items, slot_of) = (&mut self.starts, &mut self.items, &mut self.slot_of);
+        for &c in &cell_of {
+            starts[c as usize + 2] += 1;
         }
         // The running total in a register: summing in place would chain each
         // cell's load on the store before it. Counted one cell up, the sums
         // put the start of cell `c` at `starts[c + 1]`: the cursor that
         // fills it, which ends at its end, the start of the next.
         let mut total = 0;
-        for start in &mut self.starts {
+        for start in starts.iter_mut() {
             total += *start;
             *start = total;
         }
-        self.items.resize(ships.len(), GridItem::default());
-        self.slot_of.resize(ships.len(), 0);
-        for (i, (ship, &cell)) in ships.iter().zip(&self.cell_of).enumerate() {
-            let cursor = &mut self.starts[cell as usize + 1];
+        items.resize(ships.len(), GridItem::default());
+        slot_of.resize(ships.len(), 0);
+        for (i, (ship, &cell)) in ships.iter().zip(&cell_of).enumerate() {
+            let cursor = &mut starts[cell as usize + 1];
             let slot = *cursor;
             *cursor += 1;
-            self.items[slot as usize] = GridItem {
+            items[slot as usize] = GridItem {
                 x_m: ship.x_m,
                 y_m: ship.y_m,
                 r_m: ship.r_m,
@@ -132,8 +143,9 @@ impl Grid {
                 index: i as u32,
                 cell,
             };
-            self.slot_of[i] = slot;
+            slot_of[i] = slot;
         }
+        self.cell_of = cell_of;
     }
 
     /// Moves ship `index`'s copy to its new position (its cell stays the
@@ -155,13 +167,24 @@ impl Grid {
         y1: f64,
         mut visit: impl FnMut(&GridItem),
     ) {
+        self.for_each_run_near(x0, x1, y0, y1, |run| run.iter().for_each(&mut visit));
+    }
+
+    /// The ships [`Grid::for_each_near`] visits, as the runs of `items`
+    /// they are stored in: one per column of cells.
+    pub fn for_each_run_near(
+        &self,
+        x0: f64,
+        x1: f64,
+        y0: f64,
+        y1: f64,
+        mut visit: impl FnMut(&[GridItem]),
+    ) {
         let (cy0, cy1) = (self.row(y0), self.row(y1));
         for cx in self.column(x0)..=self.column(x1) {
             let first = self.starts[cx * self.cells_y + cy0] as usize;
             let last = self.starts[cx * self.cells_y + cy1 + 1] as usize;
-            for item in &self.items[first..last] {
-                visit(item);
-            }
+            visit(&self.items[first..last]);
         }
     }
 }
@@ -180,20 +203,24 @@ impl Grid {
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
         let cells_y = self.cells_y;
         let k = ROWS_PER_AREA;
-        for (slot, a) in self.items.iter().enumerate() {
-            let c = a.cell as usize;
-            let (cx, cy) = (c / cells_y, c % cells_y);
-            let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
-            // This column after `a`, up to `k` rows above it.
-            let up = cx * cells_y + hi + 1;
-            for b in &self.items[slot + 1..self.starts[up] as usize] {
-                visit(a, b);
-            }
-            if cx + 1 < self.cells_x {
-                let next = (cx + 1) * cells_y;
-                let run = self.starts[next + lo] as usize..self.starts[next + hi + 1] as usize;
-                for b in &self.items[run] {
+        // Column by column, so that a ship's row is its cell less the
+        // column's first: no division per ship.
+        for cx in 0..self.cells_x {
+            let base = cx * cells_y;
+            for slot in self.starts[base] as usize..self.starts[base + cells_y] as usize {
+                let a = &self.items[slot];
+                let cy = a.cell as usize - base;
+                let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
+                // This column after `a`, up to `k` rows above it.
+                for b in &self.items[slot + 1..self.starts[base + hi + 1] as usize] {
                     visit(a, b);
+                }
+                if cx + 1 < self.cells_x {
+                    let next = base + cells_y;
+                    let run = self.starts[next + lo] as usize..self.starts[next + hi + 1] as usize;
+                    for b in &self.items[run] {
+                        visit(a, b);
+                    }
                 }
             }
         }

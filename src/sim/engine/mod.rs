@@ -582,7 +582,10 @@ impl Simulation {
                 self.counters.intrusions +=
                     plane::count_plane_intrusions(&self.grid, &self.ships, path);
             }
-            _ => self.counters.intrusions += audit::count_intrusions(&self.grid, &self.ships),
+            _ => {
+                self.counters.intrusions +=
+                    audit::count_intrusions(&self.grid, &self.ships, self.scenario.dynamics)
+            }
         }
         self.counters.clearance_violations += match self.motion.path.as_deref() {
             Some(path) => audit::count_band_violations(&self.ships, path),

@@ -10,7 +10,7 @@
 use std::sync::Arc;
 
 use super::escape::{Reach, Sweep, Turn, bow_step_m, swept_edge_m};
-use super::grid::Grid;
+use super::grid::{Grid, GridItem};
 use crate::blocking::rule::{PlacedArea, turn_spread_m};
 use crate::fleet::ship::{Ship, Steering};
 use crate::geometry::waterway::Waterway;
@@ -93,47 +93,79 @@ fn bound_at(
         // A merging ship's swept area reaches as far across as its merge.
         reach_y_m += path.width().max_m();
     }
-    let mut bound = f64::INFINITY;
     // The grid holds positions from the start of the step; ships ahead have
     // since moved forward by at most one step.
-    grid.for_each_near(
+    let (x0_m, x1_m) = (
         me.x_m - p.max_step_m(),
         me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
-        y_m - reach_y_m,
-        y_m + reach_y_m,
-        |other| {
-            let counts = if earlier_only {
-                (other.index as usize) < idx
-            } else {
-                other.x_m >= me.x_m && other.index as usize != idx
-            };
-            if counts {
-                let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
-                // Ships earlier in the front-to-back order (ahead, or level
-                // and first) sweep an area on the way to their merge y that
-                // the later ones keep out of; never the other way round, so
-                // that two ships level with each other do not hold each
-                // other up.
-                if p.path.is_some()
-                    && (other.index as usize) < idx
-                    && let Some(merge_y_m) = ships[other.index as usize].merge_y_m
-                {
-                    // Its area anywhere on the way across to its merge y:
-                    // the nearest such area to this y binds.
-                    let (lo, hi) = (other.y_m.min(merge_y_m), other.y_m.max(merge_y_m));
-                    let swept = PlacedArea {
-                        y_m: y_m.clamp(lo, hi),
-                        ..other.area()
-                    };
-                    b = b.min(swept.max_follower_bow_x_m(y_m, me.s_m));
-                }
-                if b < bound {
-                    bound = b;
-                }
-            }
-        },
     );
+    let (y0_m, y1_m) = (y_m - reach_y_m, y_m + reach_y_m);
+    if p.path.is_none() && !earlier_only {
+        // A straight fairway of one width: the ships ahead and their areas.
+        let mut least = [f64::INFINITY; 2];
+        grid.for_each_run_near(x0_m, x1_m, y0_m, y1_m, |run| {
+            least_of_run(&mut least, run, |other| {
+                let b = other.area().max_follower_bow_x_selected_m(y_m, me.s_m);
+                let counts = other.x_m >= me.x_m && other.index as usize != idx;
+                if counts { b } else { f64::INFINITY }
+            });
+        });
+        return lower(least[0], least[1]);
+    }
+    let mut bound = f64::INFINITY;
+    grid.for_each_near(x0_m, x1_m, y0_m, y1_m, |other| {
+        let counts = if earlier_only {
+            (other.index as usize) < idx
+        } else {
+            other.x_m >= me.x_m && other.index as usize != idx
+        };
+        if counts {
+            let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
+            // Ships earlier in the front-to-back order (ahead, or level
+            // and first) sweep an area on the way to their merge y that
+            // the later ones keep out of; never the other way round, so
+            // that two ships level with each other do not hold each
+            // other up.
+            if p.path.is_some()
+                && (other.index as usize) < idx
+                && let Some(merge_y_m) = ships[other.index as usize].merge_y_m
+            {
+                // Its area anywhere on the way across to its merge y:
+                // the nearest such area to this y binds.
+                let (lo, hi) = (other.y_m.min(merge_y_m), other.y_m.max(merge_y_m));
+                let swept = PlacedArea {
+                    y_m: y_m.clamp(lo, hi),
+                    ..other.area()
+                };
+                b = b.min(swept.max_follower_bow_x_m(y_m, me.s_m));
+            }
+            if b < bound {
+                bound = b;
+            }
+        }
+    });
     bound
+}
+
+/// Lowers two running minima to the least `bound(item)` of a run of the
+/// grid. The run is taken in pairs, one to each minimum: the bounds of a
+/// pair are independent, and neither waits on the other's comparison.
+#[inline(always)]
+fn least_of_run(least: &mut [f64; 2], run: &[GridItem], bound: impl Fn(&GridItem) -> f64) {
+    let mut pairs = run.chunks_exact(2);
+    for pair in &mut pairs {
+        least[0] = lower(least[0], bound(&pair[0]));
+        least[1] = lower(least[1], bound(&pair[1]));
+    }
+    for item in pairs.remainder() {
+        least[0] = lower(least[0], bound(item));
+    }
+}
+
+/// The smaller of two bounds, the first when they are equal.
+#[inline(always)]
+fn lower(bound_m: f64, b_m: f64) -> f64 {
+    if b_m < bound_m { b_m } else { bound_m }
 }
 
 /// Whether ship `idx`, moved to `(x_m, y_m)`, keeps every ship behind it
