@@ -105,9 +105,12 @@ fn bound_at(
         let mut least = [f64::INFINITY; 2];
         grid.for_each_run_near(x0_m, x1_m, y0_m, y1_m, |run| {
             least_of_run(&mut least, run, |other| {
-                let b = other.area().max_follower_bow_x_selected_m(y_m, me.s_m);
                 let counts = other.x_m >= me.x_m && other.index as usize != idx;
-                if counts { b } else { f64::INFINITY }
+                if counts {
+                    other.area().max_follower_bow_x_selected_m(y_m, me.s_m)
+                } else {
+                    f64::INFINITY
+                }
             });
         });
         return lower(least[0], least[1]);
