@@ -100,13 +100,13 @@ fn bound_at(
         me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
     );
     let (y0_m, y1_m) = (y_m - reach_y_m, y_m + reach_y_m);
+    let ahead = |other: &GridItem| other.x_m >= me.x_m && other.index as usize != idx;
     if p.path.is_none() && !earlier_only {
         // A straight fairway of one width: the ships ahead and their areas.
         let mut least = [f64::INFINITY; 2];
         grid.for_each_run_near(x0_m, x1_m, y0_m, y1_m, |run| {
             least_of_run(&mut least, run, |other| {
-                let counts = other.x_m >= me.x_m && other.index as usize != idx;
-                if counts {
+                if ahead(other) {
                     other.area().max_follower_bow_x_selected_m(y_m, me.s_m)
                 } else {
                     f64::INFINITY
@@ -120,7 +120,7 @@ fn bound_at(
         let counts = if earlier_only {
             (other.index as usize) < idx
         } else {
-            other.x_m >= me.x_m && other.index as usize != idx
+            ahead(other)
         };
         if counts {
             let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
@@ -142,9 +142,7 @@ fn bound_at(
                 };
                 b = b.min(swept.max_follower_bow_x_m(y_m, me.s_m));
             }
-            if b < bound {
-                bound = b;
-            }
+            bound = lower(bound, b);
         }
     });
     bound
