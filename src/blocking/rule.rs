@@ -92,10 +92,13 @@ impl PlacedArea {
     ///
     /// - If `|η| < s` of this area: the follower's bow must stay behind the
     ///   area's edge, `x ≤ x_j − r_j √(1 − (η/s_j)²)`.
-    ///
-    /// Both bounds keep [`BOUNDARY_MARGIN_M`] inside.
     /// - If `|η| < own_s_m`: the follower may not draw level, or this bow
     ///   would be inside the follower's own area: `x ≤ x_j − margin`.
+    ///
+    /// Both bounds keep [`BOUNDARY_MARGIN_M`] inside. The edge bound is
+    /// never above the level bound (the depth is not negative, and each
+    /// subtraction rounds monotonically), so where both apply the edge
+    /// bound is the bound, and no minimum is taken.
     ///
     /// ```
     /// use fairway::blocking::rule::PlacedArea;
@@ -112,39 +115,31 @@ impl PlacedArea {
         if eta_m.abs() >= self.s_m && eta_m.abs() >= own_s_m {
             return f64::INFINITY;
         }
-        let mut bound = f64::INFINITY;
-        let u = eta_m / self.s_m;
-        if u.abs() < 1.0 {
-            bound = self.edge_bound_m(u);
-        }
-        if eta_m.abs() < own_s_m {
-            bound = bound.min(self.level_bound_m());
-        }
-        bound
+        self.edge_or_level_bound_m(eta_m, own_s_m)
     }
 
-    /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, with both limits
-    /// computed and the one that applies chosen by selects. Where the case
-    /// varies from one ship to the next, as among the ships ahead of a
-    /// follower, a branch on it costs more than the division and root it
-    /// skips (measured in the step benches); where it does not, the
-    /// branches are cheaper.
+    /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, without its
+    /// screening test: the division is made for every ship. Among the ships ahead of
+    /// a follower nearly all are within `s` across, and there the test
+    /// costs more than the division it would skip (measured in the step
+    /// benches); in the entry search, where many are not, it is cheaper.
     #[inline(always)]
-    pub fn max_follower_bow_x_selected_m(&self, y_m: f64, own_s_m: f64) -> f64 {
-        let eta_m = y_m - self.y_m;
+    pub fn max_follower_bow_x_unscreened_m(&self, y_m: f64, own_s_m: f64) -> f64 {
+        self.edge_or_level_bound_m(y_m - self.y_m, own_s_m)
+    }
+
+    /// The bound at `η = eta_m` across: behind the edge where `|η/s| < 1`,
+    /// else level with the bow where `|η| < own_s_m`, else none.
+    #[inline(always)]
+    fn edge_or_level_bound_m(&self, eta_m: f64, own_s_m: f64) -> f64 {
         let u = eta_m / self.s_m;
-        // Where `|u| ≥ 1` the root may be NaN; it is never chosen.
-        let edge_m = if u.abs() < 1.0 {
+        if u.abs() < 1.0 {
             self.edge_bound_m(u)
-        } else {
-            f64::INFINITY
-        };
-        let level_m = if eta_m.abs() < own_s_m {
+        } else if eta_m.abs() < own_s_m {
             self.level_bound_m()
         } else {
             f64::INFINITY
-        };
-        if level_m < edge_m { level_m } else { edge_m }
+        }
     }
 
     /// The bound behind this area's edge at `u = η/s` (`|u| < 1`).
@@ -345,10 +340,10 @@ mod tests {
             let across_m = side * fraction * if of_own { own_s_m } else { s_m };
             let follower_y_m = y_m + across_m;
             let expected = bound_case_by_case(&a, follower_y_m, own_s_m).to_bits();
-            let branches = a.max_follower_bow_x_m(follower_y_m, own_s_m);
-            let selects = a.max_follower_bow_x_selected_m(follower_y_m, own_s_m);
-            proptest::prop_assert_eq!(branches.to_bits(), expected);
-            proptest::prop_assert_eq!(selects.to_bits(), expected);
+            let screened = a.max_follower_bow_x_m(follower_y_m, own_s_m);
+            let unscreened = a.max_follower_bow_x_unscreened_m(follower_y_m, own_s_m);
+            proptest::prop_assert_eq!(screened.to_bits(), expected);
+            proptest::prop_assert_eq!(unscreened.to_bits(), expected);
         }
     }
 

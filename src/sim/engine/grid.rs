@@ -83,13 +83,17 @@ impl Grid {
         }
     }
 
-    // `as usize` saturates negative values to 0, so no `max(0.0)` is needed.
+    // `as u32` saturates negative values (and NaN) to 0, so no `max(0.0)`
+    // is needed, and values past `u32::MAX` to it, so the `min` still gives
+    // the last cell. The counts of columns and of rows fit in a `u32` (the
+    // domain's longest fairway is 10⁶ one-metre cells, its widest 3·10⁵
+    // rows), and the conversion is shorter than through `usize`.
     fn column(&self, x_m: f64) -> usize {
-        ((x_m * self.inv_cell_x) as usize).min(self.cells_x - 1)
+        ((x_m * self.inv_cell_x) as u32).min(self.cells_x as u32 - 1) as usize
     }
 
     fn row(&self, y_m: f64) -> usize {
-        (((y_m - self.y0_m) * self.inv_cell_y) as usize).min(self.cells_y - 1)
+        (((y_m - self.y0_m) * self.inv_cell_y) as u32).min(self.cells_y as u32 - 1) as usize
     }
 
     /// The cell of a bow at `(x_m, y_m)`.
@@ -171,7 +175,10 @@ impl Grid {
     }
 
     /// The ships [`Grid::for_each_near`] visits, as the runs of `items`
-    /// they are stored in: one per column of cells.
+    /// they are stored in: one per column of cells. Inlined into each
+    /// query, so that the run loop and the query's own work are compiled
+    /// as one (a call per query cost about 6 % of a step).
+    #[inline(always)]
     pub fn for_each_run_near(
         &self,
         x0: f64,
@@ -181,7 +188,7 @@ impl Grid {
         mut visit: impl FnMut(&[GridItem]),
     ) {
         let (cy0, cy1) = (self.row(y0), self.row(y1));
-        for cx in self.column(x0)..=self.column(x1) {
+        for cx in self.column(x0)..self.column(x1) + 1 {
             let first = self.starts[cx * self.cells_y + cy0] as usize;
             let last = self.starts[cx * self.cells_y + cy1 + 1] as usize;
             visit(&self.items[first..last]);

@@ -79,6 +79,11 @@ pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize
 /// areas merging ships ahead will sweep on their way to their merge `y`:
 /// a follower keeps out of all of them, so a merging ship can always shift
 /// across once it is clear of the ships ahead at its merge `y`.
+///
+/// The query of a straight fairway is inlined into its caller with the
+/// grid's run loop (the calls cost about 9 % of a step's instructions);
+/// every other query is [`general_bound_at`], called.
+#[inline(always)]
 fn bound_at(
     ships: &[Ship],
     grid: &Grid,
@@ -88,35 +93,70 @@ fn bound_at(
     earlier_only: bool,
 ) -> f64 {
     let me = &ships[idx];
-    let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
-    if let Some(path) = &p.path {
-        // A merging ship's swept area reaches as far across as its merge.
-        reach_y_m += path.width().max_m();
+    let near = Near::of(p, me, y_m);
+    if p.path.is_some() || earlier_only {
+        return general_bound_at(ships, grid, p, idx, y_m, earlier_only, &near);
     }
-    // The grid holds positions from the start of the step; ships ahead have
-    // since moved forward by at most one step.
-    let (x0_m, x1_m) = (
-        me.x_m - p.max_step_m(),
-        me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
-    );
-    let (y0_m, y1_m) = (y_m - reach_y_m, y_m + reach_y_m);
-    let ahead = |other: &GridItem| other.x_m >= me.x_m && other.index as usize != idx;
-    if p.path.is_none() && !earlier_only {
-        // A straight fairway of one width: the ships ahead and their areas.
-        let mut least = [f64::INFINITY; 2];
-        grid.for_each_run_near(x0_m, x1_m, y0_m, y1_m, |run| {
-            least_of_run(&mut least, run, |other| {
-                if ahead(other) {
-                    other.area().max_follower_bow_x_selected_m(y_m, me.s_m)
-                } else {
-                    f64::INFINITY
-                }
-            });
+    // A straight fairway of one width: the ships ahead and their areas.
+    // The follower's values by copy: read through a reference, they would
+    // be loaded again for each ship.
+    let (me_x_m, me_s_m, me_index) = (me.x_m, me.s_m, idx as u32);
+    let mut least = [f64::INFINITY; 2];
+    grid.for_each_run_near(near.x0_m, near.x1_m, near.y0_m, near.y1_m, |run| {
+        least_of_run(&mut least, run, move |other| {
+            if other.x_m >= me_x_m && other.index != me_index {
+                other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m)
+            } else {
+                f64::INFINITY
+            }
         });
-        return lower(least[0], least[1]);
+    });
+    lower(least[0], least[1])
+}
+
+/// The rectangle of the grid that holds every ship that can bound a
+/// follower at `y_m`, m.
+struct Near {
+    x0_m: f64,
+    x1_m: f64,
+    y0_m: f64,
+    y1_m: f64,
+}
+
+impl Near {
+    #[inline(always)]
+    fn of(p: &MotionParams, me: &Ship, y_m: f64) -> Near {
+        let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
+        if let Some(path) = &p.path {
+            // A merging ship's swept area reaches as far across as its merge.
+            reach_y_m += path.width().max_m();
+        }
+        // The grid holds positions from the start of the step; ships ahead
+        // have since moved forward by at most one step.
+        Near {
+            x0_m: me.x_m - p.max_step_m(),
+            x1_m: me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
+            y0_m: y_m - reach_y_m,
+            y1_m: y_m + reach_y_m,
+        }
     }
+}
+
+/// [`bound_at`] on any waterway, at any time in the step.
+#[inline(never)]
+fn general_bound_at(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    y_m: f64,
+    earlier_only: bool,
+    near: &Near,
+) -> f64 {
+    let me = &ships[idx];
+    let ahead = |other: &GridItem| other.x_m >= me.x_m && other.index as usize != idx;
     let mut bound = f64::INFINITY;
-    grid.for_each_near(x0_m, x1_m, y0_m, y1_m, |other| {
+    grid.for_each_near(near.x0_m, near.x1_m, near.y0_m, near.y1_m, |other| {
         let counts = if earlier_only {
             (other.index as usize) < idx
         } else {
