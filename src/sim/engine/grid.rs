@@ -211,21 +211,25 @@ impl Grid {
         let cells_y = self.cells_y;
         let k = ROWS_PER_AREA;
         // Column by column, so that a ship's row is its cell less the
-        // column's first: no division per ship.
+        // column's first: no division per ship. Each column's offsets
+        // (with the next column's first) and the next column's are sliced
+        // once, so that a row's offset needs no check of its own.
         for cx in 0..self.cells_x {
             let base = cx * cells_y;
-            for slot in self.starts[base] as usize..self.starts[base + cells_y] as usize {
+            let here = &self.starts[base..=base + cells_y];
+            let next = self.starts.get(base + cells_y..=base + 2 * cells_y);
+            for slot in here[0] as usize..here[cells_y] as usize {
                 let a = &self.items[slot];
                 let cy = a.cell as usize - base;
                 let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
                 // This column after `a`, up to `k` rows above it.
-                for b in &self.items[slot + 1..self.starts[base + hi + 1] as usize] {
+                for b in &self.items[slot + 1..here[hi + 1] as usize] {
                     visit(a, b);
                 }
-                if cx + 1 < self.cells_x {
-                    let next = base + cells_y;
-                    let run = self.starts[next + lo] as usize..self.starts[next + hi + 1] as usize;
-                    for b in &self.items[run] {
+                if cx + 1 < self.cells_x
+                    && let Some(next) = next
+                {
+                    for b in &self.items[next[lo] as usize..next[hi + 1] as usize] {
                         visit(a, b);
                     }
                 }
