@@ -93,16 +93,16 @@ fn bound_at(
     earlier_only: bool,
 ) -> f64 {
     let me = &ships[idx];
-    let near = Near::of(p, me, y_m);
+    let q = Query::of(p, me, y_m, earlier_only);
     if p.path.is_some() || earlier_only {
-        return general_bound_at(ships, grid, p, idx, y_m, earlier_only, &near);
+        return general_bound_at(ships, grid, p, idx, &q);
     }
     // A straight fairway of one width: the ships ahead and their areas.
     // The follower's values by copy: read through a reference, they would
     // be loaded again for each ship.
     let (me_x_m, me_s_m, me_index) = (me.x_m, me.s_m, idx as u32);
     let mut least = [f64::INFINITY; 2];
-    grid.for_each_run_near(near.x0_m, near.x1_m, near.y0_m, near.y1_m, |run| {
+    grid.for_each_run_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |run| {
         least_of_run(&mut least, run, move |other| {
             if other.x_m >= me_x_m && other.index != me_index {
                 other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m)
@@ -114,18 +114,21 @@ fn bound_at(
     lower(least[0], least[1])
 }
 
-/// The rectangle of the grid that holds every ship that can bound a
-/// follower at `y_m`, m.
-struct Near {
+/// A query of [`bound_at`]: the follower's `y_m`, whether only the ships
+/// earlier in the order count, and the rectangle of the grid that holds
+/// every ship that can bound it, m.
+struct Query {
+    y_m: f64,
+    earlier_only: bool,
     x0_m: f64,
     x1_m: f64,
     y0_m: f64,
     y1_m: f64,
 }
 
-impl Near {
+impl Query {
     #[inline(always)]
-    fn of(p: &MotionParams, me: &Ship, y_m: f64) -> Near {
+    fn of(p: &MotionParams, me: &Ship, y_m: f64, earlier_only: bool) -> Query {
         let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
         if let Some(path) = &p.path {
             // A merging ship's swept area reaches as far across as its merge.
@@ -133,7 +136,9 @@ impl Near {
         }
         // The grid holds positions from the start of the step; ships ahead
         // have since moved forward by at most one step.
-        Near {
+        Query {
+            y_m,
+            earlier_only,
             x0_m: me.x_m - p.max_step_m(),
             x1_m: me.x_m + p.max_r_m * p.reach_factor + 2.0 * p.max_step_m(),
             y0_m: y_m - reach_y_m,
@@ -144,20 +149,12 @@ impl Near {
 
 /// [`bound_at`] on any waterway, at any time in the step.
 #[inline(never)]
-fn general_bound_at(
-    ships: &[Ship],
-    grid: &Grid,
-    p: &MotionParams,
-    idx: usize,
-    y_m: f64,
-    earlier_only: bool,
-    near: &Near,
-) -> f64 {
-    let me = &ships[idx];
+fn general_bound_at(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, q: &Query) -> f64 {
+    let (me, y_m) = (&ships[idx], q.y_m);
     let ahead = |other: &GridItem| other.x_m >= me.x_m && other.index as usize != idx;
     let mut bound = f64::INFINITY;
-    grid.for_each_near(near.x0_m, near.x1_m, near.y0_m, near.y1_m, |other| {
-        let counts = if earlier_only {
+    grid.for_each_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |other| {
+        let counts = if q.earlier_only {
             (other.index as usize) < idx
         } else {
             ahead(other)
