@@ -119,10 +119,11 @@ impl PlacedArea {
     }
 
     /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, without its
-    /// screening test: the division is made for every ship. Among the ships ahead of
-    /// a follower nearly all are within `s` across, and there the test
-    /// costs more than the division it would skip (measured in the step
-    /// benches); in the entry search, where many are not, it is cheaper.
+    /// screening test: the division is made for every ship. Nearly every
+    /// ship ahead of a follower in the forward query is within `s` across,
+    /// and there the test costs more than the division it would skip (in
+    /// the step's instruction counts); in the entry search, where many are
+    /// not, the screened form is the cheaper one.
     #[inline(always)]
     pub fn max_follower_bow_x_unscreened_m(&self, y_m: f64, own_s_m: f64) -> f64 {
         self.edge_or_level_bound_m(y_m - self.y_m, own_s_m)

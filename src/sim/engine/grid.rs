@@ -177,7 +177,8 @@ impl Grid {
     /// The ships [`Grid::for_each_near`] visits, as the runs of `items`
     /// they are stored in: one per column of cells. Inlined into each
     /// query, so that the run loop and the query's own work are compiled
-    /// as one (a call per query cost about 6 % of a step).
+    /// as one (a call per query cost about 6 % of a step's
+    /// instructions).
     #[inline(always)]
     pub fn for_each_run_near(
         &self,
