@@ -289,6 +289,8 @@ mod tests {
         ships.extend([ship_at(2190.0, 30.0), ship_at(2210.0, 115.0)]);
         ships.extend([ship_at(2590.0, 115.0), ship_at(2610.0, 30.0)]);
         ships.extend([ship_at(3010.0, 30.0), ship_at(3020.0, 115.0)]);
+        // And a pair across into the last column.
+        ships.extend([ship_at(4990.0, 500.0), ship_at(5010.0, 520.0)]);
         let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
         grid.rebuild(&ships);
         let mut pairs = Vec::new();
