@@ -218,7 +218,8 @@ impl Grid {
         for cx in 0..self.cells_x {
             let base = cx * cells_y;
             let here = &self.starts[base..=base + cells_y];
-            let next = self.starts.get(base + cells_y..=base + 2 * cells_y);
+            let next =
+                (cx + 1 < self.cells_x).then(|| &self.starts[base + cells_y..=base + 2 * cells_y]);
             for slot in here[0] as usize..here[cells_y] as usize {
                 let a = &self.items[slot];
                 let cy = a.cell as usize - base;
@@ -227,9 +228,7 @@ impl Grid {
                 for b in &self.items[slot + 1..here[hi + 1] as usize] {
                     visit(a, b);
                 }
-                if cx + 1 < self.cells_x
-                    && let Some(next) = next
-                {
+                if let Some(next) = next {
                     for b in &self.items[next[lo] as usize..next[hi + 1] as usize] {
                         visit(a, b);
                     }
