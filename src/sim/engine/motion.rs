@@ -104,7 +104,7 @@ fn bound_at(
     let mut least = [f64::INFINITY; 2];
     grid.for_each_run_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |run| {
         least_of_run(&mut least, run, move |other| {
-            if other.x_m >= me_x_m && other.index != me_index {
+            if is_ahead(other, me_x_m, me_index) {
                 other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m)
             } else {
                 f64::INFINITY
@@ -151,13 +151,12 @@ impl Query {
 #[inline(never)]
 fn general_bound_at(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, q: &Query) -> f64 {
     let (me, y_m) = (&ships[idx], q.y_m);
-    let ahead = |other: &GridItem| other.x_m >= me.x_m && other.index as usize != idx;
     let mut bound = f64::INFINITY;
     grid.for_each_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |other| {
         let counts = if q.earlier_only {
             (other.index as usize) < idx
         } else {
-            ahead(other)
+            is_ahead(other, me.x_m, idx as u32)
         };
         if counts {
             let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
@@ -183,6 +182,13 @@ fn general_bound_at(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, q
         }
     });
     bound
+}
+
+/// Whether `other` counts as ahead of the follower with bow `me_x_m` and
+/// index `me_index`: at or ahead of its bow, and not the follower itself.
+#[inline(always)]
+fn is_ahead(other: &GridItem, me_x_m: f64, me_index: u32) -> bool {
+    other.x_m >= me_x_m && other.index != me_index
 }
 
 /// Lowers two running minima to the least `bound(item)` of a run of the
