@@ -15,6 +15,7 @@ pub mod escape;
 pub mod grid;
 pub mod motion;
 pub mod plane;
+pub mod ship_list;
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -25,6 +26,7 @@ use self::grid::Grid;
 use self::motion::{
     Around, MotionParams, choose_move, safe_entry_speed_mps, sort_front_to_back, steered_move,
 };
+use self::ship_list::ShipList;
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
@@ -83,7 +85,7 @@ pub struct Simulation {
     scenario: Scenario,
     factory: ShipFactory,
     motion: MotionParams,
-    ships: Vec<Ship>,
+    ships: ShipList,
     grid: Grid,
     queue: Queue,
     planner: EntryPlanner,
@@ -200,7 +202,7 @@ impl Simulation {
             scenario: scenario.clone(),
             factory,
             motion,
-            ships: Vec::new(),
+            ships: ShipList::default(),
             queue,
             arrivals_rng,
             particulars_rng: stream(scenario.seed, streams::PARTICULARS),
@@ -368,13 +370,16 @@ impl Simulation {
         // that enter are settled after.
         let spec = self.scenario.measure;
         let mut sample = RegionSums::default();
-        for idx in 0..self.ships.len() {
-            let x0_m = self.ships[idx].x_m;
+        // The ships present as one slice, borrowed once: through the list's
+        // `deref` at each use, the slice would be made again for every ship.
+        let ships: &mut [Ship] = &mut self.ships;
+        for idx in 0..ships.len() {
+            let x0_m = ships[idx].x_m;
             // The new bow position, kept in locals for the grid and the gates:
             // reading it back from the ship just written would stall (the two
             // stores cannot forward to one wider load).
             let (x1_m, y1_m) = if steered {
-                let mut m = steered_move(&self.ships, &self.grid, &self.motion, idx, &around);
+                let mut m = steered_move(ships, &self.grid, &self.motion, idx, &around);
                 // On a fairway that bends, every move is checked in the plane:
                 // near an arc the curvilinear plan is not the rule, and a ship
                 // cut back there stops harder than the ships behind planned
@@ -382,18 +387,12 @@ impl Simulation {
                 if let Some(path) = self.motion.path.as_deref().filter(|w| w.has_bends()) {
                     let planned = m;
                     let hard;
-                    (m, hard) = plane::steered_back_off(
-                        &self.ships,
-                        &self.grid,
-                        &self.motion,
-                        path,
-                        idx,
-                        m,
-                    );
+                    (m, hard) =
+                        plane::steered_back_off(ships, &self.grid, &self.motion, path, idx, m);
                     self.counters.hard_stops += u64::from(hard);
                     self.counters.cutbacks += u64::from(planned != m);
                 }
-                let ship = &mut self.ships[idx];
+                let ship = &mut ships[idx];
                 ship.x_m += m.advance_m;
                 ship.y_m = m.y_m;
                 ship.speed_mps = m.speed_mps;
@@ -403,7 +402,7 @@ impl Simulation {
             } else {
                 if let Some(path) = &self.motion.path {
                     // The band over the hull and the bow's place now.
-                    let ship = &mut self.ships[idx];
+                    let ship = &mut ships[idx];
                     let (lo, hi) =
                         path.band_y_m(ship.x_m - ship.loa_m, ship.x_m, ship.bank_clearance_m);
                     // A band that holds no y, or no longer the ship's own
@@ -427,7 +426,7 @@ impl Simulation {
                     ship.y_min_m = lo;
                     ship.y_max_m = hi;
                 }
-                let mut chosen = choose_move(&self.ships, &self.grid, &self.motion, idx);
+                let mut chosen = choose_move(ships, &self.grid, &self.motion, idx);
                 // Only near an arc does the plane differ from the engine's
                 // coordinates: on one straight leg the curvilinear rule is it.
                 let reach_m = self.motion.max_r_m * self.motion.reach_factor
@@ -438,11 +437,10 @@ impl Simulation {
                     .as_deref()
                     .filter(|w| w.centreline().bends_within(x0_m - reach_m, x0_m + reach_m))
                 {
-                    chosen =
-                        plane::back_off(&self.ships, &self.grid, &self.motion, path, idx, chosen);
+                    chosen = plane::back_off(ships, &self.grid, &self.motion, path, idx, chosen);
                 }
                 let x1_m = x0_m + chosen.advance_m;
-                let ship = &mut self.ships[idx];
+                let ship = &mut ships[idx];
                 ship.x_m = x1_m;
                 ship.y_m = chosen.y_m;
                 ship.speed_mps = chosen.advance_m / dt_s;
@@ -451,21 +449,21 @@ impl Simulation {
             self.grid.update(idx, x1_m, y1_m);
             // Ships past the end leave before the step's sample.
             if spec.in_region(x1_m) && x1_m < length_m {
-                sample.add_ship(&self.ships[idx]);
+                sample.add_ship(&ships[idx]);
             }
             in_order &= ahead_x1_m >= x1_m;
             ahead_x1_m = x1_m;
             for (k, &g_m) in self.scenario.gates_m.iter().skip(1).enumerate() {
                 if let Some(t_s) = crossing_time_s(x0_m, x1_m, g_m, t0_s, dt_s) {
                     self.other_gate_times_s[k].push(t_s);
-                    self.records.crossing(self.ships[idx].id, g_m, t_s);
+                    self.records.crossing(ships[idx].id, g_m, t_s);
                 }
             }
             if let Some(t_s) = crossing_time_s(x0_m, x1_m, length_m, t0_s, dt_s) {
-                self.records.exit(self.ships[idx].id, t_s);
+                self.records.exit(ships[idx].id, t_s);
             }
             if let Some(t_s) = crossing_time_s(x0_m, x1_m, gate_x_m, t0_s, dt_s) {
-                let ship = &self.ships[idx];
+                let ship = &ships[idx];
                 self.records.gate(ship.id, t_s);
                 self.records.crossing(ship.id, gate_x_m, t_s);
                 self.crossings.push(Crossing {
@@ -487,7 +485,7 @@ impl Simulation {
     fn remove_exited(&mut self) {
         let length_m = self.scenario.fairway.length_m;
         let gone = self.ships.iter().take_while(|s| s.x_m >= length_m).count();
-        self.ships.drain(..gone);
+        self.ships.remove_front(gone);
         self.counters.exited += gone as u64;
     }
 
