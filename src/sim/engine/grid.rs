@@ -54,6 +54,10 @@ pub struct Grid {
     inv_cell_y: f64,
     cells_x: usize,
     cells_y: usize,
+    /// The last column and the last row, as `f64`: ships beyond the grid
+    /// fall in them.
+    last_column: f64,
+    last_row: f64,
     /// `starts[c]..starts[c + 1]` indexes `items` for cell `c` (one more
     /// entry at the end serves the rebuild).
     starts: Vec<u32>,
@@ -78,22 +82,26 @@ impl Grid {
             inv_cell_y: 1.0 / cell_y_m,
             cells_x,
             cells_y,
+            last_column: (cells_x - 1) as f64,
+            last_row: (cells_y - 1) as f64,
             starts: vec![0; cells_x * cells_y + 2],
             ..Self::default()
         }
     }
 
-    // `as u32` saturates negative values (and NaN) to 0, so no `max(0.0)`
-    // is needed, and values past `u32::MAX` to it, so the `min` still gives
-    // the last cell. The counts of columns and of rows fit in a `u32` (the
-    // domain's longest fairway is 10⁶ one-metre cells, its widest 3·10⁵
-    // rows), and the conversion is shorter than through `usize`.
+    // The last cell is taken in `f64`, before the conversion: one
+    // instruction (`minsd`), where a minimum after it took three. `as u32`
+    // saturates negative values to 0, so no `max(0.0)` is needed. The
+    // counts of columns and of rows fit in a `u32` (the domain's longest
+    // fairway is 10⁶ one-metre cells, its widest 3·10⁵ rows), and the
+    // conversion is shorter than through `usize`. A position that is NaN,
+    // which no ship has, would fall in the last cell.
     fn column(&self, x_m: f64) -> usize {
-        ((x_m * self.inv_cell_x) as u32).min(self.cells_x as u32 - 1) as usize
+        at_most(x_m * self.inv_cell_x, self.last_column) as u32 as usize
     }
 
     fn row(&self, y_m: f64) -> usize {
-        (((y_m - self.y0_m) * self.inv_cell_y) as u32).min(self.cells_y as u32 - 1) as usize
+        at_most((y_m - self.y0_m) * self.inv_cell_y, self.last_row) as u32 as usize
     }
 
     /// The cell of a bow at `(x_m, y_m)`.
@@ -195,6 +203,12 @@ impl Grid {
             visit(&self.items[first..last]);
         }
     }
+}
+
+/// `value`, or `limit` where `value` is not below it (a single `minsd`).
+#[inline(always)]
+fn at_most(value: f64, limit: f64) -> f64 {
+    if value < limit { value } else { limit }
 }
 
 impl Grid {
