@@ -56,6 +56,18 @@ impl MotionParams {
 /// other ship whose bow is at or ahead of its own (current positions).
 /// A merging ship also keeps behind what it would meet at its merge `y`.
 pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, y_m: f64) -> f64 {
+    forward_bound_inlined_m(ships, grid, p, idx, y_m)
+}
+
+/// [`forward_bound_m`], inlined into the caller.
+#[inline(always)]
+fn forward_bound_inlined_m(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    y_m: f64,
+) -> f64 {
     let mut bound = bound_at(ships, grid, p, idx, y_m, false);
     if let Some(path) = &p.path {
         let me = &ships[idx];
@@ -93,25 +105,26 @@ fn bound_at(
     earlier_only: bool,
 ) -> f64 {
     let me = &ships[idx];
-    let q = Query::of(p, me, y_m, earlier_only);
     if p.path.is_some() || earlier_only {
-        return general_bound_at(ships, grid, p, idx, &q);
+        return general_bound_at(ships, grid, p, idx, &Query::of(p, me, y_m, earlier_only));
     }
     // A straight fairway of one width: the ships ahead and their areas.
     // The follower's values by copy: read through a reference, they would
     // be loaded again for each ship.
     let (me_x_m, me_s_m, me_index) = (me.x_m, me.s_m, idx as u32);
-    let mut least = [f64::INFINITY; 2];
+    let q = Query::of(p, me, y_m, earlier_only);
+    let mut least = f64::INFINITY;
     grid.for_each_run_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |run| {
-        least_of_run(&mut least, run, move |other| {
+        for other in run {
             if is_ahead(other, me_x_m, me_index) {
-                other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m)
-            } else {
-                f64::INFINITY
+                least = lower(
+                    least,
+                    other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m),
+                );
             }
-        });
+        }
     });
-    lower(least[0], least[1])
+    least
 }
 
 /// A query of [`bound_at`]: the follower's `y_m`, whether only the ships
@@ -129,7 +142,15 @@ struct Query {
 impl Query {
     #[inline(always)]
     fn of(p: &MotionParams, me: &Ship, y_m: f64, earlier_only: bool) -> Query {
-        let mut reach_y_m = p.max_s_m.max(me.s_m) * p.reach_factor + p.lateral_step_m();
+        // The wider of the fleet's largest area and the follower's own, by
+        // a comparison (`f64::max` also handles NaN, which no `s` is: six
+        // instructions for one).
+        let widest_s_m = if me.s_m > p.max_s_m {
+            me.s_m
+        } else {
+            p.max_s_m
+        };
+        let mut reach_y_m = widest_s_m * p.reach_factor + p.lateral_step_m();
         if let Some(path) = &p.path {
             // A merging ship's swept area reaches as far across as its merge.
             reach_y_m += path.width().max_m();
@@ -191,21 +212,6 @@ fn is_ahead(other: &GridItem, me_x_m: f64, me_index: u32) -> bool {
     other.x_m >= me_x_m && other.index != me_index
 }
 
-/// Lowers two running minima to the least `bound(item)` of a run of the
-/// grid. The run is taken in pairs, one to each minimum: the bounds of a
-/// pair are independent, and neither waits on the other's comparison.
-#[inline(always)]
-fn least_of_run(least: &mut [f64; 2], run: &[GridItem], bound: impl Fn(&GridItem) -> f64) {
-    let mut pairs = run.chunks_exact(2);
-    for pair in &mut pairs {
-        least[0] = lower(least[0], bound(&pair[0]));
-        least[1] = lower(least[1], bound(&pair[1]));
-    }
-    for item in pairs.remainder() {
-        least[0] = lower(least[0], bound(item));
-    }
-}
-
 /// The smaller of two bounds, the first when they are equal.
 #[inline(always)]
 fn lower(bound_m: f64, b_m: f64) -> f64 {
@@ -262,7 +268,8 @@ pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) ->
     if let Some(m) = merge_move(ships, grid, p, idx) {
         return m;
     }
-    let straight_m = (forward_bound_m(ships, grid, p, idx, me.y_m) - me.x_m).clamp(0.0, desired_m);
+    let straight_m =
+        (forward_bound_inlined_m(ships, grid, p, idx, me.y_m) - me.x_m).clamp(0.0, desired_m);
     let mut best = Move {
         advance_m: straight_m,
         y_m: me.y_m,
