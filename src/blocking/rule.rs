@@ -39,10 +39,13 @@ impl PlacedArea {
     /// assert!(!area.contains(101.0, 0.0)); // ahead of the bow
     /// ```
     pub fn contains(&self, x_m: f64, y_m: f64) -> bool {
-        let xi = x_m - self.x_m;
-        if xi > 0.0 {
+        // Ahead of the bow, by comparing the positions themselves (as
+        // `ξ > 0` is, exactly): where the caller has already compared them,
+        // as the audit has, the compiler drops this test.
+        if x_m > self.x_m {
             return false;
         }
+        let xi = x_m - self.x_m;
         let eta = y_m - self.y_m;
         // A point at least a semi-axis off is outside, and needs no
         // division: |ξ| ≥ r gives |ξ|/r ≥ 1 exactly (division rounds

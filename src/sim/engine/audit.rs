@@ -9,10 +9,20 @@ use crate::model::frame::Heading;
 use crate::scenario::Dynamics;
 
 /// How many of the two bows lie inside the other's area, for aligned areas
-/// (the kinematic model): only the ship behind can be inside the other's.
+/// (the kinematic model): only the ship behind can be inside the other's,
+/// and either when they are level. Inlined into the pair loop, with the
+/// order of the two bows tested once.
+#[inline(always)]
 fn pair_intrudes(a: &GridItem, b: &GridItem) -> u64 {
-    u64::from(a.x_m <= b.x_m && b.area().contains(a.x_m, a.y_m))
-        + u64::from(b.x_m <= a.x_m && a.area().contains(b.x_m, b.y_m))
+    let inside =
+        |bow: &GridItem, area: &GridItem| u64::from(area.area().contains(bow.x_m, bow.y_m));
+    if a.x_m < b.x_m {
+        inside(a, b)
+    } else if b.x_m < a.x_m {
+        inside(b, a)
+    } else {
+        inside(a, b) + inside(b, a)
+    }
 }
 
 /// The same with each area turned by its ship's heading (`headings[i]` is
