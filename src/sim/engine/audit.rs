@@ -76,3 +76,71 @@ pub fn count_band_violations(ships: &[Ship], waterway: &Waterway) -> u64 {
         })
         .count() as u64
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ship_at(id: u64, x_m: f64, y_m: f64, r_m: f64, s_m: f64) -> Ship {
+        Ship {
+            y_m,
+            r_m,
+            s_m,
+            ..Ship::for_tests(id, x_m, 0.0)
+        }
+    }
+
+    fn counted(ships: &[Ship], dynamics: Dynamics) -> u64 {
+        let mut grid = Grid::new(2000.0, 400.0, 200.0, 100.0);
+        grid.rebuild(ships);
+        count_intrusions(&grid, ships, dynamics)
+    }
+
+    #[test]
+    fn level_bows_intrude_both_ways_and_a_bow_behind_into_each_area_it_is_in() {
+        // Areas 50 m long and 20 m across. A and B level, 10 m apart: each
+        // bow is in the other's area, (0/50)² + (10/20)² = 0.25 < 1. C 40 m
+        // behind: in A's, (40/50)² = 0.64, and in B's, 0.64 + 0.25 = 0.89.
+        // D 40 m behind and 16 m off A: in A's (0.64 + 0.64 = 1.28) no, in
+        // B's (0.64 + 0.09 = 0.73) yes. C and D are level and 16 m apart:
+        // each in the other's, (16/20)² = 0.64. A and B, ahead, are in
+        // neither of theirs: 2 + 2 + 1 + 2 = 7.
+        let mut ships = [
+            ship_at(0, 100.0, 200.0, 50.0, 20.0),
+            ship_at(1, 100.0, 210.0, 50.0, 20.0),
+            ship_at(2, 60.0, 200.0, 50.0, 20.0),
+            ship_at(3, 60.0, 216.0, 50.0, 20.0),
+            ship_at(4, 1900.0, 50.0, 50.0, 20.0),
+        ];
+        assert_eq!(counted(&ships, Dynamics::Kinematic), 7);
+        // A heading on a ship far from the others: the Nomoto audit turns
+        // every area, and counts the same.
+        ships[4].steering.heading_rad = 0.1;
+        assert_eq!(counted(&ships, Dynamics::Nomoto), 7);
+    }
+
+    #[test]
+    fn intrusions_are_counted_as_a_scan_of_every_ordered_pair_counts_them() {
+        // A dense tangle on a coarse raster, so that many bows are level
+        // and many lie in other areas, with areas of three sizes.
+        let ships: Vec<Ship> = (0..400)
+            .map(|k| {
+                let (x_m, y_m) = ((k * 37 % 80) as f64 * 25.0, (k * 53 % 40) as f64 * 10.0);
+                let (r_m, s_m) = [(200.0, 100.0), (120.0, 60.0), (60.0, 25.0)][k as usize % 3];
+                ship_at(k, x_m, y_m, r_m, s_m)
+            })
+            .collect();
+        let mut scan = 0;
+        let mut level = 0;
+        for (i, a) in ships.iter().enumerate() {
+            for (j, b) in ships.iter().enumerate() {
+                if i != j && b.area().contains(a.x_m, a.y_m) {
+                    scan += 1;
+                    level += u64::from(a.x_m == b.x_m);
+                }
+            }
+        }
+        assert!(scan > 1000 && level > 100, "{scan} {level}");
+        assert_eq!(counted(&ships, Dynamics::Kinematic), scan);
+    }
+}
