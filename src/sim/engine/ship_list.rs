@@ -76,16 +76,22 @@ mod tests {
         Ship::for_tests(id, 0.0, 0.0)
     }
 
+    /// A list of `count` ships, ids `0..count`.
+    fn list_of(count: u64) -> ShipList {
+        let mut list = ShipList::default();
+        for id in 0..count {
+            list.push(ship(id));
+        }
+        list
+    }
+
     fn ids(list: &ShipList) -> Vec<u64> {
         list.iter().map(|s| s.id).collect()
     }
 
     #[test]
     fn removed_ships_are_gone_and_inserts_land_among_the_ships_present() {
-        let mut list = ShipList::default();
-        for id in 0..10 {
-            list.push(ship(id));
-        }
+        let mut list = list_of(10);
         list.remove_front(3);
         assert_eq!(ids(&list), [3, 4, 5, 6, 7, 8, 9]);
         list.insert(1, ship(100));
@@ -101,10 +107,7 @@ mod tests {
 
     #[test]
     fn ships_that_left_are_removed_once_they_are_a_sixty_fourth_of_the_storage() {
-        let mut list = ShipList::default();
-        for id in 0..640 {
-            list.push(ship(id));
-        }
+        let mut list = list_of(640);
         // 9 of 640 is less than a 64th: kept, and skipped.
         list.remove_front(9);
         assert_eq!((list.left, list.all.len()), (9, 640));
@@ -117,9 +120,7 @@ mod tests {
     #[test]
     #[should_panic(expected = "3 ships removed of 2")]
     fn removing_more_ships_than_are_present_panics() {
-        let mut list = ShipList::default();
-        list.push(ship(0));
-        list.push(ship(1));
+        let mut list = list_of(2);
         list.remove_front(3);
     }
 }
