@@ -43,14 +43,12 @@ fn pair_intrudes_turned(a: &GridItem, b: &GridItem, headings: &[Heading]) -> u64
 /// (the Nomoto dynamics); kinematic ships never turn, and their headings
 /// are not read.
 pub fn count_intrusions(grid: &Grid, ships: &[Ship], dynamics: Dynamics) -> u64 {
-    let mut count = 0;
     if dynamics == Dynamics::Kinematic || ships.iter().all(|s| s.steering.heading_rad == 0.0) {
-        grid.for_each_neighbour_pair(|a, b| count += pair_intrudes(a, b));
+        grid.sum_over_neighbour_pairs(pair_intrudes)
     } else {
         let headings: Vec<Heading> = ships.iter().map(Ship::heading).collect();
-        grid.for_each_neighbour_pair(|a, b| count += pair_intrudes_turned(a, b, &headings));
+        grid.sum_over_neighbour_pairs(|a, b| pair_intrudes_turned(a, b, &headings))
     }
-    count
 }
 
 /// Ships whose bow is outside their allowed band (bank clearance).

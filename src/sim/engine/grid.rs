@@ -223,32 +223,50 @@ impl Grid {
     /// is taken once. Cells are stored column by column, so both sets are
     /// one contiguous run of `items` each, and empty cells cost nothing.
     pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
+        self.sum_over_neighbour_pairs(|a, b| {
+            visit(a, b);
+            0
+        });
+    }
+
+    /// The sum of `value(a, b)` over the pairs
+    /// [`Grid::for_each_neighbour_pair`] visits, in the same order: the
+    /// audit's count, kept in a register rather than stored through a
+    /// captured reference once per ship.
+    pub fn sum_over_neighbour_pairs(
+        &self,
+        mut value: impl FnMut(&GridItem, &GridItem) -> u64,
+    ) -> u64 {
         let cells_y = self.cells_y;
         let k = ROWS_PER_AREA;
+        let items = &self.items[..];
+        let mut sum = 0;
         // Column by column, so that a ship's row is its cell less the
         // column's first: no division per ship. Each column's offsets
         // (with the next column's first) and the next column's are sliced
-        // once, so that a row's offset needs no check of its own.
+        // once, and a row's last offset is taken at most at the slice's
+        // end, so that neither needs a check of its own.
         for cx in 0..self.cells_x {
             let base = cx * cells_y;
             let here = &self.starts[base..=base + cells_y];
             let next =
                 (cx + 1 < self.cells_x).then(|| &self.starts[base + cells_y..=base + 2 * cells_y]);
-            for slot in here[0] as usize..here[cells_y] as usize {
-                let a = &self.items[slot];
+            let (first, end) = (here[0] as usize, here[cells_y] as usize);
+            for (slot, a) in (first..end).zip(&items[first..end]) {
                 let cy = a.cell as usize - base;
-                let (lo, hi) = (cy.saturating_sub(k), (cy + k).min(cells_y - 1));
+                let (lo, past) = (cy.saturating_sub(k), (cy + k + 1).min(cells_y));
                 // This column after `a`, up to `k` rows above it.
-                for b in &self.items[slot + 1..here[hi + 1] as usize] {
-                    visit(a, b);
+                for b in &items[slot + 1..here[past] as usize] {
+                    sum += value(a, b);
                 }
                 if let Some(next) = next {
-                    for b in &self.items[next[lo] as usize..next[hi + 1] as usize] {
-                        visit(a, b);
+                    for b in &items[next[lo] as usize..next[past] as usize] {
+                        sum += value(a, b);
                     }
                 }
             }
         }
+        sum
     }
 }
 

@@ -113,10 +113,16 @@ fn bound_at(
     // be loaded again for each ship.
     let (me_x_m, me_s_m, me_index) = (me.x_m, me.s_m, idx as u32);
     let q = Query::of(p, me, y_m, earlier_only);
+    // Ships beyond the rectangle's far end are skipped, before their
+    // division and root: their bound, above `x1 − r − margin`, is more than
+    // two largest steps ahead of the follower, so it changes no move (every
+    // caller caps the advance at the ship's desired step), and which of
+    // them a query met depended only on where the cells' boundaries fell.
+    let x1_m = q.x1_m;
     let mut least = f64::INFINITY;
     grid.for_each_run_near(q.x0_m, q.x1_m, q.y0_m, q.y1_m, |run| {
         for other in run {
-            if is_ahead(other, me_x_m, me_index) {
+            if is_ahead(other, me_x_m, me_index) && other.x_m <= x1_m {
                 least = lower(
                     least,
                     other.area().max_follower_bow_x_unscreened_m(y_m, me_s_m),
