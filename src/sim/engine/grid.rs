@@ -244,8 +244,7 @@ impl Grid {
         // Column by column, so that a ship's row is its cell less the
         // column's first: no division per ship. Each column's offsets
         // (with the next column's first) and the next column's are sliced
-        // once, and a row's last offset is taken at most at the slice's
-        // end, so that neither needs a check of its own.
+        // once; a ship's rows end at most at the slice's end.
         for cx in 0..self.cells_x {
             let base = cx * cells_y;
             let here = &self.starts[base..=base + cells_y];

@@ -55,11 +55,17 @@ impl MotionParams {
 /// Largest bow position for ship `idx` at lateral position `y_m`, given every
 /// other ship whose bow is at or ahead of its own (current positions).
 /// A merging ship also keeps behind what it would meet at its merge `y`.
+/// Ships too far ahead to bind any step may be left out: the bound is
+/// exact wherever it lies more than the boundary margin short of two of
+/// the fleet's largest steps ahead of the bow.
 pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, y_m: f64) -> f64 {
     forward_bound_inlined_m(ships, grid, p, idx, y_m)
 }
 
-/// [`forward_bound_m`], inlined into the caller.
+/// [`forward_bound_m`], inlined into the caller: the move choice's first
+/// call, made for every ship-update, so that it costs no frame of its own
+/// (3.5 % of a step's instructions); the shifts to either side call
+/// [`forward_bound_m`].
 #[inline(always)]
 fn forward_bound_inlined_m(
     ships: &[Ship],
