@@ -38,7 +38,7 @@ fn pair_intrudes_turned(a: &GridItem, b: &GridItem, headings: &[Heading]) -> u64
 /// Number of ordered pairs `(i, j)` with ship `i`'s bow inside ship `j`'s
 /// area. `grid` must have been rebuilt from the current positions, and
 /// made for areas at least as large as every area. Each unordered pair of
-/// ships in neighbouring cells ([`Grid::for_each_neighbour_pair`]) is
+/// ships in neighbouring cells ([`Grid::sum_over_neighbour_pairs`]) is
 /// tested once. Areas turn with the ships' headings when any ship has one
 /// (the Nomoto dynamics); kinematic ships never turn, and their headings
 /// are not read.

@@ -212,27 +212,18 @@ fn at_most(value: f64, limit: f64) -> f64 {
 }
 
 impl Grid {
-    /// Calls `visit(a, b)` once for every unordered pair of ships whose
+    /// The sum of `value(a, b)` over every unordered pair of ships whose
     /// cells lie in the same or the next column and at most
-    /// [`ROWS_PER_AREA`] rows apart. With cells of an area along and that
-    /// fraction of one across, every pair that could intrude is among them.
+    /// [`ROWS_PER_AREA`] rows apart, each pair once: with cells of an area
+    /// along and that fraction of one across, every pair that could
+    /// intrude is among them. The audits' counts; the sum is kept in a
+    /// register, not stored through a captured reference after each ship.
     ///
     /// Each ship is paired with the ships after it in its column up to
     /// `ROWS_PER_AREA` rows above it, and with those of the next column up
     /// to that many rows either way: half the neighbourhood, so each pair
     /// is taken once. Cells are stored column by column, so both sets are
     /// one contiguous run of `items` each, and empty cells cost nothing.
-    pub fn for_each_neighbour_pair(&self, mut visit: impl FnMut(&GridItem, &GridItem)) {
-        self.sum_over_neighbour_pairs(|a, b| {
-            visit(a, b);
-            0
-        });
-    }
-
-    /// The sum of `value(a, b)` over the pairs
-    /// [`Grid::for_each_neighbour_pair`] visits, in the same order: the
-    /// audit's count, kept in a register rather than stored through a
-    /// captured reference once per ship.
     pub fn sum_over_neighbour_pairs(
         &self,
         mut value: impl FnMut(&GridItem, &GridItem) -> u64,
@@ -324,9 +315,10 @@ mod tests {
         let mut grid = Grid::new(5000.0, 1000.0, 200.0, 110.0);
         grid.rebuild(&ships);
         let mut pairs = Vec::new();
-        grid.for_each_neighbour_pair(|a, b| {
+        grid.sum_over_neighbour_pairs(|a, b| {
             let (i, j) = (a.index.min(b.index), a.index.max(b.index));
             pairs.push((i, j));
+            0
         });
         let n = pairs.len();
         pairs.sort();

@@ -251,12 +251,10 @@ pub fn count_plane_intrusions(grid: &Grid, ships: &[Ship], waterway: &Waterway) 
         .iter()
         .map(|s| PlaneArea::of_ship(waterway, s))
         .collect();
-    let mut count = 0;
-    grid.for_each_neighbour_pair(|a, b| {
+    grid.sum_over_neighbour_pairs(|a, b| {
         let (a, b) = (&areas[a.index as usize], &areas[b.index as usize]);
-        count += u64::from(a.holds(b)) + u64::from(b.holds(a));
-    });
-    count
+        u64::from(a.holds(b)) + u64::from(b.holds(a))
+    })
 }
 
 #[cfg(test)]
