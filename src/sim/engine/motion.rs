@@ -274,15 +274,23 @@ pub struct Move {
 /// Chooses ship `idx`'s move: straight ahead as far as allowed, or, when
 /// held below `V0` and lateral moves are on, the better of a shift to either
 /// side (ties to the lower `y`).
+///
+/// Inlined into the move loop, with the shifts and the merge step called:
+/// the loop then keeps its values in registers across the straight query,
+/// which a call would make it save and reload (5 % of a step's
+/// instructions). Inlined with the shifts, as tried before, it was slower.
+#[inline(always)]
 pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
     let me = &ships[idx];
     let desired_m = me.desired_speed_mps * p.dt_s;
-    if let Some(m) = merge_move(ships, grid, p, idx) {
+    if me.merge_y_m.is_some()
+        && let Some(m) = merge_move(ships, grid, p, idx)
+    {
         return m;
     }
     let straight_m =
         (forward_bound_inlined_m(ships, grid, p, idx, me.y_m) - me.x_m).clamp(0.0, desired_m);
-    let mut best = Move {
+    let best = Move {
         advance_m: straight_m,
         y_m: me.y_m,
     };
@@ -292,6 +300,23 @@ pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) ->
     if straight_m >= desired_m - slack_m || p.lateral_speed_mps <= 0.0 {
         return best;
     }
+    shifted_move(ships, grid, p, idx, best, slack_m)
+}
+
+/// The better of `best` (straight ahead, held) and a shift to either side.
+/// Called, not inlined: most updates are not held, and their path through
+/// [`choose_move`] stays small enough to inline.
+#[inline(never)]
+fn shifted_move(
+    ships: &[Ship],
+    grid: &Grid,
+    p: &MotionParams,
+    idx: usize,
+    mut best: Move,
+    slack_m: f64,
+) -> Move {
+    let me = &ships[idx];
+    let desired_m = me.desired_speed_mps * p.dt_s;
     for side in [-1.0, 1.0] {
         let y_m = me.clamp_y_m(me.y_m + side * p.lateral_step_m());
         if y_m == me.y_m {
@@ -314,6 +339,7 @@ pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) ->
 /// A merging ship's step towards its merge `y`, if the rule allows one:
 /// it shifts across whenever it can, held or not, as far as the step takes
 /// it without passing the merge `y`.
+#[inline(never)]
 fn merge_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Option<Move> {
     let me = &ships[idx];
     let merge_y_m = me.merge_y_m?;
