@@ -11,11 +11,14 @@
 #
 # Speed: the `mutants` profile (Cargo.toml) is the release build without
 # debug info and with incremental compilation, so a one-line mutant rebuilds
-# in about 3 s instead of 30 s; nextest runs the unit and integration tests
-# in about 6 s and stops at the first failure. Doc tests are not run (nextest
-# does not run them; each compiles on its own and they cost 30 s a mutant),
+# in about 5 s instead of 30 s; nextest runs the unit and integration tests
+# and stops at the first failure, so a caught mutant costs a few seconds and
+# a missed one the whole suite, about 45 s (34 s of it one test, the
+# closed-loop check of the observed-area ("hole") estimator). Doc tests are
+# not run (nextest does not run them; each compiles on its own and they
+# cost 30 s a mutant),
 # so a mutant only a doc test would catch counts as missed. On a 2-core
-# machine one mutant costs about 10 s.
+# machine one mutant costs 10–50 s: 63 mutants of `motion.rs` took 28 min.
 # Needs `cargo install cargo-mutants cargo-nextest --locked`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
