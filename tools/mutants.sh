@@ -16,9 +16,9 @@
 # a missed one the whole suite, about 45 s (34 s of it one test, the
 # closed-loop check of the observed-area ("hole") estimator). Doc tests are
 # not run (nextest does not run them; each compiles on its own and they
-# cost 30 s a mutant),
-# so a mutant only a doc test would catch counts as missed. On a 2-core
-# machine one mutant costs 10–50 s: 63 mutants of `motion.rs` took 28 min.
+# cost 30 s a mutant), so a mutant only a doc test would catch counts as
+# missed. On a 2-core machine one mutant costs 10–50 s: 63 mutants of
+# `motion.rs` took 28 min.
 # Needs `cargo install cargo-mutants cargo-nextest --locked`.
 set -euo pipefail
 cd "$(dirname "$0")/.."

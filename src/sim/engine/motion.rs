@@ -283,6 +283,9 @@ pub struct Move {
 pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
     let me = &ships[idx];
     let desired_m = me.desired_speed_mps * p.dt_s;
+    // `merge_move` reads the merge `y` again; tested here too, its call
+    // stays off the path of the ships that do not merge (passing the `y`
+    // in instead made the step 1 % more instructions).
     if me.merge_y_m.is_some()
         && let Some(m) = merge_move(ships, grid, p, idx)
     {
