@@ -6,7 +6,7 @@ use anyhow::Result;
 use clap::Args;
 use fairway::model::domain;
 use fairway::report::headway_table::render;
-use fairway::study::headway::headway_row;
+use fairway::study::headway::{check_length, headway_row};
 
 use super::{positive, print_json};
 
@@ -37,6 +37,7 @@ pub fn exec(args: &HeadwayArgs) -> Result<ExitCode> {
         domain::LPP_M
             .check(lpp_m)
             .map_err(|message| anyhow::anyhow!("--lpp {message}"))?;
+        check_length(lpp_m).map_err(|message| anyhow::anyhow!("--lpp {lpp_m}: {message}"))?;
     }
     let rows: Vec<_> = args
         .lpp_m

@@ -70,7 +70,7 @@ struct SweepArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Worker threads [default: 0, one per core, or RAYON_NUM_THREADS].
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, value_parser = threads)]
     threads: usize,
     /// Run only the tasks with task_id % N == I and write a shard into DIR/shards.
     #[arg(long, value_name = "I/N")]
@@ -85,6 +85,20 @@ struct SweepArgs {
     /// Test hook: abort the process after this many tasks, as a kill would.
     #[arg(long, hide = true)]
     abort_after_tasks: Option<u64>,
+}
+
+/// Most worker threads: far more than any machine's cores, so that a typo
+/// (`--threads 100000`) does not start a hundred thousand threads.
+const MAX_THREADS: usize = 1024;
+
+fn threads(text: &str) -> Result<usize, String> {
+    text.trim()
+        .parse::<usize>()
+        .ok()
+        .filter(|n| *n <= MAX_THREADS)
+        .ok_or_else(|| {
+            format!("`{text}` must be a whole number from 0 (one per core) to {MAX_THREADS}")
+        })
 }
 
 pub fn exec(cmd: &SweepCmd) -> Result<ExitCode> {

@@ -51,9 +51,23 @@ pub enum LengthError {
     /// Histogram bins are malformed.
     #[error("histogram: {reason}")]
     BadHistogram {
+        /// The key at fault: `lpp_edges_m` or `weights`.
+        key: &'static str,
         /// What is wrong, and what to change.
         reason: String,
     },
+}
+
+impl LengthError {
+    /// The key of the length table at fault, if one is.
+    pub fn key(&self) -> Option<&'static str> {
+        match self {
+            Self::NotPositive { key, .. } | Self::NotFinite { key, .. } => Some(key),
+            Self::EmptyRange { high_key, .. } => Some(high_key),
+            Self::BadHistogram { key, .. } => Some(key),
+            Self::OutOfRange { .. } => None,
+        }
+    }
 }
 
 /// How ship lengths `Lpp` are drawn. Validated on construction
@@ -126,32 +140,53 @@ fn range(
 }
 
 fn histogram(edges: &[f64], weights: &[f64]) -> Result<(), LengthError> {
-    let bad = |reason: String| Err(LengthError::BadHistogram { reason });
+    let bad = |key: &'static str, reason: String| Err(LengthError::BadHistogram { key, reason });
     if edges.len() < 2 {
-        return bad(format!(
-            "lpp_edges_m needs at least 2 edges, got {}",
-            edges.len()
-        ));
+        return bad(
+            "lpp_edges_m",
+            format!("lpp_edges_m needs at least 2 edges, got {}", edges.len()),
+        );
     }
     if weights.len() != edges.len() - 1 {
-        return bad(format!(
-            "{} edges make {} bins, but {} weights are given",
-            edges.len(),
-            edges.len() - 1,
-            weights.len()
-        ));
+        return bad(
+            "weights",
+            format!(
+                "{} edges make {} bins, but {} weights are given",
+                edges.len(),
+                edges.len() - 1,
+                weights.len()
+            ),
+        );
     }
     if let Some(e) = edges.iter().find(|e| !(e.is_finite() && **e > 0.0)) {
-        return bad(format!("every edge must be a finite length > 0 m, got {e}"));
+        return bad(
+            "lpp_edges_m",
+            format!("every edge must be a finite length > 0 m, got {e}"),
+        );
     }
     if let Some(w) = edges.windows(2).find(|w| w[0] >= w[1]) {
-        return bad(format!("edges must increase, but {} ≥ {}", w[0], w[1]));
+        return bad(
+            "lpp_edges_m",
+            format!("edges must increase, but {} ≥ {}", w[0], w[1]),
+        );
     }
     if let Some(w) = weights.iter().find(|w| !(w.is_finite() && **w >= 0.0)) {
-        return bad(format!("every weight must be a finite number ≥ 0, got {w}"));
+        return bad(
+            "weights",
+            format!("every weight must be a finite number ≥ 0, got {w}"),
+        );
     }
-    if weights.iter().sum::<f64>() <= 0.0 {
-        return bad("the weights must not all be 0".to_string());
+    let total: f64 = weights.iter().sum();
+    if !total.is_finite() {
+        return bad(
+            "weights",
+            "the weights add up to more than the largest number there is; scale them down \
+             (only their ratios matter)"
+                .to_string(),
+        );
+    }
+    if total <= 0.0 {
+        return bad("weights", "the weights must not all be 0".to_string());
     }
     Ok(())
 }

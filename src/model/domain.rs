@@ -175,6 +175,15 @@ pub const T_PRIME: Bounds = Bounds::closed(0.05, 20.0, "");
 pub const BEAM_M: Bounds = Bounds::closed(0.2, 100.0, "m");
 /// Draught.
 pub const DRAUGHT_M: Bounds = Bounds::closed(0.1, 50.0, "m");
+/// Length over breadth `L/B` of a hull for the rudder rules: from a tug
+/// (about 3) to the most slender merchant ships (about 10). The rules give
+/// no range of their own; the paper compares them on tankers of
+/// `L/B` 5.5–7 (`docs/models.md` §2.4).
+pub const LENGTH_OVER_BEAM: Bounds = Bounds::closed(3.0, 12.0, "");
+/// Breadth over draught `B/d` of a hull for the rudder rules: from deep
+/// hulls (about 2) to shallow-draught coasters and barges (about 5); the
+/// paper's tankers have `B/d` 2.4–3.
+pub const BEAM_OVER_DRAUGHT: Bounds = Bounds::closed(1.5, 6.0, "");
 /// Block coefficient `C_B`.
 pub const BLOCK_COEFFICIENT: Bounds = Bounds::closed(0.3, 1.0, "");
 /// Flow-straightening coefficient `γ` of Murahashi–Yamada eq. 2.

@@ -5,6 +5,7 @@ pub mod capacity_table;
 pub mod design_table;
 pub mod headway_table;
 pub mod heatmap;
+pub mod number;
 pub mod observe_table;
 pub mod plots;
 pub mod replay_html;

@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use super::number::fixed;
 use crate::scenario::Scenario;
 use crate::sim::measure::ships::LevelOfService;
 use crate::sim::run::RunOutput;
@@ -78,8 +79,11 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
     );
     let _ = writeln!(
         text,
-        "  density {:.2} per km², packing ρ·r·s {:.3}, space-mean speed {:.2} kn, q/(k·W·v) {:.3}",
-        s.density_per_km2, s.packing_rs, s.space_mean_speed_kn, s.flow_over_kv
+        "  density {:.2} per km², packing ρ·r·s {:.3}, space-mean speed {} kn, q/(k·W·v) {}",
+        s.density_per_km2,
+        s.packing_rs,
+        fixed(s.space_mean_speed_kn, 2),
+        fixed(s.flow_over_kv, 3)
     );
     if !s.directions.is_empty() {
         let t = &scenario.traffic;
@@ -154,15 +158,20 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         );
         let _ = writeln!(
             text,
-            "  wind: relative {:.1} m/s at {:.0}° off the bow; drift {:.2}°, swept width {:.1} m, s {:.1} m",
+            "  wind: relative {:.1} m/s at {:.0}° off the bow; drift {:.2}°{}, swept width {:.1} m, s {:.1} m",
             w.reference.relative_speed_mps,
             w.reference.relative_angle_deg,
             w.reference.drift_deg,
+            if w.reference.drift_capped {
+                " (capped: the linear model's limit)"
+            } else {
+                ""
+            },
             w.reference.swept_width_m,
             w.s_in_wind_m
         );
     }
-    if !s.sections.is_empty() {
+    if !scenario.waterway.is_uniform_straight() {
         let _ = writeln!(
             text,
             "\n  {:<24} {:>8} {:>8} {:>9} {:>9} {:>12}",
@@ -256,18 +265,26 @@ fn level_of_service_lines(text: &mut String, direction: &str, los: &LevelOfServi
         "\n  waits at the entrance{label}: {} ships arrived in the window, {} entered, {} still waiting",
         los.arrivals, los.entered, los.still_queued
     );
+    let waits = if los.entered == 0 {
+        "no ship that arrived in the window had entered by the end of the run, so there is no \
+         wait to report"
+            .to_string()
+    } else {
+        format!(
+            "wait mean {:.1} s, median {:.1} s, 95 % {:.1} s, max {:.1} s",
+            los.wait_mean_s, los.wait_p50_s, los.wait_p95_s, los.wait_max_s
+        )
+    };
+    let delay = if los.delayed == 0 {
+        "no ship that entered in the window left the fairway by the end of the run".to_string()
+    } else {
+        // A free ship's delay is 0 up to rounding: no "-0.0".
+        format!("delay in the fairway {:.1} s", los.delay_mean_s.max(0.0))
+    };
     let _ = writeln!(
         text,
-        "  wait mean {:.1} s, median {:.1} s, 95 % {:.1} s, max {:.1} s; queue mean {:.2}, max {}; \
-         delay in the fairway {:.1} s",
-        los.wait_mean_s,
-        los.wait_p50_s,
-        los.wait_p95_s,
-        los.wait_max_s,
-        los.queue_mean,
-        los.queue_max,
-        // A free ship's delay is 0 up to rounding: no "-0.0".
-        los.delay_mean_s.max(0.0)
+        "  {waits}; queue mean {:.2}, max {}; {delay}",
+        los.queue_mean, los.queue_max
     );
     let Some(q) = &los.theory else {
         let _ = writeln!(

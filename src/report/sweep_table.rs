@@ -3,6 +3,7 @@
 
 use std::fmt::Write;
 
+use super::number::fixed;
 use crate::sweep::shard::Status;
 use crate::sweep::summary::GridSummary;
 
@@ -34,21 +35,23 @@ pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
             .estimate("flow_ships_per_h")
             .expect("a summarised metric");
         let ci = format!(
-            "{:.1} ({:.1}–{:.1})",
-            flow.mean, flow.ci95_low, flow.ci95_high
+            "{} ({}–{})",
+            fixed(flow.mean, 1),
+            fixed(flow.ci95_low, 1),
+            fixed(flow.ci95_high, 1)
         );
         let _ = writeln!(
             out,
-            "{:>3} {:>7.1} {:>8.2} {:>20} {:>9.1} {:>9.1} {:>7.3} {:>7.3} {:>7.3}",
+            "{:>3} {:>7.1} {:>8.2} {:>20} {:>9.1} {:>9.1} {:>7} {:>7} {:>7}",
             row.n(),
             row.first.reference_lpp_m,
             row.first.width_over_s,
             ci,
             row.first.eq10_ships_per_h,
             row.first.strip_ships_per_h,
-            mean(row, "ratio_to_eq10"),
-            mean(row, "ratio_to_strip"),
-            mean(row, "packing_rs")
+            fixed(mean(row, "ratio_to_eq10"), 3),
+            fixed(mean(row, "ratio_to_strip"), 3),
+            fixed(mean(row, "packing_rs"), 3)
         );
         if hard {
             out.pop();

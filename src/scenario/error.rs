@@ -4,20 +4,39 @@
 use std::ops::Range;
 
 /// A scenario that cannot be run, and where the problem is.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: `{key}`: {message}")]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ScenarioError {
     /// The file (or `--set`) the problem is in.
     pub source_name: String,
-    /// 1-based line.
+    /// 1-based line; 0 when the problem is in a `--set` value, or in no
+    /// line of the file (a key the file does not have).
     pub line: usize,
-    /// 1-based column (in characters).
+    /// 1-based column (in characters); 0 with line 0.
     pub column: usize,
     /// Dotted key, e.g. `fairway.width_m`.
     pub key: String,
     /// What is wrong, and what to change.
     pub message: String,
 }
+
+impl std::fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let Self {
+            source_name,
+            line,
+            column,
+            key,
+            message,
+        } = self;
+        if *line == 0 {
+            write!(f, "{source_name}: `{key}`: {message}")
+        } else {
+            write!(f, "{source_name}:{line}:{column}: `{key}`: {message}")
+        }
+    }
+}
+
+impl std::error::Error for ScenarioError {}
 
 /// 1-based line and column of byte `offset` in `text`.
 pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
@@ -61,6 +80,31 @@ pub fn key_at(text: &str, offset: usize) -> String {
     }
 }
 
+/// Where `key` is written in `text`: the start of the line whose key (by
+/// [`key_at`]) is `key`, or the longest written key that holds it (an
+/// inline table), if any.
+fn key_offset(text: &str, key: &str) -> Option<usize> {
+    let mut best: Option<(usize, usize)> = None;
+    let mut start = 0;
+    for line in text.split_inclusive('\n') {
+        let indent = line.len() - line.trim_start().len();
+        let written = key_at(text, start + indent);
+        let holds = key == written
+            || key
+                .strip_prefix(written.as_str())
+                .is_some_and(|rest| rest.starts_with('.'));
+        if holds
+            && !line.trim_start().starts_with('#')
+            && line.contains('=')
+            && best.is_none_or(|(len, _)| written.len() > len)
+        {
+            best = Some((written.len(), start + indent));
+        }
+        start += line.len();
+    }
+    best.map(|(_, offset)| offset)
+}
+
 impl ScenarioError {
     /// An error at byte range `span` of `text`, read from `source_name`.
     pub fn at(
@@ -80,6 +124,62 @@ impl ScenarioError {
         }
     }
 
+    /// Places an error found in `original` (read from `source_name`) after
+    /// the `--set` overrides `sets` were applied to it. An error in a key
+    /// an override gave (or under it, or the table it went into) points at
+    /// that override; any other at the key's line in the file as written,
+    /// which the overrides may have moved in the edited text; a key in
+    /// neither, at no line.
+    pub fn placed_after_overrides(
+        self,
+        source_name: &str,
+        original: &str,
+        sets: &[String],
+    ) -> Self {
+        let under = |outer: &str, inner: &str| {
+            inner == outer
+                || inner
+                    .strip_prefix(outer)
+                    .is_some_and(|rest| rest.starts_with('.'))
+        };
+        let responsible = sets.iter().rev().find(|set| {
+            let key: String = set
+                .split_once('=')
+                .map_or(set.as_str(), |(k, _)| k)
+                .split('.')
+                .map(str::trim)
+                .collect::<Vec<_>>()
+                .join(".");
+            under(&key, &self.key) || under(&self.key, &key)
+        });
+        if let Some(set) = responsible {
+            return Self {
+                source_name: format!("{source_name}: --set {set}"),
+                line: 0,
+                column: 0,
+                ..self
+            };
+        }
+        let with_sets = format!("{source_name} with --set {}", sets.join(" --set "));
+        match key_offset(original, &self.key) {
+            Some(offset) => {
+                let (line, column) = line_column(original, offset);
+                Self {
+                    source_name: with_sets,
+                    line,
+                    column,
+                    ..self
+                }
+            }
+            None => Self {
+                source_name: with_sets,
+                line: 0,
+                column: 0,
+                ..self
+            },
+        }
+    }
+
     /// A `toml` parse or type error, placed by its span.
     pub fn from_toml(source_name: &str, text: &str, error: &toml::de::Error) -> Self {
         let span = error.span().unwrap_or(0..0);
@@ -90,6 +190,44 @@ impl ScenarioError {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn errors_after_overrides_point_at_the_override_or_the_files_own_line() {
+        let text = "name = \"k\"\n[fairway]\nwidth_m = 250.0\n[time]\ndt_s = 1.0\n";
+        let sets = [
+            "fairway.length_m=20".to_string(),
+            "fleet.length.lpp_m=2".to_string(),
+        ];
+        let at = |key: &str, line: usize| ScenarioError {
+            source_name: "edited".into(),
+            line,
+            column: 3,
+            key: key.into(),
+            message: "bad".into(),
+        };
+        // A key an override gave, and a key under one.
+        let e = at("fairway.length_m", 9).placed_after_overrides("k.toml", text, &sets);
+        assert_eq!(
+            e.to_string(),
+            "k.toml: --set fairway.length_m=20: `fairway.length_m`: bad"
+        );
+        let e = at("fleet.length", 12).placed_after_overrides("k.toml", text, &sets);
+        assert_eq!(
+            e.to_string(),
+            "k.toml: --set fleet.length.lpp_m=2: `fleet.length`: bad"
+        );
+        // A key of the file: its own line there, not the edited text's.
+        let e = at("time.dt_s", 6).placed_after_overrides("k.toml", text, &sets);
+        assert_eq!((e.line, e.column), (5, 1));
+        assert!(
+            e.to_string()
+                .starts_with("k.toml with --set fairway.length_m=20 --set ")
+        );
+        // A key in neither: no line.
+        let e = at("measure.gate_x_m", 14).placed_after_overrides("k.toml", text, &sets);
+        assert_eq!(e.line, 0);
+        assert!(e.to_string().ends_with(": `measure.gate_x_m`: bad"), "{e}");
+    }
 
     #[test]
     fn positions_are_one_based() {

@@ -7,6 +7,40 @@ use toml::Spanned;
 use super::EntryPolicy;
 use super::ParticularsMode;
 
+/// A seed: any `u64`. TOML integers stop at `i64::MAX`, so a larger seed
+/// may also be written as a string of digits (which is what `--set
+/// seed=18446744073709551615` gives).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Seed(pub u64);
+
+impl<'de> Deserialize<'de> for Seed {
+    fn deserialize<D: serde::Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        const EXPECTED: &str = "a whole number from 0 to 18446744073709551615";
+        impl serde::de::Visitor<'_> for Visitor {
+            type Value = Seed;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(EXPECTED)
+            }
+            fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<Seed, E> {
+                Ok(Seed(v))
+            }
+            fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<Seed, E> {
+                u64::try_from(v)
+                    .map(Seed)
+                    .map_err(|_| E::custom(format!("must be {EXPECTED}, got {v}")))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Seed, E> {
+                v.trim()
+                    .parse()
+                    .map(Seed)
+                    .map_err(|_| E::custom(format!("must be {EXPECTED}, got `{v}`")))
+            }
+        }
+        deserializer.deserialize_any(Visitor)
+    }
+}
+
 /// A scenario file as written.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -14,7 +48,7 @@ pub struct ScenarioFile {
     /// Scenario name.
     pub name: Spanned<String>,
     /// Master seed.
-    pub seed: Spanned<u64>,
+    pub seed: Spanned<Seed>,
     /// `[fairway]`.
     pub fairway: FairwayFile,
     /// `[fleet]`.
@@ -186,7 +220,7 @@ pub struct BlockingFile {
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum DemandFile {
     /// The queue never empties.
-    Saturated,
+    Saturated {},
     /// Poisson arrivals.
     Poisson {
         /// Rate, ships/h.

@@ -266,9 +266,6 @@ impl Scenario {
     /// The theory of each section, on a fairway that bends or narrows;
     /// empty on a straight fairway of one width.
     pub fn section_theories(&self) -> Vec<SectionTheory> {
-        if self.waterway.is_uniform_straight() {
-            return Vec::new();
-        }
         let loa_m = crate::model::traffic::loa::loa_from_lpp(self.reference.lpp_m);
         self.waterway
             .sections()
@@ -388,6 +385,15 @@ pub enum LoadError {
         #[source]
         source: std::io::Error,
     },
+    /// The file is larger than any scenario.
+    #[error(
+        "{path} is larger than {} MiB: not a scenario file (scenarios are a few kilobytes)",
+        MAX_SCENARIO_BYTES / (1024 * 1024)
+    )]
+    TooLarge {
+        /// The file.
+        path: String,
+    },
     /// An override is malformed.
     #[error(transparent)]
     Override(#[from] overrides::OverrideError),
@@ -396,19 +402,36 @@ pub enum LoadError {
     Invalid(#[from] ScenarioError),
 }
 
-/// Reads a scenario file's text, with its name for messages.
+/// Largest scenario file read, bytes: scenarios are a few kilobytes, and a
+/// device such as `/dev/zero` never ends.
+pub const MAX_SCENARIO_BYTES: u64 = 4 * 1024 * 1024;
+
+/// Reads a scenario file's text (at most [`MAX_SCENARIO_BYTES`]), with its
+/// name for messages.
 pub fn read(path: &std::path::Path) -> Result<(String, String), LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|source| LoadError::Read {
-        path: path.display().to_string(),
+    use std::io::Read;
+    let name = path.display().to_string();
+    let failed = |source| LoadError::Read {
+        path: name.clone(),
         source,
-    })?;
-    Ok((path.display().to_string(), text))
+    };
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .map_err(failed)?
+        .take(MAX_SCENARIO_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(failed)?;
+    if text.len() as u64 > MAX_SCENARIO_BYTES {
+        return Err(LoadError::TooLarge { path: name });
+    }
+    Ok((name, text))
 }
 
 /// Reads the scenario at `path` (the built-in default when `None`), applies
 /// the `--set` overrides to its text, and only then validates it, so that
 /// an override can repair a bad value in the file. Errors point at the
-/// file's lines (named "… with --set …" when there are overrides). Returns
+/// override that gave the bad value, or else at the file's lines (named
+/// "… with --set …" when there are overrides). Returns
 /// the scenario with its source name.
 pub fn load(
     path: Option<&std::path::Path>,
@@ -434,7 +457,9 @@ pub fn load(
         }
     };
     let with_sets = format!("{source} with --set {}", sets.join(" --set "));
-    Ok((resolve::parse(&with_sets, &edited)?, source))
+    let scenario = resolve::parse(&with_sets, &edited)
+        .map_err(|e| e.placed_after_overrides(&source, &text, sets))?;
+    Ok((scenario, source))
 }
 
 /// A run (or a sweep) estimated to take longer than a laptop user would

@@ -82,6 +82,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     }
     let fleet = fleet(file, ctx)?;
     let blocking = blocking(file, ctx)?;
+    check_areas_hold_hulls(&fleet, &blocking, file, ctx)?;
     let ResolvedFairway {
         spec: fairway,
         waterway,
@@ -129,7 +130,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
             })?;
     let scenario = Scenario {
         name,
-        seed: *file.seed.get_ref(),
+        seed: file.seed.get_ref().0,
         fairway,
         path,
         waterway,
@@ -153,6 +154,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         },
     };
     check_size(&scenario, file, ctx)?;
+    check_layout(&scenario, file, ctx)?;
     check_fit(&scenario, file, ctx)?;
     check_path(&scenario, file, ctx)?;
     check_two_way(&scenario, file, ctx)?;
@@ -824,9 +826,13 @@ fn fleet(file: &ScenarioFile, ctx: &Ctx) -> Result<FleetSpec, ScenarioError> {
             weights,
         },
     };
-    length
-        .validate()
-        .map_err(|e| ctx.err(file.fleet.length.span(), "fleet.length", e.to_string()))?;
+    length.validate().map_err(|e| {
+        let key = e.key().map_or_else(
+            || "fleet.length".to_string(),
+            |k| format!("fleet.length.{k}"),
+        );
+        ctx.err(file.fleet.length.span(), &key, e.to_string())
+    })?;
     let speed = match &file.fleet.speed {
         None => SpeedModel::Regression {
             residual_sd: SPEED_RESIDUAL_SD_LOG10,
@@ -933,7 +939,7 @@ fn demand(file: &ScenarioFile, ctx: &Ctx, fleet: &FleetSpec) -> Result<DemandMod
     match &file.demand {
         None => Ok(DemandModel::Saturated),
         Some(spanned) => match spanned.get_ref() {
-            DemandFile::Saturated => Ok(DemandModel::Saturated),
+            DemandFile::Saturated {} => Ok(DemandModel::Saturated),
             DemandFile::Poisson { ships_per_h } => domain::DEMAND_SHIPS_PER_H
                 .check(*ships_per_h)
                 .map(|ships_per_h| DemandModel::Poisson { ships_per_h })
@@ -1249,6 +1255,105 @@ fn measure(
 
 /// Most gates a run may have.
 pub const MAX_GATES: usize = 100;
+
+/// Every ship's blocking area holds its own hull
+/// ([`BlockingArea::check_holds_hull`]). `r` and `s` over `Lpp` and the
+/// breadth are monotone in length and in speed, so the corners of the
+/// fleet's (length, speed) box are checked.
+fn check_areas_hold_hulls(
+    fleet: &FleetSpec,
+    blocking: &BlockingParams,
+    file: &ScenarioFile,
+    ctx: &Ctx,
+) -> Result<(), ScenarioError> {
+    for lpp_m in [fleet.length.min_lpp_m(), fleet.length.max_lpp_m()] {
+        for speed_kn in [fleet.speed.min_kn(lpp_m), fleet.speed.max_kn(lpp_m)] {
+            let area = BlockingArea::new(lpp_m, speed_kn, blocking);
+            if let Err(why) = area.check_holds_hull(lpp_m) {
+                let b = &file.blocking;
+                let (key, span) = if blocking.speed_exponent != 0.0 {
+                    ("blocking.speed_exponent", b.speed_exponent.as_ref())
+                } else if area.r_m < lpp_m && b.r_scale.is_some() {
+                    ("blocking.r_scale", b.r_scale.as_ref())
+                } else {
+                    ("blocking.s_over_r", b.s_over_r.as_ref())
+                };
+                let span = span.map_or_else(|| file.fleet.length.span(), Spanned::span);
+                return Err(ctx.err(
+                    span,
+                    key,
+                    format!("for a ship of {lpp_m:.1} m at {speed_kn:.2} kn, {why}"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The measurement sees blocking areas only if the fairway holds one
+/// before and one after each gate: within `r` of the entrance ships are
+/// placed by the entry, not kept apart by a leader, and within `r` of the
+/// exit a ship's leader has already left (`fairway.length_m = 20` with 25 m
+/// ships once gave 1800 ships/h and a packing of 8.9). Likewise the region
+/// must be at least one area long. `r` is the reference ship's.
+fn check_layout(scenario: &Scenario, file: &ScenarioFile, ctx: &Ctx) -> Result<(), ScenarioError> {
+    let r_m = scenario.reference.area.r_m;
+    let length_m = scenario.fairway.length_m;
+    let m = &file.measure;
+    let length_span = || file.fairway.length_m.as_ref().map_or(0..0, Spanned::span);
+    if length_m < 2.0 * r_m {
+        return Err(ctx.err(
+            length_span(),
+            "fairway.length_m",
+            format!(
+                "a fairway of {length_m} m cannot hold a blocking area (r {r_m:.1} m) before and \
+                 after its gate: give fairway.length_m of at least {:.0} m (2 r)",
+                (2.0 * r_m).ceil()
+            ),
+        ));
+    }
+    let gates: Vec<f64> = if scenario.gates_m.is_empty() {
+        vec![scenario.measure.gate_x_m]
+    } else {
+        scenario.gates_m.clone()
+    };
+    if let Some(&gate_m) = gates.iter().find(|&&g| g < r_m || length_m - g < r_m) {
+        let (key, span) = match (&m.gate_x_m, &m.gate_chainage_m) {
+            (Some(v), _) => ("measure.gate_x_m", v.span()),
+            (None, Some(v)) => ("measure.gate_chainage_m", v.span()),
+            (None, None) => ("fairway.length_m", length_span()),
+        };
+        return Err(ctx.err(
+            span,
+            key,
+            format!(
+                "the gate at {gate_m} m lies within one blocking area (r {r_m:.1} m) of an end of \
+                 the {length_m} m fairway (fairway.length_m): place every gate from {:.0} m to \
+                 {:.0} m",
+                r_m.ceil(),
+                (length_m - r_m).floor()
+            ),
+        ));
+    }
+    let region_m = scenario.measure.region_x1_m - scenario.measure.region_x0_m;
+    if region_m < r_m {
+        let (key, span) = match (&m.region_x_m, &m.region_chainage_m) {
+            (Some(v), _) => ("measure.region_x_m", v.span()),
+            (None, Some(v)) => ("measure.region_chainage_m", v.span()),
+            (None, None) => ("fairway.length_m", length_span()),
+        };
+        return Err(ctx.err(
+            span,
+            key,
+            format!(
+                "the region is {region_m} m long, shorter than one blocking area (r {r_m:.1} m): \
+                 give a region at least {:.0} m long",
+                r_m.ceil()
+            ),
+        ));
+    }
+    Ok(())
+}
 
 /// The cross-field check of the step: one step is shorter than half the
 /// smallest blocking area.

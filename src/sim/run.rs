@@ -158,36 +158,30 @@ pub struct RunSummary {
     pub steps: u64,
     /// Ship-updates (ship-steps) simulated.
     pub ship_updates: u64,
-    /// Length along the centreline, m, on a fairway that bends or narrows
-    /// (absent on a straight fairway of one width, whose summary is as it
-    /// always was).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub fairway_length_m: Option<f64>,
+    /// Length along the centreline, m (for a GeoJSON centreline, the sum
+    /// of its legs' geodesic lengths to within the projection's error).
+    pub fairway_length_m: f64,
     /// The section of least strip capacity, on a fairway that bends or
-    /// narrows.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// narrows (null on a straight fairway of one width). Every key of the
+    /// summary is written in every run, null or empty where it does not
+    /// apply, so that a script that reads one run reads them all.
     pub bottleneck: Option<Bottleneck>,
     /// The autopilot in the bends and the plane rule's cut-backs, under the
-    /// Nomoto dynamics on a fairway that bends.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// Nomoto dynamics on a fairway that bends (null otherwise).
     pub steering_in_bends: Option<BendSteering>,
-    /// The theory of every section, on a fairway that bends or narrows.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    /// The theory of every section: one on a straight fairway of one width.
     pub sections: Vec<crate::scenario::SectionTheory>,
-    /// Every gate, with its flow and the theory where it stands, when gates
-    /// are given by chainage or the fairway bends or narrows; on a two-way
-    /// fairway always, for each direction and for both.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    /// Every gate, with its flow and the theory where it stands (at least
+    /// the gate at `measure.gate_x_m`); on a two-way fairway for each
+    /// direction and for both.
     pub gates: Vec<GateSummary>,
     /// On a two-way fairway, each direction's own summary, with the theory
     /// at its half's width (the fields above are then the totals, beside
-    /// the theory of both halves).
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    /// the theory of both halves); empty on a one-way fairway.
     pub directions: Vec<DirectionSummary>,
     /// Waits and queue at the entrance with the M/D/k wait beside them,
-    /// under Poisson demand (absent under saturated demand, and at the top
+    /// under Poisson demand (null under saturated demand, and at the top
     /// of a two-way run, whose directions each have their own).
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub level_of_service: Option<LevelOfService>,
     /// Wall-clock time of the simulation, s (the only field that is not
     /// reproducible).
@@ -346,12 +340,12 @@ fn run_finished(
     progress(steps, steps);
     let wall_s = started.elapsed().as_secs_f64();
     if scenario.traffic.is_one_way() {
-        return finish(&sims[0], Direction::Down, steps, wall_s, false);
+        return finish(&sims[0], Direction::Down, steps, wall_s);
     }
     let mut outs: Vec<RunOutput> = sims
         .iter()
         .zip(directions)
-        .map(|(s, (direction, _))| finish(s, *direction, steps, wall_s, true))
+        .map(|(s, (direction, _))| finish(s, *direction, steps, wall_s))
         .collect();
     let up = outs.pop().expect("two directions");
     let down = outs.pop().expect("two directions");
@@ -656,6 +650,14 @@ fn run_warnings(
                 .into(),
         );
     }
+    if scenario.reference.wind.is_some_and(|w| w.drift_capped) {
+        warnings.push(format!(
+            "the wind drives the reference ship past the {:.0}° drift up to which the linear sway model is \
+             used: its drift is held at that limit, so its swept width \
+             and blocking area are too small and the capacity in this wind is too high",
+            crate::model::wind::drift::MAX_DRIFT_RAD.to_degrees()
+        ));
+    }
     if !saturated {
         warnings.push(
             "the entrance queue emptied during the window: the flow follows the demand and is \
@@ -690,12 +692,8 @@ fn gate_summaries(
     sections: &[crate::scenario::SectionTheory],
     first_flow: f64,
     first_crossings: u64,
-    always: bool,
 ) -> Vec<GateSummary> {
     let gates_m: Vec<f64> = if scenario.gates_m.is_empty() {
-        if sections.is_empty() && !always {
-            return Vec::new();
-        }
         vec![scenario.measure.gate_x_m]
     } else {
         scenario.gates_m.clone()
@@ -732,16 +730,8 @@ fn gate_summaries(
         .collect()
 }
 
-/// The run of one simulation; `all_gates`: list the gates even on a
-/// straight fairway of one width without a gate list (one direction of a
-/// two-way run).
-fn finish(
-    sim: &Simulation,
-    direction: Direction,
-    steps: u64,
-    wall_s: f64,
-    all_gates: bool,
-) -> RunOutput {
+/// The run of one simulation.
+fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> RunOutput {
     let scenario = sim.scenario();
     let theory = scenario.theory.clone();
     let spec = scenario.measure;
@@ -796,10 +786,10 @@ fn finish(
         ratio_to_lanes: flow / alongside.lanes_ships_per_h,
         packing_over_strip: region.packing_rs / alongside.strip_packing_rs,
         wind: wind_summary(scenario, flow),
-        fairway_length_m: (!scenario.waterway.is_uniform_straight())
-            .then_some(scenario.fairway.length_m),
+        fairway_length_m: scenario.fairway.length_m,
         bottleneck: sections
             .iter()
+            .filter(|_| !scenario.waterway.is_uniform_straight())
             .min_by(|a, b| a.strip_ships_per_h.total_cmp(&b.strip_ships_per_h))
             .map(|s| Bottleneck {
                 // Where the section is narrowest: one of its ends.
@@ -814,7 +804,7 @@ fn finish(
                 strip_ships_per_h: s.strip_ships_per_h,
             }),
         steering_in_bends: BendSteering::of(scenario, &counters),
-        gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings, all_gates),
+        gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings),
         sections,
         directions: Vec::new(),
         relative_samples: sim.relative_positions().len() as u64,

@@ -164,15 +164,35 @@ impl BendReport {
     ) -> Result<Self, DesignError> {
         let radius_m = within("--bend-radius-m", radius_m, domain::BEND_RADIUS_M)?;
         let turn_deg = within("--turn-deg", turn_deg, domain::BEND_TURN_DEG)?;
+        if turn_deg == 0.0 {
+            return Err(DesignError::OutsideModel(
+                "--turn-deg 0 is a straight lane, not a bend: give the bend's turn (positive to \
+                 port, negative to starboard)"
+                    .to_string(),
+            ));
+        }
+        let pilot = Autopilot::standard();
+        let steady_rudder_deg = steady_rudder_rad(model, speed_mps, radius_m).to_degrees();
+        let limit_deg = pilot.max_rudder_rad.to_degrees();
+        if steady_rudder_deg > limit_deg {
+            // ρ = V / (K δ_max): the tightest lane the rudder can hold.
+            let tightest_m = speed_mps / (model.k_per_s * pilot.max_rudder_rad);
+            return Err(DesignError::OutsideModel(format!(
+                "a lane of radius {radius_m} m needs a steady rudder of {steady_rudder_deg:.1}° \
+                 (V/(K ρ)), past the rudder's limit of {limit_deg:.0}°: the tightest lane this \
+                 ship can hold is {:.1} m; give a larger --bend-radius-m",
+                (tightest_m * 10.0).ceil() / 10.0
+            )));
+        }
         let bend = Bend {
             radius_m,
             turn_rad: turn_deg.to_radians(),
         };
-        let t = track_bend(model, speed_mps, &bend, &Autopilot::standard());
+        let t = track_bend(model, speed_mps, &bend, &pilot);
         Ok(Self {
             radius_m,
             turn_deg,
-            steady_rudder_deg: steady_rudder_rad(model, speed_mps, radius_m).to_degrees(),
+            steady_rudder_deg,
             lag_distance_m: speed_mps * model.t_s,
             port_m: t.port_m,
             starboard_m: t.starboard_m,
@@ -347,12 +367,49 @@ impl ManoeuvreReport {
     }
 }
 
-/// Checks a hull's inputs against their ranges ([`crate::model::domain`]).
+/// Checks a hull's inputs against their ranges ([`crate::model::domain`]),
+/// and its proportions `L/B` and `B/d` against those of the displacement
+/// hulls the rules were made for (`docs/models.md` §2.4).
+///
+/// ```
+/// use fairway::study::design::hull;
+/// assert!(hull(140.0, 20.0, 8.0, 0.7).is_ok());
+/// assert_eq!(
+///     hull(1.0, 100.0, 50.0, 0.7).unwrap_err().to_string(),
+///     "--lpp / --beam must be from 3 to 12, got 0.01 (L 1 m, B 100 m): the rudder rules were \
+///      made for displacement hulls of these proportions"
+/// );
+/// ```
 pub fn hull(lpp_m: f64, beam_m: f64, draught_m: f64, cb: f64) -> Result<Hull, DesignError> {
-    Ok(Hull {
+    let hull = Hull {
         lpp_m: within("--lpp", lpp_m, domain::LPP_M)?,
         beam_m: within("--beam", beam_m, domain::BEAM_M)?,
         draught_m: within("--draught", draught_m, domain::DRAUGHT_M)?,
         cb: within("--cb", cb, domain::BLOCK_COEFFICIENT)?,
-    })
+    };
+    let ratio = |name: &'static str, value: f64, bounds: Bounds, what: String| {
+        bounds
+            .check(value)
+            .map(|_| ())
+            .map_err(|message| DesignError::OutOfRange {
+                name,
+                message: format!(
+                    "{message} ({what}): the rudder rules were made for displacement hulls of \
+                     these proportions"
+                ),
+            })
+    };
+    ratio(
+        "--lpp / --beam",
+        lpp_m / beam_m,
+        domain::LENGTH_OVER_BEAM,
+        format!("L {lpp_m} m, B {beam_m} m"),
+    )?;
+    ratio(
+        "--beam / --draught",
+        beam_m / draught_m,
+        domain::BEAM_OVER_DRAUGHT,
+        format!("B {beam_m} m, d {draught_m} m"),
+    )?;
+    Ok(hull)
 }

@@ -203,6 +203,43 @@ impl RunMetrics {
         }
     }
 
+    /// The first result that a run always measures or computes as a
+    /// finite number but that is not finite here (a record edited by hand,
+    /// or a corrupt shard), by its column name. The fields that may be
+    /// missing (headways of fewer than two crossings, speeds with no bow in
+    /// the region, the waits and queue of saturated demand, an unbounded
+    /// M/D/k wait) are not checked.
+    pub fn first_non_finite(&self) -> Option<&'static str> {
+        [
+            ("reference_lpp_m", self.reference_lpp_m),
+            ("width_m", self.width_m),
+            ("width_over_s", self.width_over_s),
+            ("r_m", self.r_m),
+            ("s_m", self.s_m),
+            ("flow_ships_per_h", self.flow_ships_per_h),
+            ("density_per_km2", self.density_per_km2),
+            ("packing_rs", self.packing_rs),
+            ("eq10_ships_per_h", self.eq10_ships_per_h),
+            ("eq10_low_ships_per_h", self.eq10_low_ships_per_h),
+            ("eq10_high_ships_per_h", self.eq10_high_ships_per_h),
+            ("strip_ships_per_h", self.strip_ships_per_h),
+            ("strip_packing_rs", self.strip_packing_rs),
+            (
+                "strip_upper_bound_ships_per_h",
+                self.strip_upper_bound_ships_per_h,
+            ),
+            ("lanes_ships_per_h", self.lanes_ships_per_h),
+            ("ratio_to_eq10", self.ratio_to_eq10),
+            ("ratio_to_strip", self.ratio_to_strip),
+            ("ratio_to_lanes", self.ratio_to_lanes),
+            ("packing_over_strip", self.packing_over_strip),
+            ("dt_s", self.dt_s),
+        ]
+        .into_iter()
+        .find(|(_, v)| !v.is_finite())
+        .map(|(name, _)| name)
+    }
+
     /// The column names, in order: the field names as serde sees them.
     ///
     /// ```
@@ -410,6 +447,22 @@ pub fn parse_csv(bytes: &[u8], expected: &[String]) -> Result<Vec<RunRecord>, Re
                     }
                     _ => err(line, e.to_string()),
                 })?;
+        if let Some(column) = metrics.first_non_finite() {
+            return Err(err(
+                line,
+                format!(
+                    "{column}: `{}` is not a finite number; a run always gives one",
+                    metrics_cells
+                        .get(
+                            RunMetrics::columns()
+                                .iter()
+                                .position(|c| *c == column)
+                                .unwrap_or(0)
+                        )
+                        .unwrap_or("")
+                ),
+            ));
+        }
         out.push(RunRecord {
             task_id: id(0)?,
             grid_point: id(1)?,
@@ -498,5 +551,33 @@ mod tests {
         assert!(e.message.starts_with("saturated:"), "{e}");
         let e = parse_csv(text.replace("\n0,0,", "\nx,0,").as_bytes(), &sweep_header());
         assert!(e.unwrap_err().message.starts_with("task_id:"));
+    }
+
+    #[test]
+    fn a_result_that_is_not_finite_is_refused_and_a_missing_wait_is_not() {
+        let record = RunRecord {
+            task_id: 0,
+            grid_point: 0,
+            axis_values: vec!["earliest".into()],
+            metrics: metrics(),
+            intervals: Vec::new(),
+        };
+        let text = String::from_utf8(csv_bytes(&sweep_header(), &[record]).unwrap()).unwrap();
+        // The flow, 148.5, edited to NaN; then the packing number to inf.
+        let e = parse_csv(text.replace(",148.5,", ",NaN,").as_bytes(), &sweep_header());
+        assert_eq!(
+            e.unwrap_err().to_string(),
+            "line 2: flow_ships_per_h: `NaN` is not a finite number; a run always gives one"
+        );
+        let e = parse_csv(text.replace(",0.854,", ",inf,").as_bytes(), &sweep_header());
+        assert!(e.unwrap_err().message.starts_with("packing_rs: `inf`"));
+        // The mean wait (the third field from the end) may be missing.
+        let waits = text.replace(",2.1,9.5,0.03", ",NaN,9.5,0.03");
+        assert!(
+            parse_csv(waits.as_bytes(), &sweep_header()).unwrap()[0]
+                .metrics
+                .wait_mean_s
+                .is_nan()
+        );
     }
 }

@@ -9,6 +9,7 @@
 //! # References
 //! Fujii (`docs/models.md` References 1), §1.5, eq. 5 and 6.
 
+use crate::model::regression::BREADTH_WIDE;
 use crate::model::traffic::speed::regression_speed_kn;
 use crate::model::units::lambda_from_lpp;
 
@@ -111,6 +112,46 @@ impl BlockingArea {
     /// `r · s` (m²), the scale of every density in §1.6.
     pub fn r_s_m2(&self) -> f64 {
         self.r_m * self.s_m
+    }
+
+    /// Checks that the area holds the hull of the ship it belongs to: `r`
+    /// at least `Lpp` and `s` at least the Table 2 median breadth. An area
+    /// smaller than its own hull lets a follower's bow into the leader's
+    /// hull, and its capacities are not those of ships (`docs/models.md`
+    /// §1.5). Enough parameters make that happen (a speed exponent of 5 at
+    /// a tenth of `V^co`, a tiny `r_scale`); they are refused.
+    ///
+    /// ```
+    /// use fairway::model::traffic::blocking::{BlockingArea, BlockingParams};
+    /// assert!(BlockingArea::fujii(25.0).check_holds_hull(25.0).is_ok());
+    /// // k = 5 at 0.5 kn: r = 201.40 · (0.5 / 8.3677)^5 = 1.534e-4 m, s = 0.55 r.
+    /// let params = BlockingParams { speed_exponent: 5.0, ..BlockingParams::default() };
+    /// let tiny = BlockingArea::new(25.0, 0.5, &params);
+    /// assert_eq!(
+    ///     tiny.check_holds_hull(25.0).unwrap_err(),
+    ///     "the blocking area (r 1.5e-4 m, s 8.4e-5 m) is smaller than the ship's own hull \
+    ///      (Lpp 25.0 m, breadth 6.0 m): r must be at least Lpp and s at least the breadth"
+    /// );
+    /// ```
+    pub fn check_holds_hull(&self, lpp_m: f64) -> Result<(), String> {
+        let breadth_m = BREADTH_WIDE.median(lambda_from_lpp(lpp_m));
+        if self.r_m >= lpp_m && self.s_m >= breadth_m {
+            return Ok(());
+        }
+        let short = |v: f64| {
+            if v >= 0.1 {
+                format!("{v:.1}")
+            } else {
+                format!("{v:.1e}")
+            }
+        };
+        Err(format!(
+            "the blocking area (r {} m, s {} m) is smaller than the ship's own hull \
+             (Lpp {lpp_m:.1} m, breadth {breadth_m:.1} m): r must be at least Lpp and s at least \
+             the breadth",
+            short(self.r_m),
+            short(self.s_m)
+        ))
     }
 }
 

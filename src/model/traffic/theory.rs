@@ -69,6 +69,10 @@ pub enum TheoryError {
         /// The range and the value given.
         message: String,
     },
+    /// The blocking area is smaller than the ship's hull
+    /// ([`BlockingArea::check_holds_hull`]).
+    #[error("{0}")]
+    AreaBelowHull(String),
     /// The fairway is narrower than one lane: bows cannot keep the bank
     /// clearance on both sides.
     #[error(
@@ -238,6 +242,8 @@ impl CapacityTheory {
         let speed_kn = case.speed_kn.unwrap_or(regression_speed_kn);
         let speed_mps = kn_to_mps(speed_kn);
         let area = BlockingArea::new(lpp_m, speed_kn, &case.blocking);
+        area.check_holds_hull(lpp_m)
+            .map_err(TheoryError::AreaBelowHull)?;
         let bank_clearance_m = case.bank_clearance_m.unwrap_or(area.s_m / 2.0);
         let below_one_lane = || TheoryError::WidthBelowOneLane {
             width_m: case.width_m,
@@ -383,6 +389,31 @@ mod tests {
             CapacityTheory::evaluate(&case).unwrap_err().to_string(),
             "bank_clearance_m must be from 0 to 50000 m, got -1"
         );
+    }
+
+    #[test]
+    fn an_area_smaller_than_its_hull_is_refused() {
+        // k = 1: r = 201.40 · V / 8.3677, so r = Lpp = 25 m at V = 1.0387 kn.
+        let case = |speed_kn: f64, s_over_r: f64| CapacityCase {
+            speed_kn: Some(speed_kn),
+            blocking: BlockingParams {
+                speed_exponent: 1.0,
+                s_over_r,
+                ..BlockingParams::default()
+            },
+            ..CapacityCase::new(25.0, 250.0)
+        };
+        let ok = CapacityTheory::evaluate(&case(1.05, 0.55)).unwrap();
+        assert!((ok.r_m - 25.27).abs() < 0.01, "{}", ok.r_m);
+        let short = CapacityTheory::evaluate(&case(1.03, 0.55)).unwrap_err();
+        assert!(matches!(short, TheoryError::AreaBelowHull(_)), "{short}");
+        assert!(short.to_string().contains("r 24.8 m"), "{short}");
+        // At 1.25 kn r = 30.09 m ≥ Lpp, but s = 0.05 r = 1.50 m is below the
+        // 5.97 m breadth.
+        let narrow = CapacityTheory::evaluate(&case(1.25, 0.05)).unwrap_err();
+        assert!(narrow.to_string().contains("s 1.5 m"), "{narrow}");
+        assert!(narrow.to_string().contains("breadth 6.0 m"), "{narrow}");
+        assert!(CapacityTheory::evaluate(&case(1.25, 0.55)).is_ok());
     }
 
     #[test]

@@ -112,6 +112,9 @@ pub struct WindEffect {
     /// Extra swept width over the breadth, m: added to `s`; half of it to the
     /// bank clearance.
     pub extra_width_m: f64,
+    /// Whether the drift reached [`MAX_DRIFT_RAD`], the largest angle the
+    /// linear model is used for: the ship would drift more, and sweep more.
+    pub drift_capped: bool,
 }
 
 /// Draught as a fraction of moulded depth, for the hull model (an
@@ -150,6 +153,7 @@ pub fn wind_effect(wind: &SteadyWind, p: &HullDimensions, speed_mps: f64) -> Win
         drift_deg: drift.to_degrees(),
         swept_width_m: swept,
         extra_width_m: swept - p.breadth_m,
+        drift_capped: drift >= MAX_DRIFT_RAD,
     }
 }
 
