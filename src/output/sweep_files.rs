@@ -250,7 +250,12 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
     let capacity = series(&summary, &sweep.axes, "width_m", "flow_ships_per_h");
     let packing = series(&summary, &sweep.axes, "width_over_s", "packing_rs");
     let (capacity_svg, capacity_png) = capacity_vs_width(&sweep.base, &capacity)?;
-    let (packing_svg, packing_png) = packing_vs_width(&packing)?;
+    let mixed_lengths = summary.iter().any(|row| {
+        let own = row.estimate("packing_rs").map(|e| e.mean);
+        let reference = row.estimate("packing_reference_rs").map(|e| e.mean);
+        matches!((own, reference), (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(1.0))
+    });
+    let (packing_svg, packing_png) = packing_vs_width(&packing, mixed_lengths)?;
     let mut files = vec![
         ("runs.csv", record::csv_bytes(&header(sweep), records)?),
         ("summary.csv", summary::csv_bytes(&axis_keys, &summary)?),

@@ -242,6 +242,7 @@ where
 fn packing_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     series: &[Series],
+    mixed_lengths: bool,
 ) -> PlotResult<()>
 where
     DB::ErrorType: 'static,
@@ -316,8 +317,20 @@ where
         )?;
         draw_curve(&mut chart, s)?;
     }
+    if mixed_lengths {
+        // Below the legend, which takes the upper left.
+        root.draw(&Text::new(
+            MIXED_LENGTHS_NOTE,
+            (90, 80),
+            ("sans-serif", 15).into_font().color(&RGBColor(150, 0, 0)),
+        ))?;
+    }
     finish(&mut chart, &root)
 }
+
+/// What the packing plot says when a fleet of mixed lengths is on it.
+pub const MIXED_LENGTHS_NOTE: &str = "Mixed lengths: ρ·r·s is Σ rᵢsᵢ per unit area; the limits drawn \
+     are for one size and do not bound it (see packing_reference_rs in summary.csv)";
 
 /// Draws the legend in the upper left and writes the picture out.
 fn finish<'a, DB: DrawingBackend + 'a, X, Y>(
@@ -361,11 +374,14 @@ pub fn capacity_vs_width(base: &Scenario, series: &[Series]) -> PlotResult<(Vec<
     })
 }
 
-/// `packing_vs_width` as (SVG, PNG) bytes; `series` x values are `W/s`.
-pub fn packing_vs_width(series: &[Series]) -> PlotResult<(Vec<u8>, Vec<u8>)> {
-    svg_and_png(&|root| packing_chart(root, series), &|root| {
-        packing_chart(root, series)
-    })
+/// `packing_vs_width` as (SVG, PNG) bytes; `series` x values are `W/s`;
+/// `mixed_lengths` when a fleet of mixed lengths is among them (a note
+/// says that the one-size limits do not bound its packing).
+pub fn packing_vs_width(series: &[Series], mixed_lengths: bool) -> PlotResult<(Vec<u8>, Vec<u8>)> {
+    svg_and_png(
+        &|root| packing_chart(root, series, mixed_lengths),
+        &|root| packing_chart(root, series, mixed_lengths),
+    )
 }
 
 fn bend_chart<DB: DrawingBackend>(

@@ -79,9 +79,9 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
     );
     let _ = writeln!(
         text,
-        "  density {:.2} per km², packing ρ·r·s {:.3}, space-mean speed {} kn, q/(k·W·v) {}",
+        "  density {:.2} per km², packing {}, space-mean speed {} kn, q/(k·W·v) {}",
         s.density_per_km2,
-        s.packing_rs,
+        packing_text(s.packing_rs, s.packing_reference_rs),
         fixed(s.space_mean_speed_kn, 2),
         fixed(s.flow_over_kv, 3)
     );
@@ -250,6 +250,16 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         let _ = writeln!(text, "warning: {warning}");
     }
     text
+}
+
+/// The packing number: `ρ·r·s` for ships of one size; for mixed lengths
+/// both `Σ rᵢsᵢ/A` and the reference ship's `ρ·r·s`, which differ.
+fn packing_text(own_rs: f64, reference_rs: f64) -> String {
+    if (own_rs - reference_rs).abs() <= 1e-9 * own_rs.abs().max(1.0) {
+        format!("ρ·r·s {own_rs:.3}")
+    } else {
+        format!("Σ rᵢsᵢ/A {own_rs:.3} (ρ·r·s of the reference ship {reference_rs:.3})")
+    }
 }
 
 /// The waits and queue of a run under Poisson demand, beside the M/D/k

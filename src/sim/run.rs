@@ -6,7 +6,9 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::fleet::ship::Ship;
+use crate::model::traffic::packing::HEX_PACKING_NUMBER;
 use crate::model::traffic::theory::CapacityTheory;
+use crate::model::units::M2_PER_KM2;
 use crate::scenario::{DemandModel, Direction, Scenario, SectionTheory};
 use crate::sim::engine::{Counters, Simulation};
 use crate::sim::measure::gate::{Crossing, gate_flow};
@@ -112,8 +114,14 @@ pub struct RunSummary {
     pub headway_cv: f64,
     /// Mean bow density in the region, per km².
     pub density_per_km2: f64,
-    /// Packing number `ρ r s` in the region.
+    /// Packing number in the region: `Σ r_i s_i` of the bows inside per
+    /// unit area, each ship's own area (`ρ r s` for ships of one size).
     pub packing_rs: f64,
+    /// `ρ r s` with the reference ship's `r` and `s`, the form eq. 7 bounds
+    /// (`ρ_max ≈ 1.15/(r s)`). For a fleet of one size it equals
+    /// `packing_rs`; for mixed lengths `packing_rs` may exceed the
+    /// hexagonal limit, which is that of one size.
+    pub packing_reference_rs: f64,
     /// Space-mean speed in the region, kn.
     pub space_mean_speed_kn: f64,
     /// `flow / (density · W · speed)`: 1 when `q = k v` holds.
@@ -414,6 +422,8 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
     let bows_u = u.density_per_km2 * area_u_m2;
     let density_per_km2 = (bows_d + bows_u) / whole_area_m2;
     let packing_rs = (d.packing_rs * area_d_m2 + u.packing_rs * area_u_m2) / whole_area_m2;
+    let packing_reference_rs =
+        (d.packing_reference_rs * area_d_m2 + u.packing_reference_rs * area_u_m2) / whole_area_m2;
     let weighted = |v: f64, w: f64| if w > 0.0 { v * w } else { 0.0 };
     let space_mean_speed_kn = (weighted(d.space_mean_speed_kn, bows_d)
         + weighted(u.space_mean_speed_kn, bows_u))
@@ -458,6 +468,7 @@ fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunO
         headway_cv: gate.headway_cv,
         density_per_km2,
         packing_rs,
+        packing_reference_rs,
         space_mean_speed_kn,
         flow_over_kv: flow / kv_ships_per_h,
         saturated: d.saturated && u.saturated,
@@ -755,6 +766,16 @@ fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> Ru
         region.space_mean_speed_kn,
         saturated,
     );
+    let packing_rs = region.packing_rs;
+    let packing_reference_rs = region.density_per_km2 / M2_PER_KM2 * theory.r_m * theory.s_m;
+    if packing_rs > HEX_PACKING_NUMBER && (packing_rs - packing_reference_rs).abs() > 1e-9 {
+        warnings.push(format!(
+            "the fleet of mixed lengths packs Σ rᵢsᵢ/A = {packing_rs:.3}, above the hexagonal \
+             limit {HEX_PACKING_NUMBER:.4}, which holds for ships of one size: small ships fit \
+             abreast where the reference ship fits one. Compare the limit with ρ·r·s of the \
+             reference ship, as eq. 10 does for mixed traffic: {packing_reference_rs:.3} here"
+        ));
+    }
     if let Some(los) = level_of_service.filter(|l| l.still_queued > 0) {
         warnings.push(format!(
             "{} of the {} ships that arrived in the window were still waiting at its end: the \
@@ -770,7 +791,8 @@ fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> Ru
         headway_mean_s: gate.headway_mean_s,
         headway_cv: gate.headway_cv,
         density_per_km2: region.density_per_km2,
-        packing_rs: region.packing_rs,
+        packing_rs,
+        packing_reference_rs,
         space_mean_speed_kn: region.space_mean_speed_kn,
         flow_over_kv: flow / kv_ships_per_h,
         saturated,

@@ -145,6 +145,10 @@ pub struct RunMetrics {
     /// Mean ships waiting at the step ends of the window.
     #[serde(serialize_with = "display")]
     pub queue_mean: f64,
+    /// `ρ r s` with the reference ship's area (`packing_rs` is `Σ r_i s_i`
+    /// per unit area; the two differ for mixed lengths).
+    #[serde(serialize_with = "display")]
+    pub packing_reference_rs: f64,
 }
 
 impl RunMetrics {
@@ -200,6 +204,7 @@ impl RunMetrics {
             wait_mean_s: los.map_or(f64::NAN, |l| l.wait_mean_s),
             wait_p95_s: los.map_or(f64::NAN, |l| l.wait_p95_s),
             queue_mean: los.map_or(f64::NAN, |l| l.queue_mean),
+            packing_reference_rs: s.packing_reference_rs,
         }
     }
 
@@ -219,6 +224,7 @@ impl RunMetrics {
             ("flow_ships_per_h", self.flow_ships_per_h),
             ("density_per_km2", self.density_per_km2),
             ("packing_rs", self.packing_rs),
+            ("packing_reference_rs", self.packing_reference_rs),
             ("eq10_ships_per_h", self.eq10_ships_per_h),
             ("eq10_low_ships_per_h", self.eq10_low_ships_per_h),
             ("eq10_high_ships_per_h", self.eq10_high_ships_per_h),
@@ -245,9 +251,9 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 45);
+    /// assert_eq!(columns.len(), 46);
     /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
-    /// assert_eq!(columns[44], "queue_mean");
+    /// assert_eq!((columns[44], columns[45]), ("queue_mean", "packing_reference_rs"));
     /// ```
     pub fn columns() -> &'static [&'static str] {
         crate::columns::of::<Self>()
@@ -481,7 +487,7 @@ mod tests {
     fn metrics() -> RunMetrics {
         let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
                     446,398,48,0,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
-                    0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03";
+                    0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03,0.851";
         csv::StringRecord::from(text.split(',').collect::<Vec<_>>())
             .deserialize(None)
             .unwrap()
@@ -511,7 +517,7 @@ mod tests {
         let text = String::from_utf8(bytes.clone()).unwrap();
         // Display, not an exponent, and 25 rather than 25.0.
         assert!(text.contains(",0.0000001,50,"), "{text}");
-        assert!(text.ends_with(",9.5,0.03\n"), "{text}");
+        assert!(text.ends_with(",9.5,0.03,0.851\n"), "{text}");
         assert!(text.contains("\n3,1,earliest,0,7,25,250,"), "{text}");
         assert_eq!(
             parse_csv(&bytes, &sweep_header()).unwrap(),
@@ -571,8 +577,8 @@ mod tests {
         );
         let e = parse_csv(text.replace(",0.854,", ",inf,").as_bytes(), &sweep_header());
         assert!(e.unwrap_err().message.starts_with("packing_rs: `inf`"));
-        // The mean wait (the third field from the end) may be missing.
-        let waits = text.replace(",2.1,9.5,0.03", ",NaN,9.5,0.03");
+        // The mean wait (the fourth field from the end) may be missing.
+        let waits = text.replace(",2.1,9.5,0.03,", ",NaN,9.5,0.03,");
         assert!(
             parse_csv(waits.as_bytes(), &sweep_header()).unwrap()[0]
                 .metrics

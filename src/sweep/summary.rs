@@ -10,9 +10,10 @@ use super::stats::{Estimate, estimate};
 type Field = (&'static str, fn(&RunMetrics) -> f64);
 
 /// Metrics summarised with mean, SD and CI, in column order.
-pub const METRICS: [Field; 10] = [
+pub const METRICS: [Field; 11] = [
     ("flow_ships_per_h", |m| m.flow_ships_per_h),
     ("packing_rs", |m| m.packing_rs),
+    ("packing_reference_rs", |m| m.packing_reference_rs),
     ("density_per_km2", |m| m.density_per_km2),
     ("space_mean_speed_kn", |m| m.space_mean_speed_kn),
     ("ratio_to_eq10", |m| m.ratio_to_eq10),
@@ -53,7 +54,7 @@ pub struct GridSummary {
     /// The first replicate's metrics: the source of the [`CONSTANTS`].
     pub first: RunMetrics,
     /// One estimate per entry of [`METRICS`], in order.
-    pub estimates: [Estimate; 10],
+    pub estimates: [Estimate; 11],
     /// Replicates whose queue stayed non-empty through the window.
     pub saturated_runs: u64,
     /// Intrusions summed over the replicates.

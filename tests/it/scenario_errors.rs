@@ -82,7 +82,7 @@ fn bad_values_name_their_key() {
         (
             "lpp_m = 25.0 }",
             "lpp_m = 0.0 }",
-            "fleet.length",
+            "fleet.length.lpp_m",
             "lpp_m must be a finite number > 0",
         ),
         (
@@ -165,6 +165,10 @@ fn the_cli_writes_nothing_on_error() {
         .unwrap();
     let stderr = String::from_utf8_lossy(&bad_set.stderr);
     assert_eq!(bad_set.status.code(), Some(2));
-    assert!(stderr.contains("with --set fairway.width_m=-1"), "{stderr}");
+    // The message points at the override, not at a line of the file.
+    assert!(
+        stderr.contains("(built in): --set fairway.width_m=-1: `fairway.width_m`"),
+        "{stderr}"
+    );
     assert!(!out_dir.exists());
 }

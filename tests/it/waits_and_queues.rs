@@ -81,7 +81,8 @@ fn saturated_runs_have_no_waits_and_their_ships_no_arrival() {
     assert!(out.summary.level_of_service.is_none());
     assert!(out.ships.iter().all(|r| r.arrival_s.is_nan()));
     let json = serde_json::to_value(&out.summary).unwrap();
-    assert!(json.get("level_of_service").is_none());
+    // The key is there in every run, null where it does not apply.
+    assert!(json["level_of_service"].is_null());
 }
 
 #[test]

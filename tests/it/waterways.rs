@@ -392,9 +392,11 @@ fn gates_by_chainage_count_like_the_gate() {
     let b = fairway::sim::run::run(&listed, &mut |_, _| {}).summary;
     assert_eq!(a.flow_ships_per_h, b.flow_ships_per_h);
     assert_eq!(a.crossings, b.crossings);
-    assert!(
-        a.gates.is_empty(),
-        "a straight run without a gate list keeps its summary"
+    // Every run lists its gates, a straight one without a gate list its one.
+    assert_eq!(a.gates.len(), 1);
+    assert_eq!(
+        (a.gates[0].chainage_m, a.gates[0].crossings),
+        (2500.0, a.crossings)
     );
     assert_eq!(b.gates.len(), 3);
     assert_eq!(b.gates[0].crossings, b.crossings);
