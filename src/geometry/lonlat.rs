@@ -1,6 +1,7 @@
 //! A centreline from GeoJSON (`docs/simulator.md` §7.1): a `LineString`
-//! (or a `Feature` holding one) in WGS84 longitude and latitude, projected
-//! to the local metric frame by the azimuthal equidistant projection about
+//! (or a `Feature` holding one) in WGS84 longitude and latitude (a third
+//! number in a position, an altitude, is ignored), projected to the local
+//! metric frame by the azimuthal equidistant projection about
 //! its first point, on the WGS84 ellipsoid (Karney's geodesics, through
 //! the `geo` crate).
 //!
@@ -31,6 +32,9 @@ pub enum LonLatError {
     /// A LineString without coordinates.
     #[error("has a LineString with no coordinates")]
     NoCoordinates,
+    /// A position that is not two or three finite numbers.
+    #[error("{0}")]
+    Position(BadPosition),
     /// A position that is not longitude and latitude.
     #[error(
         "position {0} is ({1}, {2}), not longitude and latitude in degrees (−180 to 180, −90 to 90): \
@@ -44,6 +48,94 @@ pub enum LonLatError {
         pct = MAX_LENGTH_ERROR * 100.0
     )]
     TooLarge(usize, f64),
+}
+
+/// A GeoJSON position that is not `[longitude, latitude]`, optionally
+/// followed by an altitude. Positions are checked before `geojson` turns
+/// them into `geo` coordinates, which indexes the second number unchecked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BadPosition {
+    /// The geometry it is in: `LineString`, `Polygon`, …
+    pub geometry: &'static str,
+    /// Its indices in the geometry's `coordinates`: `[1]` for the second
+    /// position of a LineString, `[0, 3]` for the fourth of a Polygon's
+    /// outer ring.
+    pub at: Vec<usize>,
+    /// Its numbers.
+    pub numbers: Vec<f64>,
+}
+
+impl std::fmt::Display for BadPosition {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.numbers.len();
+        if (2..=3).contains(&n) {
+            write!(f, "has a position that is not finite")?;
+        } else {
+            write!(
+                f,
+                "has a position of {n} number{}",
+                if n == 1 { "" } else { "s" }
+            )?;
+        }
+        let at: String = self.at.iter().map(|i| format!("[{i}]")).collect();
+        let numbers: Vec<String> = self.numbers.iter().map(f64::to_string).collect();
+        write!(
+            f,
+            " at coordinates{at} of its {} ([{}]); a position is [longitude, latitude], optionally \
+             followed by an altitude (ignored)",
+            self.geometry,
+            numbers.join(", ")
+        )
+    }
+}
+
+/// The first position of `value` that is not two or three finite numbers:
+/// a third, the altitude, is allowed by RFC 7946 and ignored here (a
+/// fairway lies at the sea's surface).
+fn check_positions(value: &GeometryValue) -> Result<(), BadPosition> {
+    let geometry = kind(value);
+    let check = |at: &[usize], p: &geojson::Position| {
+        let numbers = p.as_slice();
+        if (2..=3).contains(&numbers.len()) && numbers.iter().all(|v| v.is_finite()) {
+            Ok(())
+        } else {
+            Err(BadPosition {
+                geometry,
+                at: at.to_vec(),
+                numbers: numbers.to_vec(),
+            })
+        }
+    };
+    let line = |at: &[usize], line: &[geojson::Position]| {
+        line.iter().enumerate().try_for_each(|(i, p)| {
+            let mut at = at.to_vec();
+            at.push(i);
+            check(&at, p)
+        })
+    };
+    let rings = |at: &[usize], rings: &[Vec<geojson::Position>]| {
+        rings.iter().enumerate().try_for_each(|(r, ring)| {
+            let mut at = at.to_vec();
+            at.push(r);
+            line(&at, ring)
+        })
+    };
+    match value {
+        GeometryValue::Point { coordinates } => check(&[], coordinates),
+        GeometryValue::MultiPoint { coordinates } | GeometryValue::LineString { coordinates } => {
+            line(&[], coordinates)
+        }
+        GeometryValue::MultiLineString { coordinates } | GeometryValue::Polygon { coordinates } => {
+            rings(&[], coordinates)
+        }
+        GeometryValue::MultiPolygon { coordinates } => coordinates
+            .iter()
+            .enumerate()
+            .try_for_each(|(p, polygon)| rings(&[p], polygon)),
+        GeometryValue::GeometryCollection { geometries } => geometries
+            .iter()
+            .try_for_each(|g| check_positions(&g.value)),
+    }
 }
 
 /// A projected centreline.
@@ -89,6 +181,7 @@ pub fn project(text: &str) -> Result<Projected, LonLatError> {
     let GeometryValue::LineString { .. } = &value else {
         return Err(LonLatError::NotALineString(kind(&value).into()));
     };
+    check_positions(&value).map_err(LonLatError::Position)?;
     let line = geo::LineString::<f64>::try_from(&value)
         .map_err(|e| LonLatError::NotGeoJson(e.to_string()))?;
     if line.0.is_empty() {
@@ -218,10 +311,14 @@ pub enum AreaError {
     /// Not GeoJSON, or not a polygon.
     #[error("{0}")]
     Shape(String),
+    /// A position that is not two or three finite numbers.
+    #[error("{0}")]
+    Position(BadPosition),
 }
 
 /// The `Polygon` or `MultiPolygon` of a GeoJSON text (bare, in a
-/// `Feature`, or the first feature of a `FeatureCollection`), in lon/lat.
+/// `Feature`, or the first feature of a `FeatureCollection`), in lon/lat
+/// (an altitude after them ignored).
 ///
 /// ```
 /// use fairway::geometry::lonlat::read_area;
@@ -247,6 +344,12 @@ pub fn read_area(text: &str) -> Result<geo::MultiPolygon<f64>, AreaError> {
     let Some(value) = value else {
         return Err(AreaError::Shape("holds no geometry".into()));
     };
+    if matches!(
+        value,
+        GeometryValue::Polygon { .. } | GeometryValue::MultiPolygon { .. }
+    ) {
+        check_positions(&value).map_err(AreaError::Position)?;
+    }
     let area = match &value {
         GeometryValue::Polygon { .. } => geo::Polygon::<f64>::try_from(&value)
             .map(|p| geo::MultiPolygon(vec![p]))
@@ -350,5 +453,118 @@ mod tests {
             ),
             Err(LonLatError::TooLarge(1, _))
         ));
+    }
+
+    /// What a position of the wrong count of numbers is told as: where it
+    /// is, its numbers, and what a position is.
+    const A_POSITION_IS: &str =
+        "a position is [longitude, latitude], optionally followed by an altitude (ignored)";
+
+    #[test]
+    fn a_centreline_position_of_one_number_is_refused_with_its_index() {
+        let err = project(r#"{"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.93]]}"#)
+            .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position of 1 number at coordinates[1] of its LineString ([-29.93]); \
+                 {A_POSITION_IS}"
+            )
+        );
+        let err = project(
+            r#"{"type": "Feature", "properties": {}, "geometry":
+               {"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.9, 40.0], []]}}"#,
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position of 0 numbers at coordinates[2] of its LineString ([]); \
+                 {A_POSITION_IS}"
+            )
+        );
+    }
+
+    #[test]
+    fn a_centreline_altitude_is_ignored_and_a_fourth_number_refused() {
+        let flat =
+            project(r#"{"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.93, 40.0]]}"#)
+                .unwrap();
+        let high = project(
+            r#"{"type": "LineString", "coordinates": [[-30.0, 40.0, 12.5], [-29.93, 40.0, -3.0]]}"#,
+        )
+        .unwrap();
+        assert_eq!(high, flat);
+        let err = project(
+            r#"{"type": "LineString", "coordinates": [[-30.0, 40.0, 1.0, 2.0], [-29.93, 40.0]]}"#,
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position of 4 numbers at coordinates[0] of its LineString ([-30, 40, 1, 2]); \
+                 {A_POSITION_IS}"
+            )
+        );
+    }
+
+    #[test]
+    fn an_area_position_of_one_number_is_refused_with_its_ring_and_index() {
+        let err = read_area(
+            r#"{"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1], [0, 1], [0, 0]]]}"#,
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position of 1 number at coordinates[0][2] of its Polygon ([1]); \
+                 {A_POSITION_IS}"
+            )
+        );
+        let err = read_area(
+            r#"{"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+               "geometry": {"type": "MultiPolygon", "coordinates": [
+                 [[[0, 0], [1, 0], [1, 1], [0, 0]]],
+                 [[[5, 5], [6, 5], [6, 6], [5, 5]], [[5.2, 5.1], [5.8]]]]}}]}"#,
+        )
+        .unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position of 1 number at coordinates[1][1][1] of its MultiPolygon ([5.8]); \
+                 {A_POSITION_IS}"
+            )
+        );
+    }
+
+    #[test]
+    fn a_position_that_is_not_finite_is_refused() {
+        // JSON has no such numbers, but a geometry built in code may.
+        let value = GeometryValue::MultiPolygon {
+            coordinates: vec![vec![vec![
+                geojson::Position::from([0.0, 0.0]),
+                geojson::Position::from([f64::NAN, 1.0]),
+            ]]],
+        };
+        let err = check_positions(&value).unwrap_err();
+        assert_eq!(err.at, [0, 0, 1]);
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "has a position that is not finite at coordinates[0][0][1] of its MultiPolygon \
+                 ([NaN, 1]); {A_POSITION_IS}"
+            )
+        );
+    }
+
+    #[test]
+    fn an_area_altitude_is_ignored() {
+        use geo::Contains;
+        let area = read_area(
+            r#"{"type": "Polygon", "coordinates": [[[0, 0, 5], [1, 0, 5], [1, 1, 5], [0, 1, 5], [0, 0, 5]]]}"#,
+        )
+        .unwrap();
+        assert!(area.contains(&geo::Point::new(0.5, 0.5)));
+        assert!(!area.contains(&geo::Point::new(1.5, 0.5)));
     }
 }

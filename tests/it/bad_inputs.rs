@@ -456,3 +456,56 @@ fn bad_ais_options_and_inputs_are_refused_with_their_flag_or_file() {
     );
     refused(&["replay", "."], &["is not a run's output folder"]);
 }
+
+// GeoJSON positions that are not [longitude, latitude]: refused with the
+// file and the position's place in the geometry, by `run` (a centreline)
+// and by `observe` and `fit` (an area).
+
+#[test]
+fn run_refuses_a_centreline_position_of_one_number_with_its_file_and_index() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenarios/approach.toml"
+    ))
+    .unwrap();
+    std::fs::write(dir.path().join("approach.toml"), scenario).unwrap();
+    std::fs::write(
+        dir.path().join("approach.geojson"),
+        r#"{"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.93], [-29.88, 40.035]]}"#,
+    )
+    .unwrap();
+    let toml = dir.path().join("approach.toml");
+    refused(
+        &["run", toml.to_str().unwrap(), "--out", "out"],
+        &[
+            "fairway.centreline_geojson",
+            "approach.geojson has a position of 1 number at coordinates[1] of its LineString \
+             ([-29.93]); a position is [longitude, latitude]",
+        ],
+    );
+}
+
+#[test]
+fn observe_and_fit_refuse_an_area_position_of_one_number_with_its_file_and_index() {
+    let dir = tempfile::tempdir().unwrap();
+    let area = dir.path().join("area.geojson");
+    std::fs::write(
+        &area,
+        r#"{"type": "Polygon", "coordinates": [[[12.5, 55.6], [12.7], [12.7, 55.8], [12.5, 55.6]]]}"#,
+    )
+    .unwrap();
+    let fixture = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/ais/dma-2024.csv"
+    );
+    for command in ["observe", "fit"] {
+        refused(
+            &[command, fixture, "--area", area.to_str().unwrap()],
+            &[
+                "area.geojson: has a position of 1 number at coordinates[0][1] of its Polygon \
+               ([12.7]); a position is [longitude, latitude]",
+            ],
+        );
+    }
+}
