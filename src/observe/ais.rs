@@ -15,11 +15,13 @@ use crate::model::units::parse_finite;
 #[serde(rename_all = "snake_case")]
 pub enum Format {
     /// US MarineCadastre (BOEM/NOAA): `MMSI, BaseDateTime, LAT, LON, SOG,
-    /// COG, Heading, …, VesselType, …, Length, …`; times ISO 8601 in UTC.
+    /// COG, Heading, …, VesselType, …, Length, …`; times ISO 8601 in UTC;
+    /// courses from 204.8° up written 409.6° low ([`decode_course_deg`]).
     MarineCadastre,
     /// Danish Maritime Authority: `# Timestamp` (dd/mm/yyyy HH:MM:SS),
     /// `Type of mobile, MMSI, Latitude, Longitude, …, SOG, COG, Heading, …,
-    /// Ship type, …, Length, …` and, in newer files, `A` (antenna to bow).
+    /// Ship type, …, Length, …` and, in newer files, `A` (antenna to bow);
+    /// courses from 0 to 360° as sent.
     Dma,
 }
 
@@ -222,8 +224,11 @@ pub struct Report {
     pub lat_deg: f64,
     /// Speed over ground, kn (NaN: not available).
     pub sog_kn: f64,
+    /// Course over ground, degrees clockwise from north, decoded
+    /// ([`decode_course_deg`]; NaN: not available).
+    pub course_deg: f64,
     /// The bow's direction, degrees clockwise from north: `Heading`, or
-    /// `COG` where the heading is 511 (not available).
+    /// the course where the heading is 511 (not available).
     pub heading_deg: f64,
     /// Overall length, m (NaN: not given).
     pub loa_m: f64,
@@ -249,7 +254,10 @@ pub enum Drop {
     NoHeading,
     /// Outside `--area`.
     OutsideArea,
-    /// Below `--min-sog-kn`, or no speed when a minimum is asked for.
+    /// No speed over ground (an empty field, or 102.3: not available) when
+    /// `--min-sog-kn` asks for one.
+    NoSpeed,
+    /// Below `--min-sog-kn`.
     Slow,
     /// An isolated spike: further from both neighbouring reports than the
     /// ship could have sailed, while they agree with each other.
@@ -273,6 +281,7 @@ impl Drop {
             Drop::NotAShip => "not a ship (base station, aid to navigation)",
             Drop::NoHeading => "neither heading nor course",
             Drop::OutsideArea => "outside the area",
+            Drop::NoSpeed => "speed over ground not available (empty or 102.3)",
             Drop::Slow => "below the minimum speed",
             Drop::Jump => "a position spike",
             Drop::Repeat => "a repeated time",
@@ -349,6 +358,34 @@ pub fn parse_time_s(text: &str) -> Option<i64> {
     valid.then(|| days_from_civil(year, month, day) * 86_400 + h * 3600 + mi * 60 + s)
 }
 
+/// The course over ground of a `COG` field of `format`, degrees (not yet
+/// checked for "not available").
+///
+/// AIS sends the course as 12 bits of tenths of a degree (3600: not
+/// available). MarineCadastre writes the field as if it were signed, so a
+/// value from 2048 up appears 4096 tenths low: −204.8 to −0.1 stand for
+/// 204.8° to 409.5°, and "not available" is −49.6. Adding 409.6° undoes
+/// it; on real traffic the courses so decoded agree with the headings to a
+/// median of 2°. DMA documents no such encoding: its negative values are
+/// left as they are, and so are not courses.
+///
+/// ```
+/// use fairway::observe::ais::{Format, decode_course_deg};
+/// assert_eq!(decode_course_deg(Format::MarineCadastre, -159.8), 249.8);
+/// assert_eq!(decode_course_deg(Format::MarineCadastre, -49.6), 360.0);
+/// assert_eq!(decode_course_deg(Format::MarineCadastre, 141.3), 141.3);
+/// assert_eq!(decode_course_deg(Format::Dma, -159.8), -159.8);
+/// ```
+pub fn decode_course_deg(format: Format, cog: f64) -> f64 {
+    if format == Format::MarineCadastre && (-204.8..0.0).contains(&cog) {
+        // To the field's tenth: half the sums are off in the last bit
+        // (−49.7 + 409.6 is 359.90000000000003 in binary).
+        ((cog + 409.6) * 10.0).round() / 10.0
+    } else {
+        cog
+    }
+}
+
 /// A number field, or `None` when empty or unreadable.
 fn field_f64(row: &csv::StringRecord, at: Option<usize>) -> Option<f64> {
     let text = row.get(at?)?.trim();
@@ -388,8 +425,10 @@ impl Columns {
             .filter(|v| (0.0..102.2).contains(v))
             .unwrap_or(f64::NAN);
         let heading = field_f64(row, self.heading).filter(|h| (0.0..360.0).contains(h));
-        let cog = field_f64(row, self.cog).filter(|c| (0.0..360.0).contains(c));
-        let heading_deg = heading.or(cog).ok_or(Drop::NoHeading)?;
+        let course = field_f64(row, self.cog)
+            .map(|c| decode_course_deg(self.format, c))
+            .filter(|c| (0.0..360.0).contains(c));
+        let heading_deg = heading.or(course).ok_or(Drop::NoHeading)?;
         let to_bow = field_f64(row, self.to_bow).filter(|v| *v > 0.0);
         let to_stern = field_f64(row, self.to_stern).filter(|v| *v > 0.0);
         let loa_m = field_f64(row, self.length)
@@ -402,6 +441,7 @@ impl Columns {
             lon_deg: lon,
             lat_deg: lat,
             sog_kn,
+            course_deg: course.unwrap_or(f64::NAN),
             heading_deg,
             loa_m,
             to_bow_m: to_bow.unwrap_or(f64::NAN),
@@ -518,6 +558,80 @@ mod tests {
         assert_eq!(base("Class A", "91", "12", "10"), Err(Drop::BadPosition));
         assert_eq!(base("Class A", "55.5", "511", "360"), Err(Drop::NoHeading));
         assert!(base("Class B", "55.5", "", "10").is_ok());
+    }
+
+    #[test]
+    fn a_negative_marine_cadastre_course_plus_409_6_degrees_is_the_heading() {
+        let cols = Columns::from_header(&[
+            "BaseDateTime",
+            "MMSI",
+            "LAT",
+            "LON",
+            "SOG",
+            "COG",
+            "Heading",
+        ])
+        .unwrap();
+        let row = |cog: &str, heading: &str| {
+            cols.report(&record(&[
+                "2023-06-01T12:00:30",
+                "367000001",
+                "29.5",
+                "-94.8",
+                "10.5",
+                cog,
+                heading,
+            ]))
+        };
+        // Ships whose heading is known: the course decoded lies within a
+        // degree of it, to the tenth.
+        for (cog, heading, course) in [
+            ("-159.8", "250", 249.8),
+            ("-110.0", "300", 299.6),
+            ("-204.8", "205", 204.8),
+            ("-49.7", "359", 359.9),
+        ] {
+            let r = row(cog, heading).unwrap();
+            assert_eq!(r.course_deg, course, "{cog}");
+            assert!((r.course_deg - r.heading_deg).abs() < 1.0, "{cog}: {r:?}");
+        }
+        // A positive course is as written.
+        assert_eq!(row("141.3", "140").unwrap().course_deg, 141.3);
+        // Without a heading the decoded course stands in for it.
+        assert_eq!(row("-159.8", "511").unwrap().heading_deg, 249.8);
+        // "Not available" is 360, and −49.6 so written; −309.6 is not in
+        // the encoding at all.
+        for cog in ["360", "-49.6", "-49.5", "-309.6"] {
+            assert_eq!(row(cog, "511"), Err(Drop::NoHeading), "{cog}");
+            assert!(row(cog, "90").unwrap().course_deg.is_nan(), "{cog}");
+        }
+    }
+
+    #[test]
+    fn a_negative_dma_course_is_not_a_course() {
+        let cols = Columns::from_header(&[
+            "# Timestamp",
+            "MMSI",
+            "Latitude",
+            "Longitude",
+            "SOG",
+            "COG",
+            "Heading",
+        ])
+        .unwrap();
+        let row = |cog: &str, heading: &str| {
+            cols.report(&record(&[
+                "15/12/2026 08:00:00",
+                "219000001",
+                "55.5",
+                "12.6",
+                "8.0",
+                cog,
+                heading,
+            ]))
+        };
+        assert_eq!(row("-159.8", "511"), Err(Drop::NoHeading));
+        assert_eq!(row("249.8", "511").unwrap().heading_deg, 249.8);
     }
 
     #[test]
