@@ -31,7 +31,7 @@ pub struct FitArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-    /// Replace --out even if it holds files that are not a fit output.
+    /// Replace --out even if it holds files that are not a fit's own output.
     #[arg(long)]
     force: bool,
 }
@@ -50,7 +50,15 @@ pub fn exec(args: &FitArgs) -> Result<ExitCode> {
     let input = args.input.display().to_string();
     let fleet = fit(&ships, &input).map_err(|e| anyhow::anyhow!("{input}: {e}"))?;
     if let Some(dir) = &args.out {
-        write_folder(dir, &fit_files(&fleet, &input)?)?;
+        let replaced = write_folder(
+            dir,
+            OutputKind::Fit,
+            &fit_files(&fleet, &input)?,
+            args.force,
+        )?;
+        if let Some(note) = replaced.note(dir) {
+            eprintln!("{note}");
+        }
     }
     if args.json {
         print_json(&fleet)?;

@@ -97,7 +97,7 @@ pub struct ObserveArgs {
     /// Print JSON.
     #[arg(long)]
     json: bool,
-    /// Replace --out even if it holds files that are not an observation output.
+    /// Replace --out even if it holds files that are not an observation's own output.
     #[arg(long)]
     force: bool,
 }
@@ -118,7 +118,10 @@ pub fn exec(args: &ObserveArgs) -> Result<ExitCode> {
     if let Some(dir) = &args.out {
         let input = args.input.display().to_string();
         let files = observe_files(&analysis, &input, args.seed).map_err(|e| anyhow::anyhow!(e))?;
-        write_folder(dir, &files)?;
+        let replaced = write_folder(dir, OutputKind::Observe, &files, args.force)?;
+        if let Some(note) = replaced.note(dir) {
+            eprintln!("{note}");
+        }
     }
     if args.json {
         // Through a JSON value, whose keys are sorted.

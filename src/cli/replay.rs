@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use fairway::output::run_files::{REPLAY_PAGE, is_replay_page};
 use fairway::output::store::{OutputKind, manifest_command, write_own_file};
 use fairway::scenario::{self, DEFAULT_SCENARIO_SOURCE};
 use fairway::sim::run::run_with_replay;
@@ -22,6 +23,9 @@ pub struct ReplayArgs {
     /// Sample every this many seconds of run time.
     #[arg(long = "replay-interval-s", default_value_t = 10.0, allow_negative_numbers = true, value_parser = |t: &str| within(t, fairway::model::domain::REPLAY_INTERVAL_S))]
     replay_interval_s: f64,
+    /// Replace DIR/replay.html even if it is not a replay page fairway wrote.
+    #[arg(long)]
+    force: bool,
 }
 
 pub fn exec(args: &ReplayArgs) -> Result<ExitCode> {
@@ -63,16 +67,10 @@ pub fn exec(args: &ReplayArgs) -> Result<ExitCode> {
     });
     bar.finish_and_clear();
     let html = replay_page(&scenario, &out, &frames, args.replay_interval_s);
-    let path = dir.join("replay.html");
-    write_own_file(
-        &path,
-        html.as_bytes(),
-        |existing| {
-            existing.starts_with(b"<!DOCTYPE html>")
-                && existing.windows(14).any(|w| w == b"fairway replay")
-        },
-        false,
-    )?;
+    let path = dir.join(REPLAY_PAGE);
+    if write_own_file(&path, html.as_bytes(), is_replay_page, args.force)? {
+        eprintln!("replaced {}, which fairway had not written", path.display());
+    }
     sayln!("written {}", path.display());
     Ok(ExitCode::SUCCESS)
 }

@@ -28,7 +28,7 @@ pub struct RunArgs {
     /// Print the summary as JSON instead of a table.
     #[arg(long)]
     json: bool,
-    /// Replace --out even if it holds files that are not a run's output.
+    /// Replace --out even if it holds files that are not a run's own output.
     #[arg(long)]
     force: bool,
     /// Run even if the estimated work is above the limit (see the README).
@@ -60,12 +60,14 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
         run_with_replay(&scenario, interval_s, &mut |done, _| bar.set_position(done));
     bar.finish_and_clear();
     let manifest = Manifest::new(&scenario, &source, &args.set);
-    let mut files = run_files(&scenario, &out, &manifest).map_err(|e| anyhow::anyhow!(e))?;
-    if args.replay {
-        let page = replay_page(&scenario, &out, &frames, args.replay_interval_s);
-        files.push(("replay.html", page.into_bytes()));
+    let page = args
+        .replay
+        .then(|| replay_page(&scenario, &out, &frames, args.replay_interval_s));
+    let files = run_files(&scenario, &out, &manifest, page).map_err(|e| anyhow::anyhow!(e))?;
+    let replaced = write_folder(&dir, OutputKind::Run, &files, args.force)?;
+    if let Some(note) = replaced.note(&dir) {
+        eprintln!("{note}");
     }
-    write_folder(&dir, &files)?;
     if args.json {
         print_json(&out.summary)?;
     } else {

@@ -75,8 +75,8 @@ struct SweepArgs {
     /// Run only the tasks with task_id % N == I and write a shard into DIR/shards.
     #[arg(long, value_name = "I/N")]
     shard: Option<ShardSpec>,
-    /// Replace --out even if it holds files that are not a sweep's output
-    /// (with --shard: add the shards beside them).
+    /// Replace --out even if it holds files that are not a sweep's own output,
+    /// or a cluster sweep's shards (with --shard: add the shards beside them).
     #[arg(long)]
     force: bool,
     /// Run even if the estimated work is above the limit (see the README).
@@ -202,7 +202,10 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
         None => {
             let (files, summary) =
                 sweep_files(&sweep, &records, 1).map_err(|e| anyhow::anyhow!(e))?;
-            write_folder(&dir, &files)?;
+            let replaced = write_folder(&dir, OutputKind::Sweep, &files, args.force)?;
+            if let Some(note) = replaced.note(&dir) {
+                eprintln!("{note}");
+            }
             print_table(&sweep, &summary)?;
             sayln!("written to {}/", dir.display());
         }
@@ -220,7 +223,7 @@ fn merge(dir: &Path) -> Result<ExitCode> {
     let merged = shard::merge(dir)?;
     let (files, summary) = sweep_files(&merged.sweep, &merged.records, merged.shards)
         .map_err(|e| anyhow::anyhow!(e))?;
-    write_files(dir, &files)?;
+    write_files(dir, OutputKind::Sweep, &files)?;
     print_table(&merged.sweep, &summary)?;
     sayln!(
         "merged {} shards ({} runs) into {}/",

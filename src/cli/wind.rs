@@ -64,7 +64,9 @@ pub fn exec(args: &WindArgs) -> Result<ExitCode> {
         let title = format!("Wind-force coefficients: {}", args.ship_type.key());
         let svg = wind_plot::render(&title, &all_methods(args.ship_type, args.se))
             .map_err(|e| anyhow::anyhow!(e))?;
-        write_own_file(path, svg.as_bytes(), wind_plot::is_wind_plot, args.force)?;
+        if write_own_file(path, svg.as_bytes(), wind_plot::is_wind_plot, args.force)? {
+            eprintln!("replaced {}, which fairway had not written", path.display());
+        }
     }
     if args.json {
         print_json(&values)?;

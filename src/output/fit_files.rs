@@ -3,10 +3,14 @@
 
 use serde::Serialize;
 
-use super::store::{NamedFile, OutputKind};
+use super::store::{NamedFile, OutputKind, with_manifest};
 use crate::observe::fit::FleetFit;
 
+/// Every file a fit writes into its folder.
+pub const FILES: &[&str] = &["fleet.toml", "fit.json", "manifest.json"];
+
 /// What produced a fit folder: for `manifest.json`.
+/// [`with_manifest`] adds the list of the folder's files.
 #[derive(Debug, Clone, Serialize)]
 pub struct FitManifest<'a> {
     /// The command that wrote the folder: `fit`.
@@ -27,9 +31,9 @@ pub fn fit_files(fit: &FleetFit, input: &str) -> Result<Vec<NamedFile>, serde_js
         input,
         ships: fit.ships,
     };
-    Ok(vec![
+    let files = vec![
         ("fleet.toml", fit.fleet_toml.clone().into_bytes()),
         ("fit.json", serde_json::to_vec_pretty(fit)?),
-        ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
-    ])
+    ];
+    with_manifest(files, &manifest)
 }

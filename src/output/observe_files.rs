@@ -4,13 +4,23 @@
 
 use serde::Serialize;
 
-use super::store::{NamedFile, OutputKind};
+use super::store::{NamedFile, OutputKind, with_manifest};
 use crate::observe::Class;
 use crate::observe::analysis::Analysis;
 use crate::observe::density::density_map;
 use crate::report::heatmap::heatmap;
 
+/// Every file an observation writes into its folder.
+pub const FILES: &[&str] = &[
+    "density.csv",
+    "heatmap.svg",
+    "heatmap.png",
+    "manifest.json",
+    "ships.csv",
+];
+
 /// What produced an observation folder: for `manifest.json`.
+/// [`with_manifest`] adds the list of the folder's files.
 #[derive(Debug, Clone, Serialize)]
 pub struct ObserveManifest<'a> {
     /// The command that wrote the folder: `observe`.
@@ -56,7 +66,6 @@ pub fn observe_files(
         ("density.csv", density),
         ("heatmap.svg", svg),
         ("heatmap.png", png),
-        ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
     ];
     if let Some(ships) = &a.ship_list {
         let mut writer = csv::Writer::from_writer(Vec::new());
@@ -65,5 +74,5 @@ pub fn observe_files(
         }
         files.push(("ships.csv", writer.into_inner().map_err(|e| e.to_string())?));
     }
-    Ok(files)
+    Ok(with_manifest(files, &manifest)?)
 }

@@ -1,15 +1,43 @@
 //! The files of a run's output folder (`docs/simulator.md` §5–6): `summary.json`,
 //! `gates.csv`, `ships.csv`, `timeseries.csv` (and its plot),
-//! `relative_positions.csv`, `manifest.json`, `snapshot.svg`.
+//! `relative_positions.csv`, `manifest.json`, `snapshot.svg`, and with
+//! `--replay` (or a later `fairway replay`) `replay.html`.
 
 use serde::Serialize;
 
 use crate::columns::csv_bytes;
-use crate::output::store::{NamedFile, OutputKind};
+use crate::output::store::{NamedFile, OutputKind, with_manifest};
 use crate::report::snapshot_svg::{render_snapshot, render_two_way_snapshot, snapshot_window_m};
 use crate::scenario::Scenario;
 use crate::sim::measure::ships::ShipRow;
 use crate::sim::run::RunOutput;
+
+/// Every file a run writes into its folder.
+pub const FILES: &[&str] = &[
+    "summary.json",
+    "gates.csv",
+    "ships.csv",
+    "ship_gates.csv",
+    "timeseries.csv",
+    "timeseries_gates.csv",
+    "timeseries.svg",
+    "timeseries.png",
+    "relative_positions.csv",
+    "manifest.json",
+    "snapshot.svg",
+    REPLAY_PAGE,
+];
+
+/// The replay page in a run's folder.
+pub const REPLAY_PAGE: &str = "replay.html";
+
+/// Whether `bytes` are a replay page fairway wrote: an HTML document whose
+/// title, within its first KiB, starts `fairway replay`.
+pub fn is_replay_page(bytes: &[u8]) -> bool {
+    let head = &bytes[..bytes.len().min(1024)];
+    let title = b"<title>fairway replay";
+    head.starts_with(b"<!DOCTYPE html>") && head.windows(title.len()).any(|w| w == title)
+}
 
 /// A row of a two-way run's `gates.csv`: a crossing with its direction
 /// (`y_m` from that direction's starboard bank, ship ids per direction).
@@ -73,6 +101,7 @@ fn ships_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
 }
 
 /// What produced a run: for `manifest.json`.
+/// [`with_manifest`] adds the list of the folder's files.
 #[derive(Debug, Clone, Serialize)]
 pub struct Manifest<'a> {
     /// The command that wrote the folder: `run` (see [`OutputKind`]).
@@ -107,11 +136,13 @@ impl<'a> Manifest<'a> {
     }
 }
 
-/// Every file of the output folder, in memory.
+/// Every file of the output folder, in memory, with `replay`'s page if
+/// one is given; the manifest lists them.
 pub fn run_files(
     scenario: &Scenario,
     out: &RunOutput,
     manifest: &Manifest,
+    replay: Option<String>,
 ) -> Result<Vec<NamedFile>, Box<dyn std::error::Error + Send + Sync>> {
     let (x0_m, x1_m) = snapshot_window_m(scenario);
     let spec = &scenario.measure;
@@ -119,7 +150,7 @@ pub fn run_files(
         &out.timeseries,
         (spec.window_start_s / 3600.0, spec.window_end_s / 3600.0),
     )?;
-    Ok(vec![
+    let mut files = vec![
         ("summary.json", serde_json::to_vec_pretty(&out.summary)?),
         ("gates.csv", gates_csv(out)?),
         ("ships.csv", ships_csv(out)?),
@@ -132,7 +163,6 @@ pub fn run_files(
             "relative_positions.csv",
             csv_bytes(&out.relative_positions)?,
         ),
-        ("manifest.json", serde_json::to_vec_pretty(manifest)?),
         (
             "snapshot.svg",
             if out.directions.is_empty() {
@@ -142,5 +172,9 @@ pub fn run_files(
             }
             .into_bytes(),
         ),
-    ])
+    ];
+    if let Some(page) = replay {
+        files.push((REPLAY_PAGE, page.into_bytes()));
+    }
+    Ok(with_manifest(files, manifest)?)
 }

@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use super::store::{StoreError, check_path, write_file};
+use super::store::{StoreError, check_path, is_staging_folder, write_file};
 use crate::sweep::Sweep;
 use crate::sweep::cluster;
 use crate::sweep::record::{RunRecord, csv_bytes, header, intervals_csv_bytes};
@@ -25,7 +25,7 @@ pub enum ShardWriteError {
 
 /// Checks, before any work, that shards of `sweep` may be written into
 /// `dir`: it is missing, empty but for fairway's own `shards/` and `slurm/`
-/// folders, or holds shards of this very sweep (its
+/// folders (and staging folders, [`is_staging_folder`]), or holds shards of this very sweep (its
 /// `sweep.json` has the same fingerprint). A folder of another sweep is
 /// refused, forced or not; a folder of other files is refused unless
 /// `force` is given (shards add files, they delete none).
@@ -52,14 +52,17 @@ pub fn check_shard_target(dir: &Path, sweep: &Sweep, force: bool) -> Result<(), 
             ))),
         };
     }
-    // Only what fairway itself puts there: the shard folder, and the Slurm
-    // driver's log folder (made before the first shard starts).
+    // Only what fairway itself puts there: the shard folder, the Slurm
+    // driver's log folder (made before the first shard starts), and what
+    // an interrupted write of the first shard's files left.
     let ours = [shard::SHARDS_DIR, cluster::LOG_DIR];
     let only_ours = std::fs::read_dir(dir)
         .map(|entries| {
-            entries
-                .flatten()
-                .all(|e| e.path().is_dir() && ours.iter().any(|o| e.file_name() == *o))
+            entries.flatten().all(|e| {
+                let name = e.file_name();
+                let is_dir = e.file_type().is_ok_and(|t| t.is_dir());
+                (is_dir && ours.iter().any(|o| name == *o)) || is_staging_folder(dir, &name)
+            })
         })
         .unwrap_or(false);
     if only_ours || force {

@@ -2,24 +2,58 @@
 //! "Outputs"). One rule for every command that writes:
 //!
 //! - A missing output folder is created. An existing one is replaced only
-//!   when it is empty or holds a fairway output of the same kind (its
-//!   `manifest.json` names the command); anything else is refused, naming
-//!   the path, unless the user forces it. A path that is a symbolic link, a
-//!   file or a device is never written through, forced or not; nor is the
-//!   current folder or one above it.
-//! - Every file goes into a hidden staging folder beside the target, which
-//!   then takes the target's place in one atomic exchange (Linux
-//!   `renameat2(RENAME_EXCHANGE)`; elsewhere two renames), so at every
-//!   instant the path holds the whole old output or the whole new one.
-//! - Staging leftovers of an interrupted write (`.NAME.writing-*`,
-//!   `.NAME.old-*`) are removed at the next write to the same path.
+//!   when it is empty or every entry in it is the command's own: its
+//!   `manifest.json` names the command (see [`manifest_command`]), and each
+//!   entry is a regular file the manifest lists in its `files` (for a
+//!   manifest of an earlier version, which has no list, one of the
+//!   command's names, [`OutputKind::files`]), a run's `replay.html` that is
+//!   fairway's replay page, or a staging folder of fairway's (below).
+//!   Anything else is refused, naming the first foreign entry in sorted
+//!   order; a folder holding the shards of a cluster sweep (`sweep.json`
+//!   and `shards/`) is refused saying how many it holds. Forcing replaces
+//!   the folder whole, and [`Replaced`] names what the old folder held
+//!   that the new output does not.
+//! - A path that is a symbolic link, a file or a device is never written
+//!   through, forced or not; nor is the current folder or one above it.
+//! - Files added to an existing folder ([`write_files`], for `sweep merge`)
+//!   replace only files of an earlier output of the same command there;
+//!   anything else of the same name is refused, and nothing is forced.
+//! - Every write is staged in a folder beside its target,
+//!   `.NAME.writing-XXXXXX` (six random letters and digits), whose first
+//!   entry, written before anything else, is the marker file
+//!   `.fairway-staging` naming the host and the process. The output is
+//!   built in the staging folder's `new` and then takes the target's place:
+//!   a folder by one atomic exchange (Linux `renameat2(RENAME_EXCHANGE)`;
+//!   where that is missing, two renames that park the old output in the
+//!   staging folder's `old`), a file by one rename; so at every instant the
+//!   path holds the whole old output or the whole new one. The staging
+//!   folder, holding the old output after an exchange, is then removed.
+//! - An interrupted write leaves its staging folder. The next write to the
+//!   same path removes it only when it is a real folder holding fairway's
+//!   marker and nothing but the marker, `new` and `old`, and its writer is
+//!   gone: the marker names this host and a process that is no longer
+//!   running, or it is over an hour old. Anything else named like a
+//!   leftover is a user's and is never touched, and neither are the
+//!   unmarked leftovers of earlier versions (`.NAME.writing-*`,
+//!   `.NAME.old-*`): those are the user's to delete.
 
+use std::collections::BTreeSet;
+use std::ffi::{OsStr, OsString};
 use std::fs;
-use std::io;
+use std::io::{self, Read};
 use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+use serde::Serialize;
+
+use super::run_files::{REPLAY_PAGE, is_replay_page};
+use crate::sweep::shard;
 
 /// A file to write: its name inside the folder, and its bytes.
 pub type NamedFile = (&'static str, Vec<u8>);
+
+/// The name of the manifest in every output folder.
+pub const MANIFEST: &str = "manifest.json";
 
 /// The kinds of output folder, as their `manifest.json` names them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -36,6 +70,9 @@ pub enum OutputKind {
 }
 
 impl OutputKind {
+    /// Every kind.
+    pub const ALL: [Self; 4] = [Self::Run, Self::Sweep, Self::Observe, Self::Fit];
+
     /// The command's name.
     pub fn command(self) -> &'static str {
         match self {
@@ -43,6 +80,17 @@ impl OutputKind {
             Self::Sweep => "sweep",
             Self::Observe => "observe",
             Self::Fit => "fit",
+        }
+    }
+
+    /// Every file name the command may write into its folder: what its
+    /// own entries are when a manifest lists none.
+    pub fn files(self) -> &'static [&'static str] {
+        match self {
+            Self::Run => super::run_files::FILES,
+            Self::Sweep => super::sweep_files::FILES,
+            Self::Observe => super::observe_files::FILES,
+            Self::Fit => super::fit_files::FILES,
         }
     }
 }
@@ -83,23 +131,73 @@ fn refused(path: &Path, why: impl Into<String>) -> StoreError {
     }
 }
 
+/// What the end of a refusal of a whole folder suggests. Every command
+/// that replaces folders has `--out` and `--force`.
+const OUT_OR_FORCE: &str =
+    "choose another --out, or pass --force to replace the folder and everything in it";
+
+/// `files` followed by their `manifest.json`: `manifest` with a `files`
+/// list naming each of them and the manifest itself, by which a later
+/// write knows the folder's own entries.
+pub fn with_manifest<M: Serialize>(
+    mut files: Vec<NamedFile>,
+    manifest: &M,
+) -> Result<Vec<NamedFile>, serde_json::Error> {
+    #[derive(Serialize)]
+    struct Listed<'a, M> {
+        #[serde(flatten)]
+        manifest: &'a M,
+        files: Vec<&'static str>,
+    }
+    let mut names: Vec<&'static str> = files.iter().map(|(name, _)| *name).collect();
+    names.push(MANIFEST);
+    let bytes = serde_json::to_vec_pretty(&Listed {
+        manifest,
+        files: names,
+    })?;
+    files.push((MANIFEST, bytes));
+    Ok(files)
+}
+
+/// What a folder's manifest says: the command that wrote it, and the
+/// files it lists (`None` for a manifest of an earlier version).
+#[derive(Debug, Default)]
+struct ManifestSays {
+    command: Option<String>,
+    files: Option<Vec<String>>,
+}
+
+fn read_manifest(dir: &Path) -> ManifestSays {
+    let Some(value) = fs::read(dir.join(MANIFEST))
+        .ok()
+        .and_then(|bytes| serde_json::from_slice::<serde_json::Value>(&bytes).ok())
+    else {
+        return ManifestSays::default();
+    };
+    let command = match value.get("command") {
+        Some(command) => command.as_str().map(str::to_string),
+        // Manifests of earlier versions named no command; they are known
+        // by their fields: a sweep's lists its replicate seeds, a run's its
+        // overrides.
+        None if value.get("crate_version").is_none() => None,
+        None if value.get("replicate_seeds").is_some() => Some("sweep".into()),
+        None if value.get("overrides").is_some() => Some("run".into()),
+        None => None,
+    };
+    let files = value.get("files").and_then(|list| {
+        list.as_array()?
+            .iter()
+            .map(|name| name.as_str().map(str::to_string))
+            .collect()
+    });
+    ManifestSays { command, files }
+}
+
 /// The `command` of the `manifest.json` in `dir`, if it has one. Manifests
 /// of earlier fairway versions, which named no command, are recognised by
 /// their fields: a sweep's lists its replicate seeds, a run's its overrides.
 pub fn manifest_command(dir: &Path) -> Option<String> {
-    let bytes = fs::read(dir.join("manifest.json")).ok()?;
-    let value: serde_json::Value = serde_json::from_slice(&bytes).ok()?;
-    if let Some(command) = value.get("command") {
-        return command.as_str().map(str::to_string);
-    }
-    value.get("crate_version")?;
-    if value.get("replicate_seeds").is_some() {
-        Some("sweep".into())
-    } else if value.get("overrides").is_some() {
-        Some("run".into())
-    } else {
-        None
-    }
+    read_manifest(dir).command
 }
 
 /// Refuses a path that is a link, a file, a device, or the current folder
@@ -133,29 +231,179 @@ pub fn check_path(path: &Path) -> Result<bool, StoreError> {
     Ok(true)
 }
 
+/// The names of the entries of `dir`, sorted.
+fn entries(dir: &Path) -> Result<Vec<OsString>, StoreError> {
+    let mut names = Vec::new();
+    for entry in fs::read_dir(dir).map_err(at(dir))? {
+        names.push(entry.map_err(at(dir))?.file_name());
+    }
+    names.sort();
+    Ok(names)
+}
+
+/// The number of shards in `dir` when it is the folder of a cluster sweep
+/// (it holds `sweep.json` and `shards/`): the distinct `shard-I-of-N` of
+/// the files in `shards/`, complete or not.
+fn cluster_shards(dir: &Path) -> Option<usize> {
+    let shards = dir.join(shard::SHARDS_DIR);
+    let is_cluster = fs::symlink_metadata(&shards).is_ok_and(|m| m.is_dir())
+        && fs::symlink_metadata(shard::definition_path(dir)).is_ok_and(|m| m.is_file());
+    if !is_cluster {
+        return None;
+    }
+    let stems: BTreeSet<String> = fs::read_dir(&shards)
+        .ok()?
+        .flatten()
+        .filter_map(|entry| {
+            let name = entry.file_name().into_string().ok()?;
+            let stem = name.split('.').next()?;
+            (stem.starts_with("shard-") && stem.contains("-of-")).then(|| stem.to_string())
+        })
+        .collect();
+    Some(stems.len())
+}
+
+/// Whether the entry `name` of `dir`, a folder of a `kind` output whose
+/// manifest lists `listed`, is one the command itself writes.
+fn is_own_entry(dir: &Path, name: &OsStr, kind: OutputKind, listed: Option<&[String]>) -> bool {
+    let path = dir.join(name);
+    let Ok(meta) = fs::symlink_metadata(&path) else {
+        return false;
+    };
+    if meta.is_dir() {
+        return is_staging_folder(dir, name);
+    }
+    let Some(name) = name.to_str() else {
+        return false;
+    };
+    if !meta.file_type().is_file() {
+        return false;
+    }
+    if kind == OutputKind::Run && name == REPLAY_PAGE {
+        // `fairway replay` adds it after the run, so no manifest lists it:
+        // the page itself says whose it is.
+        return head(&path).is_ok_and(|bytes| is_replay_page(&bytes));
+    }
+    name == MANIFEST
+        || match listed {
+            Some(list) => list.iter().any(|n| n == name),
+            None => kind.files().contains(&name),
+        }
+}
+
+/// The first KiB of a file.
+fn head(path: &Path) -> io::Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    fs::File::open(path)?.take(1024).read_to_end(&mut bytes)?;
+    Ok(bytes)
+}
+
+/// The entry `name` of `dir` as messages show it: a folder's ends in `/`.
+fn shown(dir: &Path, name: &OsStr) -> String {
+    let is_dir = fs::symlink_metadata(dir.join(name)).is_ok_and(|m| m.is_dir());
+    let name = name.to_string_lossy();
+    if is_dir {
+        format!("{name}/")
+    } else {
+        name.into_owned()
+    }
+}
+
+/// Why the existing folder `dir` may not receive a `kind` output, or
+/// `None` when it may.
+fn refusal(dir: &Path, kind: OutputKind) -> Result<Option<String>, StoreError> {
+    let names = entries(dir)?;
+    if names.is_empty() {
+        return Ok(None);
+    }
+    let command = kind.command();
+    if let Some(count) = cluster_shards(dir) {
+        let merge = if kind == OutputKind::Sweep {
+            format!("merge them with `fairway sweep merge {}`, ", dir.display())
+        } else {
+            String::new()
+        };
+        return Ok(Some(format!(
+            "holds {count} shard{s} of a cluster sweep ({}/, sweep.json), which a `fairway {command}` \
+             here would delete; {merge}{OUT_OR_FORCE}",
+            shard::SHARDS_DIR,
+            s = if count == 1 { "" } else { "s" },
+        )));
+    }
+    let manifest = read_manifest(dir);
+    let written_by = manifest
+        .command
+        .filter(|c| OutputKind::ALL.iter().any(|k| k.command() == c));
+    let foreign = |is_own: &dyn Fn(&OsStr) -> bool| {
+        names
+            .iter()
+            .find(|name| !is_own(name))
+            .map(|name| shown(dir, name))
+    };
+    Ok(match written_by {
+        Some(c) if c == command => {
+            let listed = manifest.files.as_deref();
+            foreign(&|name| is_own_entry(dir, name, kind, listed)).map(|name| {
+                format!(
+                    "holds `{name}`, which a `fairway {command}` does not write; {OUT_OR_FORCE}"
+                )
+            })
+        }
+        Some(other) => Some(format!(
+            "holds the output of a `fairway {other}` (its {MANIFEST} says so), not of a \
+             `fairway {command}`; {OUT_OR_FORCE}"
+        )),
+        None => foreign(&|name| is_staging_folder(dir, name)).map(|name| {
+            format!(
+                "holds `{name}`, and is not the output of a `fairway {command}`; {OUT_OR_FORCE}"
+            )
+        }),
+    })
+}
+
 /// Checks, before any work, that `dir` may receive a `kind` output: it is
-/// missing, empty, or a fairway output of that kind, or `force` is given
-/// (which never overrides the refusal of links, files, devices and the
-/// current folder).
+/// missing, empty, or holds only the command's own entries (see the module
+/// doc), or `force` is given (which never overrides the refusal of links,
+/// files, devices and the current folder). The message of a refusal
+/// suggests `--out` and `--force`, which every caller has.
 pub fn check_target(dir: &Path, kind: OutputKind, force: bool) -> Result<(), StoreError> {
     if !check_path(dir)? || force {
         return Ok(());
     }
-    if manifest_command(dir).as_deref() == Some(kind.command()) {
-        return Ok(());
+    match refusal(dir, kind)? {
+        None => Ok(()),
+        Some(why) => Err(refused(dir, why)),
     }
-    let empty = fs::read_dir(dir).map_err(at(dir))?.next().is_none();
-    if empty {
-        return Ok(());
+}
+
+/// What replacing a folder removed.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Replaced {
+    /// The entries of the old folder that the new output does not hold
+    /// again, sorted; a folder's name ends in `/`.
+    pub removed: Vec<String>,
+}
+
+impl Replaced {
+    /// At most this many names are shown by [`Replaced::note`].
+    const SHOWN: usize = 20;
+
+    /// One line for stderr naming what was removed from `dir`, if anything
+    /// was.
+    pub fn note(&self, dir: &Path) -> Option<String> {
+        if self.removed.is_empty() {
+            return None;
+        }
+        let mut list = self.removed[..self.removed.len().min(Self::SHOWN)].join(", ");
+        if self.removed.len() > Self::SHOWN {
+            list += &format!(" and {} more", self.removed.len() - Self::SHOWN);
+        }
+        let dir = dir.display().to_string();
+        Some(format!(
+            "removed from {}/ (not written again): {list}",
+            dir.trim_end_matches('/')
+        ))
     }
-    Err(refused(
-        dir,
-        format!(
-            "holds files that are not the output of a `fairway {}`; choose another --out, \
-             or pass --force to replace the folder and everything in it",
-            kind.command()
-        ),
-    ))
 }
 
 fn parent_and_name(path: &Path) -> (PathBuf, String) {
@@ -170,79 +418,248 @@ fn parent_and_name(path: &Path) -> (PathBuf, String) {
     (parent, name)
 }
 
-/// Removes what an interrupted write to `path` left beside it.
+/// The marker file in every staging folder, written first.
+const MARKER: &str = ".fairway-staging";
+/// The first line of every marker.
+const MARKER_LINE: &str = "fairway staging folder";
+/// In a staging folder: the output being built (after an exchange, the old
+/// output), and the old output parked by the two-rename exchange.
+const NEW: &str = "new";
+const OLD: &str = "old";
+/// The random part of a staging folder's name: as many letters and digits.
+const RANDOM_CHARS: usize = 6;
+/// A staging folder lives only while its bytes are written; one this old
+/// has no writer, whatever host its marker names.
+const ABANDONED_AFTER: Duration = Duration::from_secs(3600);
+
+/// A staging folder: created with its marker, removed when dropped.
+struct Staging(tempfile::TempDir);
+
+impl Staging {
+    fn new(parent: &Path, name: &str) -> Result<Self, StoreError> {
+        let dir = tempfile::Builder::new()
+            .prefix(&staging_prefix(name))
+            .rand_bytes(RANDOM_CHARS)
+            .tempdir_in(parent)
+            .map_err(at(parent))?;
+        let marker = dir.path().join(MARKER);
+        let text = format!(
+            "{MARKER_LINE}\nhost {}\npid {}\n",
+            this_host().unwrap_or_default(),
+            std::process::id()
+        );
+        fs::write(&marker, text).map_err(at(&marker))?;
+        Ok(Self(dir))
+    }
+
+    fn join(&self, entry: &str) -> PathBuf {
+        self.0.path().join(entry)
+    }
+}
+
+fn staging_prefix(name: &str) -> String {
+    format!(".{name}.writing-")
+}
+
+/// Whether the entry `name` of `dir` is a staging folder of fairway's
+/// (see the module doc), which a later write removes.
+pub fn is_staging_folder(dir: &Path, name: &OsStr) -> bool {
+    is_staging_name(name) && staging_marker(&dir.join(name)).is_some()
+}
+
+/// Whether `name` has the shape of a staging folder's name:
+/// `.NAME.writing-` and the random letters and digits.
+fn is_staging_name(name: &OsStr) -> bool {
+    let Some(name) = name.to_str() else {
+        return false;
+    };
+    name.starts_with('.')
+        && name.rsplit_once(".writing-").is_some_and(|(_, random)| {
+            random.len() == RANDOM_CHARS && random.bytes().all(|b| b.is_ascii_alphanumeric())
+        })
+}
+
+/// What a staging folder's marker says.
+#[derive(Debug)]
+struct Marker {
+    host: Option<String>,
+    pid: Option<u32>,
+    age: Option<Duration>,
+}
+
+/// The marker of `path` when it is a staging folder of fairway's: a real
+/// folder holding a marker file whose first line is [`MARKER_LINE`], and
+/// nothing but the marker, [`NEW`] and [`OLD`].
+fn staging_marker(path: &Path) -> Option<Marker> {
+    if !fs::symlink_metadata(path).ok()?.is_dir() {
+        return None;
+    }
+    let marker = path.join(MARKER);
+    let meta = fs::symlink_metadata(&marker).ok()?;
+    if !meta.file_type().is_file() || meta.len() > 4096 {
+        return None;
+    }
+    let text = fs::read_to_string(&marker).ok()?;
+    let mut lines = text.lines();
+    if lines.next()? != MARKER_LINE {
+        return None;
+    }
+    for entry in fs::read_dir(path).ok()? {
+        let name = entry.ok()?.file_name();
+        if name != MARKER && name != NEW && name != OLD {
+            return None;
+        }
+    }
+    let mut says = Marker {
+        host: None,
+        pid: None,
+        age: meta.modified().ok().and_then(|t| t.elapsed().ok()),
+    };
+    for line in lines {
+        match line.split_once(' ') {
+            Some(("host", host)) if !host.is_empty() => says.host = Some(host.to_string()),
+            Some(("pid", pid)) => says.pid = pid.parse().ok(),
+            _ => {}
+        }
+    }
+    Some(says)
+}
+
+impl Marker {
+    /// Whether its writer is gone: it names this host and a process no
+    /// longer running (or this one, whose writes do not overlap), or it is
+    /// older than [`ABANDONED_AFTER`]. A writer on another host cannot be
+    /// asked, so its folder is left alone until then.
+    fn is_abandoned(&self) -> bool {
+        let old = self.age.is_some_and(|age| age > ABANDONED_AFTER);
+        let here = this_host().is_some_and(|h| self.host.as_deref() == Some(h.as_str()));
+        let gone = self
+            .pid
+            .is_some_and(|pid| pid == std::process::id() || !is_running(pid));
+        old || (here && gone)
+    }
+}
+
+/// This host's name, where the system tells it simply.
+fn this_host() -> Option<String> {
+    #[cfg(target_os = "linux")]
+    {
+        let name = fs::read_to_string("/proc/sys/kernel/hostname").ok()?;
+        let name = name.trim();
+        (!name.is_empty()).then(|| name.to_string())
+    }
+    #[cfg(not(target_os = "linux"))]
+    None
+}
+
+/// Whether process `pid` of this host is running; where that cannot be
+/// asked, it is taken to be.
+fn is_running(pid: u32) -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        Path::new("/proc").join(pid.to_string()).exists()
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        let _ = pid;
+        true
+    }
+}
+
+/// Removes the staging folders an interrupted write to `parent/name` left,
+/// and nothing else: only a staging folder of fairway's (its name, its
+/// marker, its contents) whose writer is gone.
 fn clean_leftovers(parent: &Path, name: &str) {
-    let prefixes = [format!(".{name}.writing-"), format!(".{name}.old-")];
+    let prefix = staging_prefix(name);
     let Ok(entries) = fs::read_dir(parent) else {
         return;
     };
     for entry in entries.flatten() {
-        let file_name = entry.file_name().to_string_lossy().into_owned();
-        if prefixes.iter().any(|p| file_name.starts_with(p.as_str())) {
-            let path = entry.path();
-            let _ = if path.is_dir() {
-                fs::remove_dir_all(&path)
-            } else {
-                fs::remove_file(&path)
-            };
+        let file_name = entry.file_name();
+        let ours = file_name
+            .to_str()
+            .is_some_and(|n| n.starts_with(&prefix) && is_staging_name(&file_name));
+        if ours && staging_marker(&entry.path()).is_some_and(|m| m.is_abandoned()) {
+            let _ = fs::remove_dir_all(entry.path());
         }
     }
 }
 
-/// Puts `staging` in the place of `dir` in one step where the system can.
-fn exchange(staging: &Path, dir: &Path) -> io::Result<()> {
+/// Puts the folder `new` in the place of `dir` in one step where the
+/// system can; `old`, in the same staging folder as `new`, is where the
+/// old output is parked where it cannot. Either way `new`'s staging
+/// folder holds the old output afterwards.
+fn exchange(new: &Path, dir: &Path, old: &Path) -> io::Result<()> {
     #[cfg(target_os = "linux")]
     {
         use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, staging, CWD, dir, RenameFlags::EXCHANGE) {
+        match renameat_with(CWD, new, CWD, dir, RenameFlags::EXCHANGE) {
             Ok(()) => return Ok(()),
             Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => {}
             Err(e) => return Err(e.into()),
         }
     }
-    // Two renames: a kill between them leaves the old output at the
-    // `.old-` path, which the next write cleans up.
-    let (parent, name) = parent_and_name(dir);
-    let old = tempfile::Builder::new()
-        .prefix(&format!(".{name}.old-"))
-        .tempdir_in(&parent)?
-        .keep();
-    let old_path = old.join("previous");
-    fs::rename(dir, &old_path)?;
-    fs::rename(staging, dir)?;
-    fs::rename(&old_path, staging)?;
-    fs::remove_dir(&old)
+    exchange_by_renames(new, dir, old)
 }
 
-/// Writes `files` as the folder `dir`, replacing what `dir` held, all at
-/// once. The caller has checked the target with [`check_target`] (checked
-/// again here, without `force`, only for links and files).
-pub fn write_folder(dir: &Path, files: &[NamedFile]) -> Result<(), StoreError> {
-    let exists = check_path(dir)?;
-    let (parent, name) = parent_and_name(dir);
-    fs::create_dir_all(&parent).map_err(at(&parent))?;
-    clean_leftovers(&parent, &name);
-    let staging = tempfile::Builder::new()
-        .prefix(&format!(".{name}.writing-"))
-        .tempdir_in(&parent)
-        .map_err(at(&parent))?;
-    for (file_name, bytes) in files {
-        let path = staging.path().join(file_name);
-        fs::write(&path, bytes).map_err(at(&path))?;
-    }
-    readable_by_all(staging.path(), 0o755)?;
-    if exists {
-        exchange(staging.path(), dir).map_err(at(dir))?;
-        // The staging path now holds the old output; dropping removes it.
-        drop(staging);
-    } else {
-        fs::rename(staging.keep(), dir).map_err(at(dir))?;
+/// Two renames: a kill between them leaves the old output in the marked
+/// staging folder (and `dir` missing), which the next write to `dir`
+/// removes as it writes the output that was to replace it.
+fn exchange_by_renames(new: &Path, dir: &Path, old: &Path) -> io::Result<()> {
+    fs::rename(dir, old)?;
+    if let Err(e) = fs::rename(new, dir) {
+        let _ = fs::rename(old, dir);
+        return Err(e);
     }
     Ok(())
 }
 
-/// Writes one file atomically: a temporary file in the same folder, then a
-/// rename over `path`. `path` must not be a link or anything but a file.
+/// Writes `files` as the folder `dir` for a `kind` output, replacing what
+/// `dir` held, all at once. The target is checked again here as
+/// [`check_target`] does (it may have changed while the output was
+/// computed). Returns what the old folder held that the new one does not.
+pub fn write_folder(
+    dir: &Path,
+    kind: OutputKind,
+    files: &[NamedFile],
+    force: bool,
+) -> Result<Replaced, StoreError> {
+    let exists = check_path(dir)?;
+    let mut replaced = Replaced::default();
+    if exists {
+        if !force && let Some(why) = refusal(dir, kind)? {
+            return Err(refused(dir, why));
+        }
+        for name in entries(dir)? {
+            if files.iter().any(|(file, _)| OsStr::new(file) == name) {
+                continue;
+            }
+            replaced.removed.push(shown(dir, &name));
+        }
+    }
+    let (parent, name) = parent_and_name(dir);
+    fs::create_dir_all(&parent).map_err(at(&parent))?;
+    clean_leftovers(&parent, &name);
+    let staging = Staging::new(&parent, &name)?;
+    let new = staging.join(NEW);
+    fs::create_dir(&new).map_err(at(&new))?;
+    for (file_name, bytes) in files {
+        let path = new.join(file_name);
+        fs::write(&path, bytes).map_err(at(&path))?;
+    }
+    readable_by_all(&new, 0o755)?;
+    if exists {
+        exchange(&new, dir, &staging.join(OLD)).map_err(at(dir))?;
+    } else {
+        fs::rename(&new, dir).map_err(at(dir))?;
+    }
+    // Dropping the staging folder removes it, with the old output in it.
+    drop(staging);
+    Ok(replaced)
+}
+
+/// Writes one file atomically: staged beside `path`, then renamed over it.
+/// `path` must not be a link or anything but a file.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), StoreError> {
     if let Ok(meta) = fs::symlink_metadata(path)
         && !meta.file_type().is_file()
@@ -255,34 +672,38 @@ pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), StoreError> {
     let (parent, name) = parent_and_name(path);
     fs::create_dir_all(&parent).map_err(at(&parent))?;
     clean_leftovers(&parent, &name);
-    let mut file = tempfile::Builder::new()
-        .prefix(&format!(".{name}.writing-"))
-        .tempfile_in(&parent)
-        .map_err(at(&parent))?;
-    io::Write::write_all(&mut file, bytes).map_err(at(path))?;
-    let file = file.persist(path).map_err(|e| at(path)(e.error))?;
-    drop(file);
-    readable_by_all(path, 0o644)
+    let staging = Staging::new(&parent, &name)?;
+    let staged = staging.join(NEW);
+    fs::write(&staged, bytes).map_err(at(path))?;
+    readable_by_all(&staged, 0o644)?;
+    fs::rename(&staged, path).map_err(at(path))
 }
 
 /// Writes one file that replaces only a file fairway wrote: an existing
-/// `path` must pass `is_ours`, or `force` must be given.
+/// `path` must pass `is_ours` (which sees its first KiB), or `force` must
+/// be given. The message of a refusal suggests `--force`, which every
+/// caller has. `Ok(true)` when it replaced, forced, a file fairway had not
+/// written.
 pub fn write_own_file(
     path: &Path,
     bytes: &[u8],
     is_ours: impl Fn(&[u8]) -> bool,
     force: bool,
-) -> Result<(), StoreError> {
-    if !force
-        && let Ok(existing) = fs::read(path)
-        && !is_ours(&existing)
-    {
+) -> Result<bool, StoreError> {
+    let foreign = match head(path) {
+        Ok(existing) => !is_ours(&existing),
+        // There but unreadable: not known to be fairway's. Anything but a
+        // file is refused by `write_file`, forced or not.
+        Err(_) => fs::symlink_metadata(path).is_ok_and(|m| m.file_type().is_file()),
+    };
+    if foreign && !force {
         return Err(refused(
             path,
             "exists and was not written by fairway; choose another path, or pass --force to replace it",
         ));
     }
-    write_file(path, bytes)
+    write_file(path, bytes)?;
+    Ok(foreign)
 }
 
 /// Temporary files and folders are private (0600/0700); results are not.
@@ -297,8 +718,30 @@ fn readable_by_all(path: &Path, mode: u32) -> Result<(), StoreError> {
     Ok(())
 }
 
-/// Writes each of `files` atomically into the existing folder `dir`.
-pub fn write_files(dir: &Path, files: &[NamedFile]) -> Result<(), StoreError> {
+/// Writes each of `files` atomically into the existing folder `dir`
+/// (`sweep merge`, beside the shards). A file of the same name already
+/// there is replaced only when it is the own entry of an earlier `kind`
+/// output in `dir`; anything else is refused before any file is written,
+/// naming it. There is no forcing: the message says to move the file out.
+pub fn write_files(dir: &Path, kind: OutputKind, files: &[NamedFile]) -> Result<(), StoreError> {
+    let manifest = read_manifest(dir);
+    let earlier = manifest.command.as_deref() == Some(kind.command());
+    for (name, _) in files {
+        let path = dir.join(name);
+        let taken = fs::symlink_metadata(&path).is_ok();
+        let own = earlier && is_own_entry(dir, OsStr::new(name), kind, manifest.files.as_deref());
+        if taken && !own {
+            return Err(refused(
+                &path,
+                format!(
+                    "was not written by an earlier `fairway {}` here; move it out of {} and run \
+                     the command again",
+                    kind.command(),
+                    dir.display()
+                ),
+            ));
+        }
+    }
     for (name, bytes) in files {
         write_file(&dir.join(name), bytes)?;
     }
@@ -309,6 +752,7 @@ pub fn write_files(dir: &Path, files: &[NamedFile]) -> Result<(), StoreError> {
 mod tests {
     use super::*;
 
+    /// A manifest of `kind` that lists no files, as earlier versions wrote.
     fn manifest(kind: &str) -> NamedFile {
         (
             "manifest.json",
@@ -316,18 +760,53 @@ mod tests {
         )
     }
 
+    /// `files` with a manifest of `kind` that lists them.
+    fn listed(kind: OutputKind, files: Vec<NamedFile>) -> Vec<NamedFile> {
+        with_manifest(files, &serde_json::json!({ "command": kind })).unwrap()
+    }
+
+    fn names(dir: &Path) -> Vec<String> {
+        entries(dir)
+            .unwrap()
+            .into_iter()
+            .map(|n| n.to_string_lossy().into_owned())
+            .collect()
+    }
+
+    fn why(e: StoreError) -> String {
+        match e {
+            StoreError::Refused { why, .. } => why,
+            other => panic!("not a refusal: {other}"),
+        }
+    }
+
     #[test]
     fn replaces_a_folder_whole() {
         let root = tempfile::tempdir().unwrap();
         let dir = root.path().join("run");
-        write_folder(&dir, &[manifest("run"), ("a.txt", b"one".to_vec())]).unwrap();
+        let first = listed(OutputKind::Run, vec![("a.txt", b"one".to_vec())]);
+        write_folder(&dir, OutputKind::Run, &first, false).unwrap();
         check_target(&dir, OutputKind::Run, false).unwrap();
-        write_folder(&dir, &[manifest("run"), ("b.txt", b"two".to_vec())]).unwrap();
+        let second = listed(OutputKind::Run, vec![("b.txt", b"two".to_vec())]);
+        let replaced = write_folder(&dir, OutputKind::Run, &second, false).unwrap();
         assert_eq!(fs::read_to_string(dir.join("b.txt")).unwrap(), "two");
         assert!(!dir.join("a.txt").exists());
+        assert_eq!(replaced.removed, ["a.txt"]);
         // No staging folders are left behind.
-        let leftovers: Vec<_> = fs::read_dir(root.path()).unwrap().collect();
-        assert_eq!(leftovers.len(), 1);
+        assert_eq!(names(root.path()), ["run"]);
+    }
+
+    #[test]
+    fn the_manifest_lists_every_file_and_itself() {
+        let files = listed(OutputKind::Fit, vec![("fit.json", b"{}".to_vec())]);
+        assert_eq!(files.len(), 2);
+        let (name, bytes) = &files[1];
+        assert_eq!(*name, MANIFEST);
+        let value: serde_json::Value = serde_json::from_slice(bytes).unwrap();
+        assert_eq!(
+            value,
+            serde_json::json!({"command": "fit", "files": ["fit.json", "manifest.json"]})
+        );
     }
 
     #[test]
@@ -337,12 +816,202 @@ mod tests {
         fs::create_dir(&dir).unwrap();
         check_target(&dir, OutputKind::Run, false).unwrap(); // empty
         fs::write(dir.join("thesis.tex"), "years of work").unwrap();
-        let e = check_target(&dir, OutputKind::Run, false).unwrap_err();
-        assert!(e.to_string().contains("--force"), "{e}");
+        let e = why(check_target(&dir, OutputKind::Run, false).unwrap_err());
+        assert_eq!(
+            e,
+            "holds `thesis.tex`, and is not the output of a `fairway run`; choose another --out, \
+             or pass --force to replace the folder and everything in it"
+        );
         check_target(&dir, OutputKind::Run, true).unwrap();
         fs::write(dir.join("manifest.json"), r#"{"command": "sweep"}"#).unwrap();
-        assert!(check_target(&dir, OutputKind::Run, false).is_err());
-        assert!(check_target(&dir, OutputKind::Sweep, false).is_ok());
+        let e = why(check_target(&dir, OutputKind::Run, false).unwrap_err());
+        assert!(
+            e.starts_with("holds the output of a `fairway sweep` (its manifest.json says so)"),
+            "{e}"
+        );
+        // A sweep's own folder, but the thesis is not the sweep's.
+        let e = why(check_target(&dir, OutputKind::Sweep, false).unwrap_err());
+        assert!(e.starts_with("holds `thesis.tex`, which a `fairway sweep` does not write"));
+        fs::remove_file(dir.join("thesis.tex")).unwrap();
+        check_target(&dir, OutputKind::Sweep, false).unwrap();
+        // Another program's manifest is not a fairway output.
+        fs::write(dir.join("manifest.json"), r#"{"command": "make"}"#).unwrap();
+        let e = why(check_target(&dir, OutputKind::Sweep, false).unwrap_err());
+        assert!(e.starts_with("holds `manifest.json`, and is not"), "{e}");
+    }
+
+    #[test]
+    fn the_first_foreign_entry_in_sorted_order_is_named_and_forcing_reports_every_one() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("run");
+        let files = listed(OutputKind::Run, vec![("summary.json", b"{}".to_vec())]);
+        write_folder(&dir, OutputKind::Run, &files, false).unwrap();
+        fs::write(dir.join("zeta.txt"), "z").unwrap();
+        fs::create_dir_all(dir.join("analysis/deep")).unwrap();
+        fs::write(dir.join("analysis/deep/plot.py"), "p").unwrap();
+        fs::write(dir.join("notes.txt"), "n").unwrap();
+        // A folder of an own name is not an own entry.
+        fs::create_dir(dir.join("gates.csv")).unwrap();
+        for _ in 0..2 {
+            let e = why(write_folder(&dir, OutputKind::Run, &files, false).unwrap_err());
+            assert!(
+                e.starts_with("holds `analysis/`, which a `fairway run` does not write;"),
+                "{e}"
+            );
+        }
+        assert_eq!(fs::read_to_string(dir.join("zeta.txt")).unwrap(), "z");
+        let replaced = write_folder(&dir, OutputKind::Run, &files, true).unwrap();
+        assert_eq!(
+            replaced.removed,
+            ["analysis/", "gates.csv/", "notes.txt", "zeta.txt"]
+        );
+        assert_eq!(
+            replaced.note(&dir).unwrap(),
+            format!(
+                "removed from {}/ (not written again): analysis/, gates.csv/, notes.txt, zeta.txt",
+                dir.display()
+            )
+        );
+        assert_eq!(names(&dir), ["manifest.json", "summary.json"]);
+        assert_eq!(Replaced::default().note(&dir), None);
+        let many = Replaced {
+            removed: (0..25).map(|i| format!("f{i:02}")).collect(),
+        };
+        assert!(
+            many.note(Path::new("out/"))
+                .unwrap()
+                .ends_with(": f00, f01, f02, f03, f04, f05, f06, f07, f08, f09, f10, f11, f12, f13, f14, f15, f16, f17, f18, f19 and 5 more")
+        );
+        assert!(
+            many.note(Path::new("out/"))
+                .unwrap()
+                .starts_with("removed from out/ (")
+        );
+    }
+
+    #[test]
+    fn a_manifest_without_a_list_falls_back_to_the_commands_own_names() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("obs");
+        fs::create_dir(&dir).unwrap();
+        for name in OutputKind::Observe.files() {
+            fs::write(dir.join(name), "x").unwrap();
+        }
+        fs::write(dir.join("manifest.json"), r#"{"command": "observe"}"#).unwrap();
+        check_target(&dir, OutputKind::Observe, false).unwrap();
+        fs::write(dir.join("fit.json"), "{}").unwrap();
+        let e = why(check_target(&dir, OutputKind::Observe, false).unwrap_err());
+        assert!(
+            e.starts_with("holds `fit.json`, which a `fairway observe`"),
+            "{e}"
+        );
+        // With a list, only the listed names are the command's.
+        fs::remove_file(dir.join("fit.json")).unwrap();
+        fs::write(
+            dir.join("manifest.json"),
+            r#"{"command": "observe", "files": ["density.csv", "manifest.json"]}"#,
+        )
+        .unwrap();
+        let e = why(check_target(&dir, OutputKind::Observe, false).unwrap_err());
+        assert!(e.starts_with("holds `heatmap.png`,"), "{e}");
+    }
+
+    #[test]
+    fn a_runs_replay_page_is_its_own_only_when_fairway_wrote_it() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("run");
+        write_folder(&dir, OutputKind::Run, &[manifest("run")], false).unwrap();
+        let page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<title>fairway replay: x</title>";
+        fs::write(dir.join("replay.html"), page).unwrap();
+        check_target(&dir, OutputKind::Run, false).unwrap();
+        fs::write(
+            dir.join("replay.html"),
+            "<!DOCTYPE html><title>my page</title>",
+        )
+        .unwrap();
+        let e = why(check_target(&dir, OutputKind::Run, false).unwrap_err());
+        assert!(e.starts_with("holds `replay.html`,"), "{e}");
+        // Only in a run's folder.
+        fs::write(dir.join("replay.html"), page).unwrap();
+        fs::write(dir.join("manifest.json"), r#"{"command": "fit"}"#).unwrap();
+        let e = why(check_target(&dir, OutputKind::Fit, false).unwrap_err());
+        assert!(e.starts_with("holds `replay.html`,"), "{e}");
+    }
+
+    #[test]
+    fn a_folder_holding_shards_of_a_cluster_sweep_is_refused_saying_how_many() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path().join("cluster");
+        let files = listed(OutputKind::Sweep, vec![("runs.csv", b"task_id\n".to_vec())]);
+        write_folder(&dir, OutputKind::Sweep, &files, false).unwrap();
+        fs::write(dir.join("sweep.json"), "{}").unwrap();
+        fs::create_dir(dir.join("shards")).unwrap();
+        for name in [
+            "shard-0-of-3.csv",
+            "shard-0-of-3.intervals.csv",
+            "shard-0-of-3.done",
+            "shard-2-of-3.csv",
+        ] {
+            fs::write(dir.join("shards").join(name), "x").unwrap();
+        }
+        let e = why(check_target(&dir, OutputKind::Sweep, false).unwrap_err());
+        assert_eq!(
+            e,
+            format!(
+                "holds 2 shards of a cluster sweep (shards/, sweep.json), which a `fairway sweep` \
+                 here would delete; merge them with `fairway sweep merge {}`, choose another \
+                 --out, or pass --force to replace the folder and everything in it",
+                dir.display()
+            )
+        );
+        let e = why(check_target(&dir, OutputKind::Run, false).unwrap_err());
+        assert!(
+            e.starts_with("holds 2 shards of a cluster sweep (shards/, sweep.json), which a `fairway run` here would delete; choose"),
+            "{e}"
+        );
+        let replaced = write_folder(&dir, OutputKind::Sweep, &files, true).unwrap();
+        assert_eq!(replaced.removed, ["shards/", "sweep.json"]);
+    }
+
+    #[test]
+    fn files_added_to_a_folder_replace_only_an_earlier_outputs_own() {
+        let root = tempfile::tempdir().unwrap();
+        let dir = root.path();
+        fs::write(dir.join("sweep.json"), "{}").unwrap();
+        fs::write(dir.join("summary.csv"), "mine").unwrap();
+        let files = listed(
+            OutputKind::Sweep,
+            vec![
+                ("runs.csv", b"runs".to_vec()),
+                ("summary.csv", b"summary".to_vec()),
+            ],
+        );
+        let e = write_files(dir, OutputKind::Sweep, &files).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            format!(
+                "{}: was not written by an earlier `fairway sweep` here; move it out of {} and \
+                 run the command again",
+                dir.join("summary.csv").display(),
+                dir.display()
+            )
+        );
+        // Nothing was written, not even the files before it.
+        assert!(!dir.join("runs.csv").exists());
+        fs::remove_file(dir.join("summary.csv")).unwrap();
+        write_files(dir, OutputKind::Sweep, &files).unwrap();
+        write_files(dir, OutputKind::Sweep, &files).unwrap();
+        assert_eq!(
+            fs::read_to_string(dir.join("summary.csv")).unwrap(),
+            "summary"
+        );
+        // Another command's manifest is not replaced.
+        fs::write(dir.join("manifest.json"), r#"{"command": "run"}"#).unwrap();
+        assert!(write_files(dir, OutputKind::Sweep, &files).is_err());
+        assert_eq!(
+            fs::read_to_string(dir.join("manifest.json")).unwrap(),
+            r#"{"command": "run"}"#
+        );
     }
 
     #[test]
@@ -367,7 +1036,7 @@ mod tests {
         let file = root.path().join("notes.txt");
         fs::write(&file, "keep").unwrap();
         assert!(check_target(&file, OutputKind::Run, true).is_err());
-        assert!(write_folder(&file, &[manifest("run")]).is_err());
+        assert!(write_folder(&file, OutputKind::Run, &[manifest("run")], true).is_err());
         #[cfg(unix)]
         {
             let target = root.path().join("real");
@@ -381,18 +1050,165 @@ mod tests {
     }
 
     #[test]
-    fn leftovers_of_an_interrupted_write_are_cleaned_up() {
+    fn a_staging_folder_holds_its_marker_first_and_only_its_own_names() {
         let root = tempfile::tempdir().unwrap();
-        let dir = root.path().join("run");
-        fs::create_dir(root.path().join(".run.writing-abc")).unwrap();
-        fs::create_dir_all(root.path().join(".run.old-def/previous")).unwrap();
-        fs::write(root.path().join(".other.writing-x"), "not ours").unwrap();
-        write_folder(&dir, &[manifest("run")]).unwrap();
-        let mut names: Vec<String> = fs::read_dir(root.path())
+        let staging = Staging::new(root.path(), "run").unwrap();
+        let path = staging.0.path().to_path_buf();
+        assert_eq!(names(&path), [MARKER]);
+        let name = path.file_name().unwrap();
+        assert!(is_staging_name(name), "{name:?}");
+        let marker = fs::read_to_string(path.join(MARKER)).unwrap();
+        assert!(
+            marker.starts_with(&format!("{MARKER_LINE}\nhost ")),
+            "{marker}"
+        );
+        assert!(
+            marker.ends_with(&format!("\npid {}\n", std::process::id())),
+            "{marker}"
+        );
+        assert!(staging_marker(&path).is_some());
+        fs::create_dir(path.join(NEW)).unwrap();
+        assert!(staging_marker(&path).is_some());
+        fs::write(path.join("draft.md"), "a user's").unwrap();
+        assert!(staging_marker(&path).is_none());
+        drop(staging);
+        assert!(!path.exists());
+        for name in [
+            ".run.writing-notes",
+            ".run.writing-abc12",
+            ".run.old-abc123",
+            "run.writing-abc123",
+        ] {
+            assert!(!is_staging_name(OsStr::new(name)), "{name}");
+        }
+    }
+
+    /// A staging folder beside `parent/name` as an interrupted write leaves
+    /// it, its marker saying `marker`.
+    fn leftover(parent: &Path, name: &str, marker: &str) -> PathBuf {
+        let path = Staging::new(parent, name).unwrap().0.keep();
+        fs::write(path.join(MARKER), marker).unwrap();
+        fs::create_dir(path.join(NEW)).unwrap();
+        fs::write(path.join(NEW).join("summary.json"), "{}").unwrap();
+        path
+    }
+
+    #[test]
+    fn a_leftover_is_removed_only_when_it_is_fairways_and_its_writer_is_gone() {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path();
+        let host = this_host().unwrap_or_default();
+        let me = std::process::id();
+        let dead = leftover(d, "run", &format!("{MARKER_LINE}\nhost {host}\npid {me}\n"));
+        // Another host's writer cannot be asked: left for an hour.
+        let elsewhere = leftover(
+            d,
+            "run",
+            &format!("{MARKER_LINE}\nhost elsewhere\npid {me}\n"),
+        );
+        let stale = leftover(
+            d,
+            "run",
+            &format!("{MARKER_LINE}\nhost elsewhere\npid {me}\n"),
+        );
+        fs::File::options()
+            .write(true)
+            .open(stale.join(MARKER))
             .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        names.sort();
-        assert_eq!(names, [".other.writing-x", "run"]);
+            .set_modified(std::time::SystemTime::now() - 2 * ABANDONED_AFTER)
+            .unwrap();
+        // A folder the user put into it, or another marker, is not ours.
+        let used = leftover(d, "run", &format!("{MARKER_LINE}\nhost {host}\npid {me}\n"));
+        fs::write(used.join("draft.md"), "a user's").unwrap();
+        let mimic = leftover(d, "run", &format!("not fairway\nhost {host}\npid {me}\n"));
+        // Another output's leftover is not this one's.
+        let other = leftover(
+            d,
+            "sweep",
+            &format!("{MARKER_LINE}\nhost {host}\npid {me}\n"),
+        );
+        write_folder(&d.join("run"), OutputKind::Run, &[manifest("run")], false).unwrap();
+        assert!(!dead.exists());
+        assert!(!stale.exists());
+        for kept in [&elsewhere, &used, &mimic, &other] {
+            assert!(kept.exists(), "{}", kept.display());
+        }
+        #[cfg(target_os = "linux")]
+        {
+            // A writer on this host that is still running (init always is).
+            let running = leftover(d, "run", &format!("{MARKER_LINE}\nhost {host}\npid 1\n"));
+            write_folder(&d.join("run"), OutputKind::Run, &[manifest("run")], false).unwrap();
+            assert!(running.exists());
+        }
+    }
+
+    #[test]
+    fn a_users_files_named_like_leftovers_are_kept() {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path();
+        fs::write(d.join(".results.old-2024.tar"), "an archive").unwrap();
+        fs::create_dir(d.join(".results.writing-notes")).unwrap();
+        fs::write(d.join(".results.writing-notes/draft.md"), "a draft").unwrap();
+        fs::create_dir(d.join(".results.writing-abc123")).unwrap();
+        fs::write(d.join(".results.writing-abc123/new"), "mine").unwrap();
+        fs::write(d.join(".results.writing-xyz789"), "a file").unwrap();
+        for _ in 0..2 {
+            write_folder(
+                &d.join("results"),
+                OutputKind::Run,
+                &[manifest("run")],
+                false,
+            )
+            .unwrap();
+            write_file(&d.join("results/summary.json"), b"{}").unwrap();
+        }
+        assert_eq!(
+            names(d),
+            [
+                ".results.old-2024.tar",
+                ".results.writing-abc123",
+                ".results.writing-notes",
+                ".results.writing-xyz789",
+                "results"
+            ]
+        );
+        assert_eq!(names(&d.join("results")), ["manifest.json", "summary.json"]);
+    }
+
+    #[test]
+    fn the_exchange_by_renames_parks_the_old_output_in_the_marked_staging_folder() {
+        let root = tempfile::tempdir().unwrap();
+        let d = root.path();
+        let dir = d.join("run");
+        fs::create_dir(&dir).unwrap();
+        fs::write(dir.join("old.txt"), "old").unwrap();
+        let staging = Staging::new(d, "run").unwrap();
+        fs::create_dir(staging.join(NEW)).unwrap();
+        fs::write(staging.join(NEW).join("new.txt"), "new").unwrap();
+        exchange_by_renames(&staging.join(NEW), &dir, &staging.join(OLD)).unwrap();
+        assert_eq!(names(&dir), ["new.txt"]);
+        assert_eq!(names(&staging.join(OLD)), ["old.txt"]);
+        assert!(staging_marker(staging.0.path()).is_some());
+        // A failed second rename puts the old output back.
+        let other = Staging::new(d, "run").unwrap();
+        let e = exchange_by_renames(&other.join(NEW), &dir, &other.join(OLD));
+        assert!(e.is_err());
+        assert_eq!(names(&dir), ["new.txt"]);
+    }
+
+    #[test]
+    fn a_file_of_fairways_is_replaced_and_a_forced_foreign_one_is_reported() {
+        let root = tempfile::tempdir().unwrap();
+        let path = root.path().join("w.svg");
+        let ours = |bytes: &[u8]| bytes.starts_with(b"<!-- ours -->");
+        assert!(!write_own_file(&path, b"<!-- ours --> 1", ours, false).unwrap());
+        assert!(!write_own_file(&path, b"<!-- ours --> 2", ours, false).unwrap());
+        fs::write(&path, "mine").unwrap();
+        let e = why(write_own_file(&path, b"<!-- ours --> 3", ours, false).unwrap_err());
+        assert!(e.contains("pass --force"), "{e}");
+        assert_eq!(fs::read_to_string(&path).unwrap(), "mine");
+        assert!(write_own_file(&path, b"<!-- ours --> 4", ours, true).unwrap());
+        assert_eq!(fs::read_to_string(&path).unwrap(), "<!-- ours --> 4");
+        assert_eq!(names(root.path()), ["w.svg"]);
     }
 }

@@ -1,11 +1,12 @@
 //! The files of a sweep's output folder: `runs.csv`, `summary.csv`,
-//! `manifest.json` and the plots, from the records of every task.
+//! `intervals.csv`, the plots and `manifest.json`, from the records of
+//! every task.
 
 use std::collections::BTreeMap;
 
 use serde::Serialize;
 
-use crate::output::store::{NamedFile, OutputKind};
+use crate::output::store::{NamedFile, OutputKind, with_manifest};
 use crate::report::plots::{
     Point, Series, StatePoint, capacity_vs_bend_radius, capacity_vs_width, fundamental_diagram,
     packing_vs_width, waits_vs_utilisation,
@@ -18,7 +19,26 @@ use crate::sweep::summary::{self, GridSummary, summarize};
 /// Axis keys that are the x of the plots rather than a series.
 pub const WIDTH_KEYS: [&str; 2] = ["fairway.width_m", "fairway.width_over_s"];
 
+/// Every file a sweep (or a merge of its shards) writes into its folder.
+pub const FILES: &[&str] = &[
+    "runs.csv",
+    "summary.csv",
+    "intervals.csv",
+    "manifest.json",
+    "capacity_vs_width.svg",
+    "capacity_vs_width.png",
+    "packing_vs_width.svg",
+    "packing_vs_width.png",
+    "capacity_vs_bend_radius.svg",
+    "capacity_vs_bend_radius.png",
+    "waits_vs_utilisation.svg",
+    "waits_vs_utilisation.png",
+    "fundamental_diagram.svg",
+    "fundamental_diagram.png",
+];
+
 /// `manifest.json` of a sweep.
+/// [`with_manifest`] adds the list of the folder's files.
 #[derive(Debug, Clone, Serialize)]
 pub struct SweepManifest<'a> {
     /// The command that wrote the folder: `sweep` (see [`OutputKind`]).
@@ -255,7 +275,6 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
         ("runs.csv", record::csv_bytes(&header(sweep), records)?),
         ("summary.csv", summary::csv_bytes(&axis_keys, &summary)?),
         ("intervals.csv", record::intervals_csv_bytes(records)?),
-        ("manifest.json", serde_json::to_vec_pretty(&manifest)?),
         ("capacity_vs_width.svg", capacity_svg),
         ("capacity_vs_width.png", capacity_png),
         ("packing_vs_width.svg", packing_svg),
@@ -282,5 +301,5 @@ pub fn sweep_files(sweep: &Sweep, records: &[RunRecord], shards: u64) -> FilesRe
         files.push(("fundamental_diagram.svg", svg));
         files.push(("fundamental_diagram.png", png));
     }
-    Ok((files, summary))
+    Ok((with_manifest(files, &manifest)?, summary))
 }
