@@ -269,6 +269,17 @@ mod tests {
             "{:?}",
             thin.warnings
         );
+        // The title counts the samples kept and their interval.
+        assert!(
+            all.html
+                .contains("<title>fairway replay: keihin-canal, 100 samples every 10 s</title>"),
+            "{}",
+            &all.html[..400]
+        );
+        assert!(
+            thin.html
+                .contains("<title>fairway replay: keihin-canal, 25 samples every 40 s</title>")
+        );
         // The samples' part of the page (beyond one without samples) shrinks
         // with them, 25 kept of 100: to a quarter, plus the ships' table
         // both keep.

@@ -509,3 +509,431 @@ fn observe_and_fit_refuse_an_area_position_of_one_number_with_its_file_and_index
         );
     }
 }
+
+// Results that cannot be: refused with their key, or said in words, never
+// printed as a number with exit 0.
+
+#[test]
+fn a_fairway_gate_or_region_that_holds_no_blocking_area_is_refused() {
+    // 25 m ships: r = 201.4 m. A 20 m fairway once gave 1800 ships/h and a
+    // packing of 8.9.
+    run_with(
+        "fairway.length_m=20",
+        &["fairway.length_m", "cannot hold a blocking area", "403 m"],
+    );
+    run_with("fairway.length_m=402", &["fairway.length_m", "403 m"]);
+    run_with(
+        "measure.gate_x_m=150",
+        &[
+            "measure.gate_x_m",
+            "within one blocking area",
+            "from 202 m to 4798 m",
+        ],
+    );
+    run_with("measure.gate_x_m=4850", &["measure.gate_x_m", "4798 m"]);
+    run_with(
+        "measure.gate_chainage_m=[2500,100]",
+        &["measure.gate_chainage_m", "the gate at 100 m"],
+    );
+    run_with(
+        "measure.region_x_m=[1000,1100]",
+        &[
+            "measure.region_x_m",
+            "shorter than one blocking area",
+            "202 m",
+        ],
+    );
+}
+
+#[test]
+fn a_blocking_area_smaller_than_its_ship_is_refused_by_every_command() {
+    refused(
+        &[
+            "capacity",
+            "--lpp",
+            "25",
+            "--width",
+            "250",
+            "--speed-exponent",
+            "5",
+            "--speed-kn",
+            "0.5",
+        ],
+        &["smaller than the ship's own hull", "r 1.5e-4 m"],
+    );
+    run_with_all(
+        &[
+            "blocking.speed_exponent=5",
+            r#"fleet.speed={kind="fixed",speed_kn=0.5}"#,
+        ],
+        &[
+            "blocking.speed_exponent",
+            "smaller than the ship's own hull",
+        ],
+    );
+    // s = 0.05 r = 10.1 m holds the 6.0 m breadth; r_scale 0.1 gives r 20.1 m
+    // < Lpp.
+    run_with(
+        "blocking.r_scale=0.1",
+        &["blocking.r_scale", "r 20.1 m", "Lpp 25.0 m"],
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = format!(
+        "{}\n[sweep]\nreplicates = 1\n[sweep.axes]\n\"blocking.r_scale\" = [1.0, 0.1]\n",
+        fairway::scenario::DEFAULT_SCENARIO_TOML
+    );
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, sweep).unwrap();
+    refused(
+        &["sweep", path.to_str().unwrap(), "--out", "out"],
+        &["blocking.r_scale", "smaller than the ship's own hull"],
+    );
+}
+
+/// Runs `args` in a fresh folder; exit 0, and neither `NaN` nor `inf` in
+/// what it printed.
+fn prints_no_impossible_number(args: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let out = bounded(dir.path(), args);
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+    for word in ["NaN", "inf"] {
+        assert!(!stdout.contains(word), "{args:?} printed {word}: {stdout}");
+    }
+    stdout
+}
+
+#[test]
+fn a_demand_no_ship_of_the_window_could_meet_says_so_instead_of_nan() {
+    let stdout = prints_no_impossible_number(&[
+        "run",
+        "--set",
+        r#"demand={kind="poisson",ships_per_h=10000}"#,
+        "--out",
+        "out",
+    ]);
+    assert!(
+        stdout.contains(
+            "no ship that arrived in the window had entered by the end of the run, so there is \
+             no wait to report"
+        ),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn design_tools_refuse_a_rudder_past_its_limit_and_models_outside_their_range() {
+    refused(
+        &["headway", "--lpp", "1"],
+        &[
+            "--lpp 1",
+            "eq. 14 gives a headway of -0.5 m",
+            "at least 11.7 m",
+        ],
+    );
+    refused(
+        &["headway", "--lpp", "25,11"],
+        &["--lpp 11", "shorter than the ship itself"],
+    );
+    refused(
+        &["manoeuvre", "--lpp", "25", "--bend-radius-m", "1"],
+        &["steady rudder of 1076.1°", "limit of 35°", "30.8 m"],
+    );
+    refused(
+        &[
+            "manoeuvre",
+            "--lpp",
+            "25",
+            "--bend-radius-m",
+            "1000",
+            "--turn-deg",
+            "0",
+        ],
+        &["--turn-deg 0 is a straight lane"],
+    );
+    refused(
+        &[
+            "rudder",
+            "--lpp",
+            "1",
+            "--beam",
+            "100",
+            "--draught",
+            "50",
+            "--cb",
+            "0.7",
+        ],
+        &["--lpp / --beam", "from 3 to 12", "0.01"],
+    );
+    refused(
+        &[
+            "rudder",
+            "--lpp",
+            "140",
+            "--beam",
+            "20",
+            "--draught",
+            "1",
+            "--cb",
+            "0.7",
+        ],
+        &["--beam / --draught", "from 1.5 to 6", "got 20"],
+    );
+    let stdout =
+        prints_no_impossible_number(&["manoeuvre", "--lpp", "25", "--bend-radius-m", "31"]);
+    assert!(stdout.contains("rudder: steady 34.71°"), "{stdout}");
+}
+
+#[test]
+fn a_merge_refuses_a_record_edited_to_nan_even_with_its_checksum_recomputed() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(
+        d.join("sweep.toml"),
+        include_str!("../fixtures/tiny-sweep.toml"),
+    )
+    .unwrap();
+    let out = bounded(d, &["sweep", "sweep.toml", "--out", "s", "--shard", "0/1"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let records = d.join("s/shards/shard-0-of-1.csv");
+    let text = std::fs::read_to_string(&records).unwrap();
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    let flow = lines[0]
+        .split(',')
+        .position(|c| c == "flow_ships_per_h")
+        .unwrap();
+    let mut cells: Vec<&str> = lines[1].split(',').collect();
+    cells[flow] = "NaN";
+    lines[1] = cells.join(",");
+    let edited = lines.join("\n") + "\n";
+    std::fs::write(&records, &edited).unwrap();
+    let marker_path = d.join("s/shards/shard-0-of-1.done");
+    let mut marker: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&marker_path).unwrap()).unwrap();
+    marker["records_sha256"] = fairway::sweep::shard::sha256_hex(edited.as_bytes()).into();
+    std::fs::write(&marker_path, serde_json::to_vec_pretty(&marker).unwrap()).unwrap();
+    let out = bounded(d, &["sweep", "merge", "s"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("flow_ships_per_h: `NaN` is not a finite number"),
+        "{stderr}"
+    );
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("NaN"));
+    assert!(!d.join("s/runs.csv").exists());
+}
+
+#[test]
+fn a_drift_held_at_the_linear_models_limit_is_said() {
+    let stdout = prints_no_impossible_number(&[
+        "run",
+        "--set",
+        "wind={speed_mps=100,from_deg=90}",
+        "--out",
+        "out",
+    ]);
+    assert!(
+        stdout.contains("drift 30.00° (capped: the linear model's limit)"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("warning: the wind drives the reference ship past the 30° drift"),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn unknown_keys_of_saturated_demand_are_refused() {
+    run_with(
+        r#"demand={kind="saturated",ships_per_h=50}"#,
+        &["demand", "unknown field `ships_per_h`"],
+    );
+}
+
+#[test]
+fn a_seed_is_any_u64_and_out_of_range_seeds_say_the_range() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = bounded(
+        dir.path(),
+        &[
+            "run",
+            "--set",
+            "seed=18446744073709551615",
+            "--set",
+            "time.measure_h=0.2",
+            "--out",
+            "out",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("out/summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["seed"].as_u64(), Some(u64::MAX));
+    for seed in ["-1", "18446744073709551616"] {
+        run_with(
+            &format!("seed={seed}"),
+            &["`seed`", "from 0 to 18446744073709551615", seed],
+        );
+    }
+}
+
+#[test]
+fn an_error_in_an_override_points_at_the_override() {
+    // The gate key is not in the built-in file: the message once pointed at
+    // line 33, past its end.
+    refused(
+        &["run", "--set", "measure.gate_x_m=-1", "--out", "out"],
+        &[
+            "error: scenarios/keihin-canal.toml (built in): --set measure.gate_x_m=-1: \
+             `measure.gate_x_m`: must lie inside the fairway",
+        ],
+    );
+    // An override that adds a line to a table, and an error in a later key of
+    // the file: the key's own line in the file, not the edited text's.
+    let dir = tempfile::tempdir().unwrap();
+    let text = fairway::scenario::DEFAULT_SCENARIO_TOML.replace("dt_s = 1.0", "dt_s = -1.0");
+    let line = 1 + text.lines().position(|l| l.starts_with("dt_s")).unwrap();
+    let path = dir.path().join("d.toml");
+    std::fs::write(&path, &text).unwrap();
+    refused(
+        &[
+            "run",
+            path.to_str().unwrap(),
+            "--set",
+            "fairway.bank_clearance_m=30",
+            "--out",
+            "out",
+        ],
+        &[&format!(
+            "d.toml with --set fairway.bank_clearance_m=30:{line}:1: `time.dt_s`"
+        )],
+    );
+}
+
+#[test]
+fn histogram_weights_that_overflow_name_their_key() {
+    run_with(
+        r#"fleet.length={kind="histogram",lpp_edges_m=[20,30,40],weights=[1e308,1e308]}"#,
+        &[
+            "fleet.length.weights",
+            "add up to more than the largest number",
+        ],
+    );
+}
+
+#[test]
+fn threads_and_scenario_files_have_bounds() {
+    refused(
+        &[
+            "sweep",
+            concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/tests/fixtures/tiny-sweep.toml"
+            ),
+            "--threads",
+            "100000",
+            "--out",
+            "out",
+        ],
+        &["--threads", "from 0 (one per core) to 1024"],
+    );
+    refused(&["run", "/dev/zero"], &["/dev/zero is larger than 4 MiB"]);
+}
+
+#[test]
+fn every_run_writes_the_same_summary_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(
+        d.join("line.geojson"),
+        r#"{"type": "LineString", "coordinates": [[10.0, 55.0], [10.15, 55.1]]}"#,
+    )
+    .unwrap();
+    let text = fairway::scenario::DEFAULT_SCENARIO_TOML
+        .replace("length_m = 5000.0", "centreline_geojson = \"line.geojson\"")
+        .replace("warmup_h = 1.0", "warmup_h = 1.5")
+        .replace("measure_h = 2.0", "measure_h = 0.5");
+    std::fs::write(d.join("line.toml"), text).unwrap();
+    let keys = |args: &[&str], out: &str| {
+        let run = bounded(d, args);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let summary: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(d.join(out).join("summary.json")).unwrap())
+                .unwrap();
+        let keys: Vec<String> = summary.as_object().unwrap().keys().cloned().collect();
+        (keys, summary)
+    };
+    let (straight, _) = keys(&["run", "--out", "keihin"], "keihin");
+    let (geojson, summary) = keys(&["run", "line.toml", "--out", "line"], "line");
+    assert_eq!(straight, geojson);
+    for key in [
+        "fairway_length_m",
+        "sections",
+        "gates",
+        "bottleneck",
+        "level_of_service",
+    ] {
+        assert!(straight.iter().any(|k| k == key), "{key}");
+    }
+    // The geodesic length of (10, 55)–(10.15, 55.1), as the manifest has it.
+    let length_m = summary["fairway_length_m"].as_f64().unwrap();
+    assert!((length_m - 14_691.67).abs() < 0.01, "{length_m}");
+    assert_eq!(summary["sections"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        summary["gates"][0]["chainage_m"].as_f64(),
+        Some(length_m / 2.0)
+    );
+}
+
+#[test]
+fn a_mixed_fleet_packed_above_the_one_size_limit_is_said_with_its_reference_packing() {
+    let scenario = fairway::scenario::load(
+        Some(Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/scenarios/packing.toml"
+        ))),
+        &[r#"fleet.length={kind="lambda_uniform",lambda_min=1.2,lambda_max=1.8}"#.into()],
+    )
+    .unwrap()
+    .0;
+    let summary = fairway::sim::run::run(&scenario, &mut |_, _| {}).summary;
+    // Σ rᵢsᵢ/A above 2/√3, the reference ship's ρ·r·s below it: small
+    // ships fit two abreast in W = s of the reference ship.
+    assert!(summary.packing_rs > 1.1547, "{}", summary.packing_rs);
+    assert!(
+        summary.packing_reference_rs < 1.0,
+        "{}",
+        summary.packing_reference_rs
+    );
+    let r_s = scenario.theory.r_m * scenario.theory.s_m;
+    let by_hand = summary.density_per_km2 / 1e6 * r_s;
+    assert!((summary.packing_reference_rs - by_hand).abs() < 1e-12);
+    assert!(
+        summary
+            .warnings
+            .iter()
+            .any(|w| w
+                .contains("above the hexagonal limit 1.1547, which holds for ships of one size")),
+        "{:?}",
+        summary.warnings
+    );
+    // One size: the two agree and nothing is said.
+    let one = fairway::scenario::load(None, &[]).unwrap().0;
+    let s = fairway::sim::run::run(&one, &mut |_, _| {}).summary;
+    assert!((s.packing_rs - s.packing_reference_rs).abs() < 1e-9);
+    assert!(!s.warnings.iter().any(|w| w.contains("hexagonal")));
+}

@@ -97,7 +97,12 @@ fn bad_values_name_their_key() {
             "behaviour.lateral_speed_mps",
             "must be from 0 to 20 m/s, got -1",
         ),
-        ("seed = 20261213", "seed = -4", "seed", "u64"),
+        (
+            "seed = 20261213",
+            "seed = -4",
+            "seed",
+            "from 0 to 18446744073709551615",
+        ),
     ];
     for (old, new, key, needle) in cases {
         let text = keihin_with(old, new);

@@ -406,6 +406,27 @@ mod tests {
     }
 
     #[test]
+    fn waits_are_counted_by_arrival_not_by_entry() {
+        // Window [100, 200): ship 9 arrived at 90, before it, and entered at
+        // 150, inside it; ship 19 arrived at 190 and entered at 230, after
+        // it. Only ship 19's wait (40 s) is the window's.
+        let mut early = record(9);
+        early.entered_s = 150.0;
+        let mut late = record(19);
+        late.entered_s = 230.0;
+        let los = LevelOfService::measure(
+            &[early, late],
+            std::iter::empty(),
+            &QueueSamples::default(),
+            (100.0, 200.0),
+            1000.0,
+            None,
+        );
+        assert_eq!((los.arrivals, los.entered), (1, 1));
+        assert_eq!((los.wait_mean_s, los.wait_max_s), (40.0, 40.0));
+    }
+
+    #[test]
     fn the_queue_mean_is_over_the_steps_sampled() {
         let mut q = QueueSamples::default();
         for w in [0, 2, 4, 1] {
