@@ -1,37 +1,87 @@
 #!/usr/bin/env bash
-# Mutation testing of the core modules with cargo-mutants (not part of CI:
-# it takes hours). Each surviving mutant is a line the tests do not check.
-#   tools/mutants.sh                 # every core file
-#   tools/mutants.sh --shard 0/8     # the first eighth (consecutive: slice sharding)
-#   tools/mutants.sh --shard 0/24 --sharding round-robin   # a sample across all files
+# Mutation testing with cargo-mutants (not part of CI: it takes hours). Each
+# surviving mutant is a line the tests do not check.
+#
+#   tools/mutants.sh                       # the core: model, blocking, the engine's moves
+#   AREA=measure tools/mutants.sh          # sim/measure
+#   AREA=observe tools/mutants.sh          # observe
+#   AREA=geometry tools/mutants.sh         # geometry
+#   AREA=report tools/mutants.sh           # report
 #   FILES="src/sim/engine/motion.rs" tools/mutants.sh
-#   tools/mutants.sh --list          # the mutants, without testing them
-# Results land in mutants.out/ (outcomes.json, missed.txt, caught.txt), or in
-# the folder given with -o.
+#   AREA=observe tools/mutants.sh --list   # the mutants, without testing them
+#   AREA=report tools/mutants.sh --shard 0/4 --sharding round-robin
+#
+# Each area runs in three passes, the later ones only on what the earlier
+# left alive (`--iterate`), so that a caught mutant costs one short run:
+#   1. nextest on the area's own tests: its unit tests and the integration
+#      modules that exercise it;
+#   2. nextest on every test;
+#   3. the doc tests (`cargo test --doc`), which nextest does not run and
+#      which pin several hand-worked values.
+# What survives all three is missed; outcomes are in mutants.out/ (or the
+# folder given with -o): outcomes.json, missed.txt, caught.txt.
 #
 # Speed: the `mutants` profile (Cargo.toml) is the release build without
-# debug info and with incremental compilation, so a one-line mutant rebuilds
-# in about 5 s instead of 30 s; nextest runs the unit and integration tests
-# and stops at the first failure, so a caught mutant costs a few seconds and
-# a missed one the whole suite, about 45 s (34 s of it one test, the
-# closed-loop check of the observed-area ("hole") estimator). Doc tests are
-# not run (nextest does not run them; each compiles on its own and they
-# cost 30 s a mutant), so a mutant only a doc test would catch counts as
-# missed. On a 2-core machine one mutant costs 10–50 s: 63 mutants of
-# `motion.rs` took 28 min.
-# Needs `cargo install cargo-mutants cargo-nextest --locked`.
+# debug info and with incremental compilation: a one-line mutant rebuilds in
+# 5–20 s on 2 cores. Needs `cargo install cargo-mutants cargo-nextest
+# --locked`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v cargo-mutants >/dev/null || { echo "cargo install cargo-mutants first" >&2; exit 2; }
 command -v cargo-nextest >/dev/null || { echo "cargo install cargo-nextest first" >&2; exit 2; }
-# The globs go to cargo-mutants as they are (it matches `**` itself).
-FILES=${FILES:-"src/model/**/*.rs src/blocking/*.rs src/sim/engine/motion.rs src/sim/engine/entry.rs"}
+
+AREA=${AREA:-core}
+# Mutations that say nothing new, each excluded for a reason:
+# - the generated coefficient tables are data, pinned by the hand-worked
+#   checks in model::wind;
+# - a function returning a tuple of six integers gets 3^6 replacement
+#   mutants; its test pins the whole tuple, so one is as good as all;
+# - the plots' layout (margins, font sizes, label areas, colours) is
+#   styling, looked at, not computed.
+excludes=(-e src/model/wind/tables.rs)
+exclude_re=()
+case "$AREA" in
+  core)
+    files="src/model/**/*.rs src/blocking/*.rs src/sim/engine/motion.rs src/sim/engine/entry.rs"
+    own='test(/^(model|blocking|sim::engine)::/) | binary(it) & test(/^(flow_vs_theory|engine_invariants|entry_policies|golden_keihin|blocking_vs_parry|strip_properties|cli_capacity|cli_design)::/)'
+    ;;
+  measure)
+    files="src/sim/measure/*.rs"
+    own='test(/^sim::measure::/) | binary(it) & test(/^(waits_and_queues|flow_vs_theory|golden_keihin|two_way|cli_run|bad_inputs)::/)'
+    ;;
+  observe)
+    files="src/observe/*.rs"
+    exclude_re+=(-E 'replace civil -> \(\(i64, i64, i64\), \(i64, i64, i64\)\) with')
+    own='test(/^observe::/) | binary(it) & test(/^(observe_ais|cli_observe|cli_fit|observe_closed_loop|bad_inputs)::/)'
+    ;;
+  geometry)
+    files="src/geometry/*.rs"
+    own='test(/^geometry::/) | binary(it) & test(/^(waterways|two_way|bad_inputs|nomoto_dynamics)::/)'
+    ;;
+  report)
+    files="src/report/*.rs"
+    exclude_re+=(-E 'src/report/plots.rs.*(margin|label_area_size|font|stroke_width|caption|RGBColor)')
+    own='test(/^report::/) | binary(it) & test(/^(cli_|golden_keihin|replay_browser|bad_inputs|sweep_|output_safety)/)'
+    ;;
+  *) echo "AREA must be core, measure, observe, geometry or report" >&2; exit 2 ;;
+esac
+files=${FILES:-$files}
 set -f
 args=()
-for f in $FILES; do args+=(-f "$f"); done
+for f in $files; do args+=(-f "$f"); done
 set +f
-# The generated coefficient tables are data, pinned by the hand-worked
-# checks in model::wind; mutating each digit of them says nothing new.
-exec cargo mutants "${args[@]}" -e src/model/wind/tables.rs \
-  --profile mutants --test-tool nextest --jobs "${JOBS:-1}" \
-  --minimum-test-timeout 30 "$@"
+common=("${args[@]}" "${excludes[@]}" "${exclude_re[@]}" --profile mutants
+  --jobs "${JOBS:-1}" --minimum-test-timeout 60)
+
+for a in "$@"; do
+  if [[ "$a" == "--list" ]]; then
+    exec cargo mutants "${common[@]}" "$@"
+  fi
+done
+
+echo "== pass 1: the area's own tests"
+cargo mutants "${common[@]}" --test-tool nextest "$@" -- -E "$own" || true
+echo "== pass 2: every test, on what pass 1 left"
+cargo mutants "${common[@]}" --test-tool nextest --iterate "$@" || true
+echo "== pass 3: the doc tests, on what pass 2 left"
+cargo mutants "${common[@]}" --test-tool cargo --iterate "$@" -- --doc || true
