@@ -37,7 +37,10 @@ AREA=${AREA:-core}
 # - a function returning a tuple of six integers gets 3^6 replacement
 #   mutants; its test pins the whole tuple, so one is as good as all;
 # - the plots' layout (margins, font sizes, label areas, colours) is
-#   styling, looked at, not computed.
+#   styling, looked at, not computed;
+# - a function returning two byte vectors (a plot's SVG and PNG) gets 18
+#   replacements; the empty pair is kept, the ones of a single 0 or 1 byte
+#   are no different to a test that decodes the picture.
 excludes=(-e src/model/wind/tables.rs)
 exclude_re=()
 case "$AREA" in
@@ -60,7 +63,8 @@ case "$AREA" in
     ;;
   report)
     files="src/report/*.rs"
-    exclude_re+=(-E 'src/report/plots.rs.*(margin|label_area_size|font|stroke_width|caption|RGBColor)')
+    exclude_re+=(-E 'src/report/plots.rs.*(margin|label_area_size|font|stroke_width|caption|RGBColor)'
+      -E 'with PlotResult::.*vec!\[[01]\]' -E 'with PlotResult::(from_iter|from)\(')
     own='test(/^report::/) | binary(it) & test(/^(cli_|golden_keihin|replay_browser|bad_inputs|sweep_|output_safety)/)'
     ;;
   *) echo "AREA must be core, measure, observe, geometry or report" >&2; exit 2 ;;

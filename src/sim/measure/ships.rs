@@ -406,6 +406,19 @@ mod tests {
     }
 
     #[test]
+    fn nearest_rank_takes_the_ceiling_rank() {
+        // n = 10: q = 0.5 → 5th; 0.95 → ⌈9.5⌉ = 10th; 0.91 → ⌈9.1⌉ = 10th;
+        // 0.9 → 9th; 0 → the 1st (the rank is at least 1); 1 → the 10th.
+        let v: Vec<f64> = (1..=10).map(f64::from).collect();
+        for (q, rank) in [(0.5, 5.0), (0.95, 10.0), (0.91, 10.0), (0.9, 9.0), (0.0, 1.0), (1.0, 10.0)] {
+            assert_eq!(nearest_rank(&v, q), rank, "q = {q}");
+        }
+        // n = 3: q = 0.34 → ⌈1.02⌉ = 2nd.
+        assert_eq!(nearest_rank(&[4.0, 7.0, 9.0], 0.34), 7.0);
+        assert!(nearest_rank(&[], 0.5).is_nan());
+    }
+
+    #[test]
     fn waits_are_counted_by_arrival_not_by_entry() {
         // Window [100, 200): ship 9 arrived at 90, before it, and entered at
         // 150, inside it; ship 19 arrived at 190 and entered at 230, after
