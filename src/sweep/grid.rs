@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use crate::model::domain;
 use crate::scenario::file::ScenarioFile;
-use crate::scenario::{Scenario, ScenarioError, overrides, resolve};
+use crate::scenario::{Scenario, ScenarioError, SideFiles, overrides, resolve};
 
 /// A sweep that cannot be run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -124,7 +124,7 @@ fn literal(value: &toml::Value) -> String {
 impl Sweep {
     /// Reads the sweep of scenario `text` and validates every grid point.
     pub fn load(source_name: &str, text: &str) -> Result<Self, SweepError> {
-        let base = resolve::parse(source_name, text)?;
+        let base = resolve::parse_with(source_name, text, &SideFiles::beside(source_name, text))?;
         let file: ScenarioFile =
             toml::from_str(text).map_err(|e| ScenarioError::from_toml(source_name, text, &e))?;
         let table = file.sweep.ok_or_else(|| SweepError::NoSweep {
@@ -254,7 +254,8 @@ impl Sweep {
             })
         })?;
         let source = format!("{} at {}", self.source_name, assignment.join(" "));
-        resolve::parse(&source, &edited).map_err(fail)
+        let files = SideFiles::beside(&self.source_name, &edited);
+        resolve::parse_with(&source, &edited, &files).map_err(fail)
     }
 
     /// Every task, in task-id order.

@@ -27,7 +27,7 @@ fn the_shipped_scenarios_are_valid() {
         }
         let name = path.display().to_string();
         let text = std::fs::read_to_string(&path).unwrap();
-        parse(&name, &text).unwrap_or_else(|e| panic!("{e}"));
+        fairway::scenario::load(Some(&path), &[]).unwrap_or_else(|e| panic!("{e}"));
         if text.contains("[sweep]") {
             fairway::sweep::grid::Sweep::load(&name, &text).unwrap_or_else(|e| panic!("{e}"));
         }

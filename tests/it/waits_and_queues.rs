@@ -177,7 +177,9 @@ fn scheduled(dir: &std::path::Path, csv: &str) -> Result<fairway::scenario::Scen
     let path = dir.join("s.toml");
     let text = case.toml();
     std::fs::write(&path, &text).unwrap();
-    fairway::scenario::resolve::parse(path.to_str().unwrap(), &text).map_err(|e| e.to_string())
+    fairway::scenario::load(Some(&path), &[])
+        .map(|(scenario, _)| scenario)
+        .map_err(|e| e.to_string())
 }
 
 #[test]
@@ -255,9 +257,8 @@ fn a_bad_schedule_is_refused_with_its_file_line_and_column() {
     }
     // A missing file names itself.
     std::fs::remove_file(dir.path().join("arrivals.csv")).unwrap();
-    let text = std::fs::read_to_string(dir.path().join("s.toml")).unwrap();
     let path = dir.path().join("s.toml");
-    let e = fairway::scenario::resolve::parse(path.to_str().unwrap(), &text).unwrap_err();
+    let e = fairway::scenario::load(Some(&path), &[]).unwrap_err();
     assert!(
         e.to_string().contains("cannot read") && e.to_string().contains("arrivals.csv"),
         "{e}"

@@ -445,8 +445,8 @@ fn gates_by_chainage_count_like_the_gate() {
 /// taper and narrow reach sailed with the rule and the banks kept.
 #[test]
 fn the_geojson_approach_keeps_the_rule_and_the_banks() {
-    let text = std::fs::read_to_string("scenarios/approach.toml").unwrap();
-    let s = parse("scenarios/approach.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    let path = std::path::Path::new("scenarios/approach.toml");
+    let (s, _) = fairway::scenario::load(Some(path), &[]).unwrap_or_else(|e| panic!("{e}"));
     let source = s
         .path
         .as_ref()
@@ -494,7 +494,9 @@ fn bad_geojson_is_named() {
              length = {{ kind = \"fixed\", lpp_m = 25.0 }}\n[time]\ndt_s = 1.0\nwarmup_h = 0.5\nmeasure_h = 0.5\n"
         );
         let source = dir.path().join("g.toml");
-        let e = parse(source.to_str().unwrap(), &text).unwrap_err();
+        let source = source.to_str().unwrap();
+        let files = fairway::scenario::SideFiles::beside(source, &text);
+        let e = fairway::scenario::resolve::parse_with(source, &text, &files).unwrap_err();
         assert_eq!(e.key, "fairway.centreline_geojson", "{e}");
         assert!(e.message.contains(fault), "{fault:?} not in {e}");
         assert!(e.message.contains(file), "{e}");
@@ -505,8 +507,8 @@ fn bad_geojson_is_named() {
 /// both banks, every ship turned to its heading, every gate.
 #[test]
 fn the_snapshot_draws_the_curved_fairway() {
-    let text = std::fs::read_to_string("scenarios/approach.toml").unwrap();
-    let s = parse("scenarios/approach.toml", &text).unwrap();
+    let path = std::path::Path::new("scenarios/approach.toml");
+    let (s, _) = fairway::scenario::load(Some(path), &[]).unwrap();
     let mut sim = Simulation::new(&s);
     for _ in 0..2500 {
         sim.step();
