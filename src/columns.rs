@@ -62,3 +62,21 @@ where
         .into_inner()
         .map_err(|e| csv::Error::from(e.into_error()))
 }
+
+/// A number as a CSV cell: as `Display` writes it (`25`, `0.5`,
+/// `0.0000001`), or empty when it is not finite (not measured, or
+/// unbounded), never `NaN` or `inf`.
+///
+/// ```
+/// use fairway::columns::number_cell;
+/// assert_eq!(number_cell(0.5), "0.5");
+/// assert_eq!(number_cell(f64::NAN), "");
+/// assert_eq!(number_cell(f64::INFINITY), "");
+/// ```
+pub fn number_cell(value: f64) -> String {
+    if value.is_finite() {
+        value.to_string()
+    } else {
+        String::new()
+    }
+}

@@ -14,9 +14,21 @@ use super::grid::{Sweep, Task};
 use crate::scenario::Scenario;
 use crate::sim::run::{RunOutput, RunSummary};
 
-/// Writes an `f64` as `Display` does: `25`, `0.5`, `0.0000001`.
+/// Writes an `f64` as [`crate::columns::number_cell`] does: a value that is
+/// not there (NaN: no waits under saturated demand, no speed with no bow in
+/// the region) or unbounded (an M/D/k wait at `ρ ≥ 1`) as an empty cell.
 fn display<S: serde::Serializer>(value: &f64, serializer: S) -> Result<S::Ok, S::Error> {
-    serializer.collect_str(value)
+    serializer.serialize_str(&crate::columns::number_cell(*value))
+}
+
+/// Reads what [`display`] writes: a number, or an empty cell as NaN.
+fn number<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
+    let text = <std::borrow::Cow<'de, str> as Deserialize>::deserialize(deserializer)?;
+    if text.is_empty() {
+        return Ok(f64::NAN);
+    }
+    text.parse()
+        .map_err(|_| serde::de::Error::custom(format!("`{text}` is not a number")))
 }
 
 /// The measured and theoretical values of one run: the columns of
@@ -28,42 +40,42 @@ pub struct RunMetrics {
     /// The run's seed.
     pub seed: u64,
     /// Reference ship length, m.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub reference_lpp_m: f64,
     /// Fairway width, m.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub width_m: f64,
     /// Width over the reference ship's `s`.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub width_over_s: f64,
     /// Reference `r`, m.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub r_m: f64,
     /// Reference `s`, m.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub s_m: f64,
     /// Measured flow, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub flow_ships_per_h: f64,
     /// Gate crossings in the window.
     pub crossings: u64,
     /// Mean time headway, s.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub headway_mean_s: f64,
     /// Coefficient of variation of the headways.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub headway_cv: f64,
     /// Bow density, per km².
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub density_per_km2: f64,
     /// Packing number `ρ r s`.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub packing_rs: f64,
     /// Space-mean speed, kn.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub space_mean_speed_kn: f64,
     /// `q / (k W v)`.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub flow_over_kv: f64,
     /// Whether the queue stayed non-empty through the window.
     pub saturated: bool,
@@ -81,41 +93,41 @@ pub struct RunMetrics {
     /// fairway that bends (`docs/simulator.md` §7.7).
     pub hard_stops: u64,
     /// Eq. 10, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub eq10_ships_per_h: f64,
     /// Low end of eq. 10's band, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub eq10_low_ships_per_h: f64,
     /// High end of eq. 10's band, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub eq10_high_ships_per_h: f64,
     /// Strip packing, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub strip_ships_per_h: f64,
     /// Its rows.
     pub strip_rows: u32,
     /// Its packing number.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub strip_packing_rs: f64,
     /// Oler's bound, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub strip_upper_bound_ships_per_h: f64,
     /// Lanes, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub lanes_ships_per_h: f64,
     /// Number of lanes.
     pub lanes: u32,
     /// Flow over eq. 10.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub ratio_to_eq10: f64,
     /// Flow over the strip packing.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub ratio_to_strip: f64,
     /// Flow over lanes.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub ratio_to_lanes: f64,
     /// Packing over the strip optimum's.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub packing_over_strip: f64,
     /// Steps simulated.
     pub steps: u64,
@@ -124,30 +136,30 @@ pub struct RunMetrics {
     /// Steps at which ships were not conserved.
     pub conservation_failures: u64,
     /// Time step, s.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub dt_s: f64,
     /// Poisson demand, ships/h (NaN under any other demand).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub demand_ships_per_h: f64,
     /// Its utilisation of the lanes, `ρ = λ D / k` (NaN as above).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub utilisation: f64,
     /// The M/D/k mean wait, s (NaN as above; infinite for `ρ ≥ 1`).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub wait_theory_s: f64,
     /// Mean wait at the entrance of the ships that arrived in the window, s
     /// (NaN under saturated demand).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub wait_mean_s: f64,
     /// Their 95th-percentile wait, s.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub wait_p95_s: f64,
     /// Mean ships waiting at the step ends of the window.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub queue_mean: f64,
     /// `ρ r s` with the reference ship's area (`packing_rs` is `Σ r_i s_i`
     /// per unit area; the two differ for mixed lengths).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub packing_reference_rs: f64,
 }
 
@@ -283,16 +295,16 @@ pub struct IntervalPoint {
     /// The task.
     pub task_id: u64,
     /// Start of the interval, s.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub t_start_s: f64,
     /// Mean density in the region, per km².
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub density_per_km2: f64,
     /// Flow at the first gate, ships/h.
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub flow_ships_per_h: f64,
     /// Space-mean speed, kn (NaN with no bow in the region).
-    #[serde(serialize_with = "display")]
+    #[serde(serialize_with = "display", deserialize_with = "number")]
     pub space_mean_speed_kn: f64,
 }
 
@@ -481,10 +493,11 @@ pub fn parse_csv(bytes: &[u8], expected: &[String]) -> Result<Vec<RunRecord>, Re
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn metrics() -> RunMetrics {
+    /// A run's metrics, for the tests of the records and their summary.
+    pub(crate) fn metrics() -> RunMetrics {
         let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
                     446,398,48,0,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
                     0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03,0.851";
@@ -523,7 +536,7 @@ mod tests {
             parse_csv(&bytes, &sweep_header()).unwrap(),
             vec![record.clone()]
         );
-        // Saturated demand has no waits: NaN, written so and read back.
+        // Saturated demand has no waits: an empty cell, read back as NaN.
         let saturated = RunRecord {
             metrics: RunMetrics {
                 wait_mean_s: f64::NAN,
@@ -532,7 +545,12 @@ mod tests {
             ..record
         };
         let bytes = csv_bytes(&sweep_header(), std::slice::from_ref(&saturated)).unwrap();
-        assert!(String::from_utf8(bytes.clone()).unwrap().contains(",NaN,"));
+        let text = String::from_utf8(bytes.clone()).unwrap();
+        assert!(
+            text.contains(",0.0000001,50,0.325,2.5,,9.5,0.03,"),
+            "{text}"
+        );
+        assert!(!text.contains("NaN"));
         assert!(
             parse_csv(&bytes, &sweep_header()).unwrap()[0]
                 .metrics

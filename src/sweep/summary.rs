@@ -5,6 +5,7 @@
 
 use super::record::{RunMetrics, RunRecord};
 use super::stats::{Estimate, estimate};
+use crate::columns::number_cell;
 
 /// A value of every replicate of a grid point, by name.
 type Field = (&'static str, fn(&RunMetrics) -> f64);
@@ -86,6 +87,16 @@ impl GridSummary {
     }
 }
 
+/// `e`, the estimate of a quantity that cannot be negative (every one of
+/// [`METRICS`]), with its interval cut at 0: the true mean lies in the cut
+/// interval whenever it lies in the whole one, so its coverage is kept.
+fn non_negative(mut e: Estimate) -> Estimate {
+    if e.ci95_low < 0.0 {
+        e.ci95_low = 0.0;
+    }
+    e
+}
+
 /// One summary per grid point of `records` (sorted by task id, so each
 /// grid point's replicates are adjacent and in replicate order).
 pub fn summarize(records: &[RunRecord]) -> Vec<GridSummary> {
@@ -99,7 +110,7 @@ pub fn summarize(records: &[RunRecord]) -> Vec<GridSummary> {
                 first: first.metrics,
                 estimates: METRICS.map(|(_, get)| {
                     let values: Vec<f64> = group.iter().map(|r| get(&r.metrics)).collect();
-                    estimate(&values)
+                    non_negative(estimate(&values))
                 }),
                 saturated_runs: group.iter().filter(|r| r.metrics.saturated).count() as u64,
                 intrusions: group.iter().map(|r| r.metrics.intrusions).sum(),
@@ -129,9 +140,13 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
         let mut cells: Vec<String> = vec![row.grid_point.to_string()];
         cells.extend(row.axis_values.iter().cloned());
         cells.push(row.n().to_string());
-        cells.extend(CONSTANTS.iter().map(|(_, get)| get(&row.first).to_string()));
+        cells.extend(
+            CONSTANTS
+                .iter()
+                .map(|(_, get)| number_cell(get(&row.first))),
+        );
         for e in &row.estimates {
-            cells.extend([e.mean, e.sd, e.ci95_low, e.ci95_high].map(|v| v.to_string()));
+            cells.extend([e.mean, e.sd, e.ci95_low, e.ci95_high].map(number_cell));
         }
         cells.push(row.saturated_runs.to_string());
         cells.push(row.intrusions.to_string());
@@ -141,4 +156,38 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
     writer
         .into_inner()
         .map_err(|e| csv::Error::from(e.into_error()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(task_id: u64, grid_point: u64, flow_ships_per_h: f64) -> RunRecord {
+        RunRecord {
+            task_id,
+            grid_point,
+            axis_values: vec!["earliest".into()],
+            metrics: RunMetrics {
+                flow_ships_per_h,
+                ..super::super::record::tests::metrics()
+            },
+            intervals: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn intervals_are_cut_at_zero_and_missing_values_are_empty_cells() {
+        // Flows 0, 0, 10: mean 3.333, SD 5.774, half-width 4.303 · 5.774 / √3
+        // = 14.34, so the interval [−11.01, 17.68] is cut to [0, 17.68].
+        let rows = summarize(&[record(0, 0, 0.0), record(1, 0, 0.0), record(2, 0, 10.0)]);
+        let flow = rows[0].estimate("flow_ships_per_h").unwrap();
+        assert!((flow.mean - 10.0 / 3.0).abs() < 1e-12);
+        assert_eq!(flow.ci95_low, 0.0);
+        assert!((flow.ci95_high - 17.676).abs() < 1e-3, "{}", flow.ci95_high);
+        // One replicate: no SD and no interval, written as empty cells.
+        let one = summarize(&[record(0, 0, 148.5)]);
+        let text = String::from_utf8(csv_bytes(&["entry.policy".into()], &one).unwrap()).unwrap();
+        assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+        assert!(text.contains(",148.5,,,,"), "{text}");
+    }
 }

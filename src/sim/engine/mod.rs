@@ -528,11 +528,15 @@ impl Simulation {
             ) else {
                 break;
             };
+            // The crossing time is `t1 − x / v`, which rounding may put an
+            // ulp before the ship arrived or the step began; the records
+            // never have a ship enter before either.
+            let entered_s = placed.crossed_s.max(available_s.max(t0_s));
             let mut ship = Ship {
                 x_m: placed.x_m,
                 y_m: placed.y_m,
                 speed_mps: placed.x_m / (t1_s - placed.crossed_s).max(f64::MIN_POSITIVE),
-                entered_s: placed.crossed_s,
+                entered_s,
                 ..head
             };
             if self.scenario.dynamics == Dynamics::Nomoto {
@@ -556,7 +560,7 @@ impl Simulation {
                 } else {
                     available_s
                 },
-                entered_s: placed.crossed_s,
+                entered_s,
                 gate_s: f64::NAN,
                 exit_s: f64::NAN,
             });
