@@ -21,6 +21,7 @@ mod observe_closed_loop;
 mod output_safety;
 mod replay_browser;
 mod scenario_errors;
+mod scenario_reference;
 mod scenario_resolve;
 mod strip_properties;
 mod sweep_shards;
