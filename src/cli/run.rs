@@ -31,10 +31,10 @@ pub struct RunArgs {
     /// Replace --out even if it holds files that are not a run's own output.
     #[arg(long)]
     force: bool,
-    /// Run even if the estimated work is above the limit (see the README).
+    /// Run even if the estimated work is above the limit (see docs/guide.md).
     #[arg(long)]
     allow_long: bool,
-    /// Also write replay.html: the run on a canvas, in a browser (see the README).
+    /// Also write replay.html: the run on a canvas, in a browser (see docs/guide.md).
     #[arg(long)]
     replay: bool,
     /// Sample the replay every this many seconds of run time.

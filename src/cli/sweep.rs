@@ -79,7 +79,7 @@ struct SweepArgs {
     /// or a cluster sweep's shards (with --shard: add the shards beside them).
     #[arg(long)]
     force: bool,
-    /// Run even if the estimated work is above the limit (see the README).
+    /// Run even if the estimated work is above the limit (see docs/guide.md).
     #[arg(long)]
     allow_long: bool,
     /// Test hook: abort the process after this many tasks, as a kill would.
@@ -222,9 +222,33 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
             }
             print_table(&sweep, &summary)?;
             sayln!("written to {}/", dir.display());
+            return Ok(measured(&records, &dir));
         }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// Exit code 3, said on stderr, when no run measured anything (no ship
+/// crossed its gate in the window); a warning when some did not.
+fn measured(records: &[fairway::sweep::record::RunRecord], dir: &Path) -> ExitCode {
+    let nothing = records.iter().filter(|r| r.metrics.crossings == 0).count();
+    if nothing > 0 && nothing == records.len() {
+        eprintln!(
+            "error: no run of the sweep measured anything (no ship crossed the gate in the \
+             window); see {}/runs.csv",
+            dir.display()
+        );
+        return ExitCode::from(3);
+    }
+    if nothing > 0 {
+        eprintln!(
+            "warning: {nothing} of the {} runs measured nothing (no ship crossed the gate in the \
+             window): their flow 0 is not a capacity; see `crossings` in {}/runs.csv",
+            records.len(),
+            dir.display()
+        );
+    }
+    ExitCode::SUCCESS
 }
 
 fn print_table(sweep: &Sweep, summary: &[GridSummary]) -> Result<()> {
@@ -245,7 +269,7 @@ fn merge(dir: &Path) -> Result<ExitCode> {
         merged.records.len(),
         dir.display()
     );
-    Ok(ExitCode::SUCCESS)
+    Ok(measured(&merged.records, dir))
 }
 
 fn status(dir: &Path) -> Result<ExitCode> {

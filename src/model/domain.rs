@@ -6,7 +6,7 @@
 //!
 //! The ranges are wide on purpose: they exclude typos (`1e12` metres) and
 //! values where a regression or a formula breaks down (a 1 mm ship, a
-//! rudder of 0.001°), not unusual but real cases. The README lists them.
+//! rudder of 0.001°), not unusual but real cases. `docs/guide.md` lists them.
 
 use std::fmt;
 

@@ -13,6 +13,7 @@
 //! 10 to each side (`docs/models.md` §1.5).
 
 use super::{ObserveError, Pair};
+use crate::model::domain;
 use crate::model::frame::Heading;
 use crate::sim::measure::relative::{BowPose, nearest_leader, window_diagonal_lpp};
 
@@ -35,7 +36,12 @@ pub struct TrackPoint {
     pub speed_kn: f64,
 }
 
-/// Parses a track CSV, naming the line of the first malformed row.
+/// The speed of a ship in a track: stopped (0) up to the fastest ship a
+/// run may have.
+pub const TRACK_SPEED_KN: domain::Bounds = domain::Bounds::closed(0.0, domain::SPEED_KN.max, "kn");
+
+/// Parses a track CSV, naming the line of the first malformed row; every
+/// length lies in [`domain::LPP_M`] and every speed in [`TRACK_SPEED_KN`].
 pub fn parse_tracks(source_name: &str, text: &str) -> Result<Vec<TrackPoint>, ObserveError> {
     let malformed = |line: u64, message: String| ObserveError::Malformed {
         source_name: source_name.to_string(),
@@ -85,6 +91,12 @@ pub fn parse_tracks(source_name: &str, text: &str) -> Result<Vec<TrackPoint>, Ob
                 "every value must be finite and lpp_m > 0".into(),
             ));
         }
+        domain::LPP_M
+            .check(point.lpp_m)
+            .map_err(|m| malformed(line, format!("lpp_m {m}")))?;
+        TRACK_SPEED_KN
+            .check(point.speed_kn)
+            .map_err(|m| malformed(line, format!("speed_kn {m}")))?;
         points.push(point);
     }
     Ok(points)
@@ -292,5 +304,28 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.to_string().starts_with("t.csv:2:"), "{e}");
+    }
+
+    #[test]
+    fn impossible_speeds_and_lengths_are_refused_by_line() {
+        let row = |lpp: &str, speed: &str| {
+            format!(
+                "t_s,ship_id,x_m,y_m,heading_deg,lpp_m,speed_kn\n0,1,0,0,0,25,8\n1,1,4,0,0,{lpp},{speed}\n"
+            )
+        };
+        for (lpp, speed, needle) in [
+            ("25", "-5", "speed_kn must be from 0 to 60 kn, got -5"),
+            ("25", "1e6", "speed_kn must be from 0 to 60 kn, got 1e6"),
+            ("1e6", "8", "lpp_m must be from 1 to 500 m, got 1e6"),
+            ("0.5", "8", "lpp_m must be from 1 to 500 m, got 0.5"),
+        ] {
+            let e = parse_tracks("t.csv", &row(lpp, speed))
+                .unwrap_err()
+                .to_string();
+            assert!(e.starts_with("t.csv:3:") && e.contains(needle), "{e}");
+        }
+        // A stopped ship and the fastest allowed are tracks like any other.
+        assert_eq!(parse_tracks("t.csv", &row("500", "0")).unwrap().len(), 2);
+        assert_eq!(parse_tracks("t.csv", &row("1", "60")).unwrap().len(), 2);
     }
 }

@@ -86,13 +86,23 @@ pub fn render_case(t: &CapacityTheory) -> String {
         "  hexagonal density  {:.2} bows per km² (eq. 7)",
         t.hex.density_per_km2
     );
-    let _ = writeln!(
-        out,
-        "  minimum headway    turn {:.1} m, stop {:.1} m (eq. 14, 15); r is {:.2}× the larger",
-        t.min_headway.turn_m,
-        t.min_headway.stop_m,
-        t.r_m / t.min_headway.governing_m()
-    );
+    match &t.min_headway {
+        Some(h) => {
+            let _ = writeln!(
+                out,
+                "  minimum headway    turn {:.1} m, stop {:.1} m (eq. 14, 15); r is {:.2}× the larger",
+                h.turn_m,
+                h.stop_m,
+                t.r_m / h.governing_m()
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "  minimum headway    none: eq. 14 and 15 are shorter than the ship at this length"
+            );
+        }
+    }
     push_warnings(&mut out, std::slice::from_ref(t));
     out
 }

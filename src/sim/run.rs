@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::fleet::ship::Ship;
 use crate::model::traffic::packing::HEX_PACKING_NUMBER;
-use crate::model::traffic::theory::CapacityTheory;
+use crate::model::traffic::theory::{CapacityTheory, bank_overhang_warning};
 use crate::model::units::M2_PER_KM2;
 use crate::scenario::{DemandModel, Direction, Scenario, SectionTheory};
 use crate::sim::engine::{Counters, Simulation};
@@ -768,7 +768,16 @@ fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> Ru
     );
     let packing_rs = region.packing_rs;
     let packing_reference_rs = region.density_per_km2 / M2_PER_KM2 * theory.r_m * theory.s_m;
-    if packing_rs > HEX_PACKING_NUMBER && (packing_rs - packing_reference_rs).abs() > 1e-9 {
+    let one_size = (packing_rs - packing_reference_rs).abs() <= 1e-9 * packing_rs;
+    let bank_clearance_m = scenario.reference.bank_clearance_m;
+    if packing_rs > HEX_PACKING_NUMBER && one_size && bank_clearance_m < theory.s_m / 2.0 {
+        warnings.push(bank_overhang_warning(
+            bank_clearance_m,
+            theory.s_m,
+            "the measured packing",
+            packing_rs,
+        ));
+    } else if packing_rs > HEX_PACKING_NUMBER && !one_size {
         warnings.push(format!(
             "the fleet of mixed lengths packs Σ rᵢsᵢ/A = {packing_rs:.3}, above the hexagonal \
              limit {HEX_PACKING_NUMBER:.4}, which holds for ships of one size: small ships fit \

@@ -22,9 +22,10 @@ use crate::model::manoeuvring::avoidance::{
 };
 use crate::model::manoeuvring::manoeuvre::{TURNING_RUDDER_DEG, default_indices};
 use crate::model::manoeuvring::nomoto::FirstOrder;
-use crate::model::regression::{ADVANCE, TURNING_RADIUS};
+use crate::model::regression::TURNING_RADIUS;
 use crate::model::traffic::blocking::r_co_m;
-use crate::model::traffic::headway::{LOA_OVER_LPP, MinHeadway};
+use crate::model::traffic::headway::MinHeadway;
+pub use crate::model::traffic::headway::{MIN_HEADWAY_LPP_M, check_length};
 use crate::model::traffic::speed::regression_speed_mps;
 use crate::model::units::lambda_from_lpp;
 
@@ -83,49 +84,6 @@ fn encounter(p: &ShipParticulars) -> EncounterShip {
     }
 }
 
-/// Checks that eq. 14 and 15 mean something at `lpp_m`: both give a
-/// bow-to-bow headway at least the ship's own length (`LOA = 1.1 Lpp`),
-/// which eq. 14 does only from 11.69 m (it is a fit to trials of 15.8–251 m,
-/// λ 1.2–2.4, and turns negative below 3.04 m).
-///
-/// ```
-/// use fairway::study::headway::check_length;
-/// assert!(check_length(12.5).is_ok());
-/// // 1.1·1^1.39 − 2.2·1^0.98 + 0.6·1^0.75 = −0.5 m.
-/// assert_eq!(
-///     check_length(1.0).unwrap_err(),
-///     "eq. 14 gives a headway of -0.5 m for Lpp 1 m, shorter than the ship itself (LOA 1.1 m): \
-///      the closed forms, fitted to trials of 15.8–251 m, do not reach this length; give a length \
-///      of at least 11.7 m"
-/// );
-/// ```
-pub fn check_length(lpp_m: f64) -> Result<(), String> {
-    let eq = MinHeadway::eq14_15(lpp_m);
-    let loa_m = LOA_OVER_LPP * lpp_m;
-    let (which, headway_m) = if eq.turn_m < eq.stop_m {
-        ("14", eq.turn_m)
-    } else {
-        ("15", eq.stop_m)
-    };
-    if headway_m >= loa_m {
-        return Ok(());
-    }
-    let (low_m, high_m) = (
-        10f64.powf(ADVANCE.lambda_min),
-        10f64.powf(ADVANCE.lambda_max),
-    );
-    Err(format!(
-        "eq. {which} gives a headway of {headway_m:.1} m for Lpp {lpp_m} m, shorter than the ship \
-         itself (LOA {loa_m:.1} m): the closed forms, fitted to trials of {low_m:.1}–{high_m:.0} m, \
-         do not reach this length; give a length of at least {MIN_HEADWAY_LPP_M} m"
-    ))
-}
-
-/// The shortest length at which eq. 14 gives a headway of at least the
-/// ship's LOA (the root of `1.1 L^1.39 − 2.2 L^0.98 + 0.6 L^0.75 = 1.1 L` is
-/// 11.692 m), rounded up.
-pub const MIN_HEADWAY_LPP_M: f64 = 11.7;
-
 /// Runs the study for one length with `samples` pairs from `seed`.
 pub fn headway_row(lpp_m: f64, samples: usize, seed: u64) -> HeadwayRow {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -173,15 +131,6 @@ mod tests {
         // 1..=100: median 50, 95th 95, 97.7th the 98th value.
         let q = quantiles((1..=100).map(f64::from).collect());
         assert_eq!((q.q50_m, q.q95_m, q.q977_m), (50.0, 95.0, 98.0));
-    }
-
-    #[test]
-    fn lengths_where_eq14_is_shorter_than_the_hull_are_refused() {
-        assert!(check_length(MIN_HEADWAY_LPP_M).is_ok());
-        assert!(check_length(11.6).is_err());
-        // At 11.6 m: 1.1·30.15 − 2.2·11.06 + 0.6·6.29 = 12.65 < 12.76 m.
-        assert!(check_length(11.6).unwrap_err().contains("12.8 m"));
-        assert!(check_length(500.0).is_ok());
     }
 
     #[test]

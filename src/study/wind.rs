@@ -51,6 +51,10 @@ pub fn all_methods(ship: ShipType, se: SeTerm) -> Vec<(String, Vec<Coefficients>
 /// assert_eq!(parse_angles("5, 175"), Ok(vec![5.0, 175.0]));
 /// assert!(parse_angles("0:180:0").is_err());
 /// assert!(parse_angles("0:180:1e-9").is_err());
+/// assert_eq!(
+///     parse_angles("0:1:0.00001").unwrap_err(),
+///     "`0:1:0.00001`: 100001 angles; at most 100000 (use a larger STEP)"
+/// );
 /// ```
 pub fn parse_angles(text: &str) -> Result<Vec<f64>, String> {
     let number = parse_finite;
@@ -61,9 +65,11 @@ pub fn parse_angles(text: &str) -> Result<Vec<f64>, String> {
             return Err(format!("`{text}`: need START ≤ END and STEP > 0"));
         }
         let n = ((end - start) / step + 1e-9).floor();
-        if n >= MAX_ANGLES as f64 {
+        // START, START + STEP, …, START + n STEP: n + 1 angles.
+        if n + 1.0 > MAX_ANGLES as f64 {
             return Err(format!(
-                "`{text}`: {n:.0} angles; at most {MAX_ANGLES} (use a larger STEP)"
+                "`{text}`: {:.0} angles; at most {MAX_ANGLES} (use a larger STEP)",
+                n + 1.0
             ));
         }
         (0..=n as usize).map(|k| start + step * k as f64).collect()

@@ -53,6 +53,49 @@ impl MinHeadway {
     }
 }
 
+/// Checks that eq. 14 and 15 mean something at `lpp_m`: both give a
+/// bow-to-bow headway at least the ship's own length (`LOA = 1.1 Lpp`),
+/// which eq. 14 does only from 11.69 m (it is a fit to trials of 15.8–251 m,
+/// λ 1.2–2.4, and turns negative below 3.04 m).
+///
+/// ```
+/// use fairway::model::traffic::headway::check_length;
+/// assert!(check_length(12.5).is_ok());
+/// // 1.1·1^1.39 − 2.2·1^0.98 + 0.6·1^0.75 = −0.5 m.
+/// assert_eq!(
+///     check_length(1.0).unwrap_err(),
+///     "eq. 14 gives a headway of -0.5 m for Lpp 1 m, shorter than the ship itself (LOA 1.1 m): \
+///      the closed forms, fitted to trials of 15.8–251 m, do not reach this length; give a length \
+///      of at least 11.7 m"
+/// );
+/// ```
+pub fn check_length(lpp_m: f64) -> Result<(), String> {
+    let eq = MinHeadway::eq14_15(lpp_m);
+    let loa_m = LOA_OVER_LPP * lpp_m;
+    let (which, headway_m) = if eq.turn_m < eq.stop_m {
+        ("14", eq.turn_m)
+    } else {
+        ("15", eq.stop_m)
+    };
+    if headway_m >= loa_m {
+        return Ok(());
+    }
+    let (low_m, high_m) = (
+        10f64.powf(ADVANCE.lambda_min),
+        10f64.powf(ADVANCE.lambda_max),
+    );
+    Err(format!(
+        "eq. {which} gives a headway of {headway_m:.1} m for Lpp {lpp_m} m, shorter than the ship \
+         itself (LOA {loa_m:.1} m): the closed forms, fitted to trials of {low_m:.1}–{high_m:.0} m, \
+         do not reach this length; give a length of at least {MIN_HEADWAY_LPP_M} m"
+    ))
+}
+
+/// The shortest length at which eq. 14 gives a headway of at least the
+/// ship's LOA (the root of `1.1 L^1.39 − 2.2 L^0.98 + 0.6 L^0.75 = 1.1 L` is
+/// 11.692 m), rounded up.
+pub const MIN_HEADWAY_LPP_M: f64 = 11.7;
+
 /// Eq. 14: `D_s > 1.1 Lpp^1.39 − 2.2 Lpp^0.98 + 0.6 Lpp^0.75` (leader turns).
 pub fn eq14_turn_m(lpp_m: f64) -> f64 {
     1.1 * lpp_m.powf(1.39) - 2.2 * lpp_m.powf(0.98) + 0.6 * lpp_m.powf(0.75)
@@ -82,6 +125,15 @@ pub fn eq13_stop_m(lpp_m: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lengths_where_eq14_is_shorter_than_the_hull_are_refused() {
+        assert!(check_length(MIN_HEADWAY_LPP_M).is_ok());
+        assert!(check_length(11.6).is_err());
+        // At 11.6 m: 1.1·30.15 − 2.2·11.06 + 0.6·6.29 = 12.65 < 12.76 m.
+        assert!(check_length(11.6).unwrap_err().contains("12.8 m"));
+        assert!(check_length(500.0).is_ok());
+    }
 
     #[test]
     fn eq14_15_by_hand_for_100_m() {

@@ -14,11 +14,12 @@
 use serde::Serialize;
 
 use crate::model::domain::{self, Bounds};
+use crate::model::regression::BREADTH_WIDE;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams, r_co_band_m};
 use crate::model::traffic::capacity::{
     eq2_ships_per_s, eq10_ships_per_h, eq11_log10_correction, ships_per_h,
 };
-use crate::model::traffic::headway::MinHeadway;
+use crate::model::traffic::headway::{MinHeadway, check_length};
 use crate::model::traffic::lanes::lane_packing;
 use crate::model::traffic::packing::{HEX_PACKING_NUMBER, rho_max_per_m2};
 use crate::model::traffic::speed::regression_speed_kn;
@@ -192,8 +193,10 @@ pub struct CapacityTheory {
     pub lanes: LanesCapacity,
     /// Hexagonal close packing, eq. 7.
     pub hex: HexDensity,
-    /// Minimum headways of eq. 14 and 15.
-    pub min_headway: MinHeadway,
+    /// Minimum headways of eq. 14 and 15 (null below
+    /// [`crate::model::traffic::headway::MIN_HEADWAY_LPP_M`], where they
+    /// are shorter than the ship).
+    pub min_headway: Option<MinHeadway>,
     /// Notes on extrapolation and the like; empty when none apply.
     pub warnings: Vec<String>,
 }
@@ -216,6 +219,18 @@ impl CapacityCase {
         }
         if let Some(value) = self.bank_clearance_m {
             within("bank_clearance_m", value, domain::BANK_CLEARANCE_M)?;
+            let least_m = least_bank_clearance_m(self.lpp_m);
+            if value < least_m {
+                return Err(TheoryError::OutOfRange {
+                    quantity: "bank_clearance_m",
+                    message: format!(
+                        "{value} m is less than half the breadth of a {} m ship ({least_m:.3} m): \
+                         its hull would cross the bank; give at least {:.2} m",
+                        self.lpp_m,
+                        (least_m * 100.0).ceil() / 100.0
+                    ),
+                });
+            }
         }
         within(
             "speed_exponent",
@@ -309,24 +324,69 @@ impl CapacityTheory {
                 density_per_km2: rho_max_per_m2(&area) * M2_PER_KM2,
                 packing_rs: HEX_PACKING_NUMBER,
             },
-            min_headway: MinHeadway::eq14_15(lpp_m),
-            warnings: warnings(lpp_m),
+            min_headway: check_length(lpp_m)
+                .is_ok()
+                .then(|| MinHeadway::eq14_15(lpp_m)),
+            warnings: warnings(lpp_m, bank_clearance_m, area.s_m, strip.packing_rs),
         })
     }
 }
 
-fn warnings(lpp_m: f64) -> Vec<String> {
+fn warnings(lpp_m: f64, bank_clearance_m: f64, s_m: f64, strip_packing_rs: f64) -> Vec<String> {
+    let mut warnings = Vec::new();
     let lambda = lambda_from_lpp(lpp_m);
     let (low, high) = FITTED_LAMBDA_RANGE;
-    if (low..=high).contains(&lambda) {
-        return Vec::new();
+    if !(low..=high).contains(&lambda) {
+        warnings.push(format!(
+            "Lpp {lpp_m} m (λ = {lambda:.3}) is outside the {:.0}–{:.0} m range of Fujii's fits \
+             (Table 2, eq. 6); every value is extrapolated",
+            10f64.powf(low),
+            10f64.powf(high)
+        ));
     }
-    vec![format!(
-        "Lpp {lpp_m} m (λ = {lambda:.3}) is outside the {:.0}–{:.0} m range of Fujii's fits \
-         (Table 2, eq. 6); every value is extrapolated",
-        10f64.powf(low),
-        10f64.powf(high)
-    )]
+    if let Err(why) = check_length(lpp_m) {
+        warnings.push(format!("no minimum headway: {why}"));
+    }
+    if strip_packing_rs > HEX_PACKING_NUMBER {
+        warnings.push(bank_overhang_warning(
+            bank_clearance_m,
+            s_m,
+            "the strip packing",
+            strip_packing_rs,
+        ));
+    }
+    warnings
+}
+
+/// Why a packing number per unit of fairway area, `what` at `packing_rs`,
+/// can exceed the open plane's hexagonal limit: with a bank clearance
+/// below `s/2` the areas reach over the banks, so the bound is the strip's
+/// own (Oler's), not the plane's.
+pub fn bank_overhang_warning(
+    bank_clearance_m: f64,
+    s_m: f64,
+    what: &str,
+    packing_rs: f64,
+) -> String {
+    format!(
+        "{what} ρ·r·s {packing_rs:.3} lies above the hexagonal limit {HEX_PACKING_NUMBER:.4} of the \
+         open plane: with a bank clearance of {bank_clearance_m:.1} m, below s/2 = {:.1} m, the \
+         blocking areas reach over the banks, so more of them fit per unit of fairway area \
+         (Oler's strip bound still holds)",
+        s_m / 2.0
+    )
+}
+
+/// The least bank clearance of a bow, m: half the Table 2 median breadth
+/// of a ship of `lpp_m`, or its hull crosses the bank.
+///
+/// ```
+/// // log10 B = 0.751·1.39794 − 0.274 = 0.775853 → B = 5.968 m.
+/// let b_m = fairway::model::traffic::theory::least_bank_clearance_m(25.0);
+/// assert!((b_m - 2.984).abs() < 1e-3);
+/// ```
+pub fn least_bank_clearance_m(lpp_m: f64) -> f64 {
+    BREADTH_WIDE.median(lambda_from_lpp(lpp_m)) / 2.0
 }
 
 #[cfg(test)]
@@ -375,7 +435,7 @@ mod tests {
                 ..
             }
         ));
-        // The width that used to run for ever is refused at once.
+        // A width whose strip search would not end is refused at once.
         let err = CapacityTheory::evaluate(&CapacityCase::new(25.0, 1e300)).unwrap_err();
         assert!(
             err.to_string()
@@ -389,6 +449,48 @@ mod tests {
             CapacityTheory::evaluate(&case).unwrap_err().to_string(),
             "bank_clearance_m must be from 0 to 50000 m, got -1"
         );
+    }
+
+    #[test]
+    fn a_bank_clearance_below_half_the_breadth_is_refused() {
+        // 25 m: B = 5.968 m, so at least 2.984 m.
+        let case = |b: f64| CapacityCase {
+            bank_clearance_m: Some(b),
+            ..CapacityCase::new(25.0, 250.0)
+        };
+        assert!(CapacityTheory::evaluate(&case(2.99)).is_ok());
+        let e = CapacityTheory::evaluate(&case(2.98)).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "bank_clearance_m 2.98 m is less than half the breadth of a 25 m ship (2.984 m): its \
+             hull would cross the bank; give at least 2.99 m"
+        );
+    }
+
+    #[test]
+    fn a_clearance_below_half_s_lets_the_strip_exceed_the_plane_and_says_why() {
+        // b = 30 m < s/2 = 55.4 m: the strip packs more than 2/√3 per unit of
+        // fairway area; at the default b = s/2 it does not.
+        let t = CapacityTheory::evaluate(&CapacityCase {
+            bank_clearance_m: Some(30.0),
+            ..CapacityCase::new(25.0, 250.0)
+        })
+        .unwrap();
+        assert!(
+            t.strip.packing_rs > HEX_PACKING_NUMBER,
+            "{}",
+            t.strip.packing_rs
+        );
+        assert!(t.strip.ships_per_h <= t.strip.upper_bound_ships_per_h);
+        assert!(
+            t.warnings
+                .iter()
+                .any(|w| w.contains("below s/2 = 55.4 m, the blocking areas reach over the banks")),
+            "{:?}",
+            t.warnings
+        );
+        let default = CapacityTheory::evaluate(&CapacityCase::new(25.0, 250.0)).unwrap();
+        assert!(default.strip.packing_rs <= HEX_PACKING_NUMBER);
     }
 
     #[test]
@@ -419,8 +521,13 @@ mod tests {
     #[test]
     fn extrapolation_is_flagged() {
         let t = CapacityTheory::evaluate(&CapacityCase::new(5.0, 250.0)).unwrap();
-        assert_eq!(t.warnings.len(), 1);
+        assert_eq!(t.warnings.len(), 2, "{:?}", t.warnings);
         assert!(t.warnings[0].contains("extrapolated"));
+        // Eq. 14 is shorter than the ship below 11.7 m: no headway, said so.
+        assert!(t.warnings[1].starts_with("no minimum headway: eq. 14 gives"));
+        assert_eq!(t.min_headway, None);
+        let t = CapacityTheory::evaluate(&CapacityCase::new(12.0, 250.0)).unwrap();
+        assert!(t.min_headway.is_some());
     }
 
     #[test]

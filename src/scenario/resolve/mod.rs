@@ -14,6 +14,8 @@ pub use measure::{DEFAULT_INTERVAL_S, DEFAULT_RELATIVE_SAMPLE_S, MAX_GATES, MAX_
 
 use std::ops::Range;
 
+use crate::model::traffic::theory::TheoryError;
+
 use super::side_files::SideFiles;
 
 use toml::Spanned;
@@ -134,6 +136,16 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         reference
             .theories(&fleet, &fairway, &blocking)
             .map_err(|e| {
+                if let (
+                    TheoryError::OutOfRange {
+                        quantity: "bank_clearance_m",
+                        message,
+                    },
+                    Some(b),
+                ) = (&e, &file.fairway.bank_clearance_m)
+                {
+                    return ctx.err(b.span(), "fairway.bank_clearance_m", message.clone());
+                }
                 let key = if file.fairway.width_m.is_some() {
                     "fairway.width_m"
                 } else if file.fairway.width_profile.is_some() {

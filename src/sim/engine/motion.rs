@@ -918,7 +918,7 @@ mod tests {
     fn a_held_ship_with_no_side_to_shift_to_keeps_its_rudder_amidships() {
         // Held behind the stopped leader, lateral moves allowed, but pinned
         // to y = 100 by its band: the kinematic rule would not shift it, so
-        // no heading is ordered (it used to turn to port).
+        // no heading is ordered (not a turn to port).
         let mut held = ship(1, 790.0, 3.5);
         (held.y_min_m, held.y_max_m) = (100.0, 100.0);
         let ships = [ship(0, 1000.0, 0.0), held];
