@@ -937,3 +937,165 @@ fn a_mixed_fleet_packed_above_the_one_size_limit_is_said_with_its_reference_pack
     assert!((s.packing_rs - s.packing_reference_rs).abs() < 1e-9);
     assert!(!s.warnings.iter().any(|w| w.contains("hexagonal")));
 }
+
+#[test]
+fn a_bank_clearance_below_half_the_breadth_is_refused() {
+    run_with_all(
+        &["fairway.width_m=1", "fairway.bank_clearance_m=0"],
+        &[
+            "`fairway.bank_clearance_m`",
+            "less than half the breadth of a 25 m ship (2.984 m)",
+        ],
+    );
+    refused(
+        &[
+            "capacity",
+            "--lpp",
+            "25",
+            "--width",
+            "1",
+            "--bank-clearance",
+            "0",
+        ],
+        &["bank_clearance_m 0 m is less than half the breadth"],
+    );
+}
+
+#[test]
+fn a_packing_above_the_planes_limit_with_a_small_clearance_is_explained() {
+    let stdout = prints_no_impossible_number(&[
+        "run",
+        "--set",
+        "fairway.bank_clearance_m=30",
+        "--set",
+        "time.warmup_h=0.3",
+        "--set",
+        "time.measure_h=0.3",
+        "--out",
+        "out",
+    ]);
+    assert!(
+        stdout.contains(
+            "warning: the measured packing ρ·r·s 1.292 lies above the hexagonal limit 1.1547 of \
+             the open plane: with a bank clearance of 30.0 m, below s/2 = 55.4 m"
+        ),
+        "{stdout}"
+    );
+}
+
+#[test]
+fn capacity_gives_no_negative_headway_for_short_ships() {
+    let stdout = prints_no_impossible_number(&["capacity", "--lpp", "2", "--width", "1000"]);
+    assert!(
+        stdout.contains("minimum headway    none: eq. 14 and 15 are shorter than the ship"),
+        "{stdout}"
+    );
+    let json =
+        prints_no_impossible_number(&["capacity", "--lpp", "2", "--width", "1000", "--json"]);
+    let value: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert!(value["min_headway"].is_null(), "{json}");
+}
+
+#[test]
+fn no_ship_enters_before_it_arrives() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = bounded(
+        dir.path(),
+        &[
+            "run",
+            "--set",
+            r#"demand={kind="poisson",ships_per_h=10000}"#,
+            "--set",
+            "time.warmup_h=0.3",
+            "--set",
+            "time.measure_h=0.3",
+            "--out",
+            "out",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(dir.path().join("out/ships.csv")).unwrap();
+    let mut rows = text.lines();
+    let header: Vec<&str> = rows.next().unwrap().split(',').collect();
+    let column = |name: &str| header.iter().position(|c| *c == name).unwrap();
+    let (wait, entered) = (column("wait_s"), column("entered_s"));
+    let mut checked = 0;
+    for row in rows {
+        let cells: Vec<&str> = row.split(',').collect();
+        for c in [wait, entered] {
+            if let Ok(v) = cells[c].parse::<f64>() {
+                assert!(v >= 0.0, "{row}");
+                checked += 1;
+            }
+        }
+    }
+    assert!(checked > 100, "{checked}");
+}
+
+/// A sweep of Poisson demand from the built-in Keihin base, one replicate
+/// of 0.3 h each.
+fn demand_sweep(dir: &Path, rates: &str) -> Output {
+    let text = format!(
+        "{}\n[sweep]\nreplicates = 1\n[sweep.axes]\n\"demand.ships_per_h\" = [{rates}]\n",
+        fairway::scenario::DEFAULT_SCENARIO_TOML
+            .replace(
+                "kind = \"saturated\"",
+                "kind = \"poisson\"\nships_per_h = 20.0"
+            )
+            .replace("warmup_h = 1.0", "warmup_h = 0.3")
+            .replace("measure_h = 2.0", "measure_h = 0.3")
+    );
+    std::fs::write(dir.join("s.toml"), text).unwrap();
+    bounded(dir, &["sweep", "s.toml", "--out", "out"])
+}
+
+#[test]
+fn sweep_files_hold_no_nan_inf_or_negative_interval() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = demand_sweep(dir.path(), "20.0, 10000.0");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for file in ["runs.csv", "summary.csv", "intervals.csv"] {
+        let text = std::fs::read_to_string(dir.path().join("out").join(file)).unwrap();
+        assert!(
+            !text.contains("NaN") && !text.contains("inf"),
+            "{file}: {text}"
+        );
+    }
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("NaN"));
+}
+
+#[test]
+fn a_sweep_that_measured_nothing_exits_3() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = demand_sweep(dir.path(), "0.01");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(
+        stderr.contains("error: no run of the sweep measured anything"),
+        "{stderr}"
+    );
+    assert!(dir.path().join("out/runs.csv").exists());
+}
+
+#[test]
+fn tracks_with_impossible_speeds_are_refused_by_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let tracks = dir.path().join("tracks.csv");
+    std::fs::write(
+        &tracks,
+        "t_s,ship_id,x_m,y_m,heading_deg,lpp_m,speed_kn\n0,1,0,0,0,25,8\n10,1,41,0,0,25,-5\n",
+    )
+    .unwrap();
+    refused(
+        &["observe", tracks.to_str().unwrap()],
+        &["tracks.csv:3:", "speed_kn must be from 0 to 60 kn, got -5"],
+    );
+}
