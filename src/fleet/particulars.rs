@@ -217,8 +217,8 @@ mod tests {
             })
             .collect();
         let n = logs.len() as f64;
-        let mean = logs.iter().sum::<f64>() / n;
-        let sd = (logs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        let mean = crate::model::stats::mean(&logs);
+        let sd = crate::model::stats::sample_sd(&logs, mean);
         assert!((sd - 0.177_58).abs() < 4.0 * 0.0009, "sd {sd}");
         assert!(mean.abs() < 4.0 * 0.18 / n.sqrt(), "mean {mean}");
     }

@@ -95,8 +95,8 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(11);
         let draws: Vec<f64> = (0..40_000).map(|_| dist.sample(&mut rng)).collect();
         let n = draws.len() as f64;
-        let mean = draws.iter().sum::<f64>() / n;
-        let sd = (draws.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        let mean = crate::model::stats::mean(&draws);
+        let sd = crate::model::stats::sample_sd(&draws, mean);
         assert!(mean.abs() < 4.0 * 0.986_579 / n.sqrt(), "mean {mean}");
         assert!((sd - 0.986_579).abs() < 4.0 * 0.0035, "sd {sd}");
     }

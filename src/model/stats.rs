@@ -1,5 +1,35 @@
-//! Student's t quantiles for confidence intervals: of sweep means, and of
-//! regression slopes fitted to observed traffic.
+//! Sample statistics, each written once: the mean and standard deviation
+//! of a sample (summed in the order given, so that results are
+//! reproducible), and Student's t quantiles for confidence intervals of
+//! sweep means and of regression slopes fitted to observed traffic.
+
+/// The mean of `values`, summed in order; NaN when there are none.
+///
+/// ```
+/// use fairway::model::stats::mean;
+/// assert_eq!(mean(&[1.0, 2.0, 6.0]), 3.0);
+/// assert!(mean(&[]).is_nan());
+/// ```
+pub fn mean(values: &[f64]) -> f64 {
+    values.iter().sum::<f64>() / values.len() as f64
+}
+
+/// The sample standard deviation (divisor `n − 1`) of `values` about their
+/// `mean`, summed in order; NaN for fewer than two values.
+///
+/// ```
+/// use fairway::model::stats::{mean, sample_sd};
+/// // 2, 4, 9: mean 5, squares 9 + 1 + 16 = 26, SD √(26/2) = 3.6056.
+/// let v = [2.0, 4.0, 9.0];
+/// assert!((sample_sd(&v, mean(&v)) - 3.605_551).abs() < 1e-6);
+/// assert!(sample_sd(&[1.0], 1.0).is_nan());
+/// ```
+pub fn sample_sd(values: &[f64], mean: f64) -> f64 {
+    if values.len() < 2 {
+        return f64::NAN;
+    }
+    (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (values.len() - 1) as f64).sqrt()
+}
 
 /// Two-sided 95 % Student-t quantiles `t_{0.975, df}` for df = 1…30.
 const T975: [f64; 30] = [

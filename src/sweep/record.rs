@@ -21,14 +21,44 @@ fn display<S: serde::Serializer>(value: &f64, serializer: S) -> Result<S::Ok, S:
     serializer.serialize_str(&crate::columns::number_cell(*value))
 }
 
-/// Reads what [`display`] writes: a number, or an empty cell as NaN.
+/// Reads what [`display`] writes: a number, or an empty cell as NaN (and,
+/// from a summary's JSON, a number or `null`).
 fn number<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<f64, D::Error> {
-    let text = <std::borrow::Cow<'de, str> as Deserialize>::deserialize(deserializer)?;
-    if text.is_empty() {
-        return Ok(f64::NAN);
+    struct Number;
+    impl serde::de::Visitor<'_> for Number {
+        type Value = f64;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a number or an empty cell")
+        }
+        fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<f64, E> {
+            Ok(v)
+        }
+        fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<f64, E> {
+            Ok(v as f64)
+        }
+        fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<f64, E> {
+            Ok(v as f64)
+        }
+        fn visit_unit<E: serde::de::Error>(self) -> Result<f64, E> {
+            Ok(f64::NAN)
+        }
+        fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<f64, E> {
+            if v.is_empty() {
+                return Ok(f64::NAN);
+            }
+            v.parse()
+                .map_err(|_| E::custom(format!("`{v}` is not a number")))
+        }
     }
-    text.parse()
-        .map_err(|_| serde::de::Error::custom(format!("`{text}` is not a number")))
+    deserializer.deserialize_any(Number)
+}
+
+/// The fields of `value`, serialised, by name.
+fn fields<T: Serialize>(value: &T) -> serde_json::Map<String, serde_json::Value> {
+    match serde_json::to_value(value) {
+        Ok(serde_json::Value::Object(map)) => map,
+        _ => unreachable!("a summary and its theory serialise to objects"),
+    }
 }
 
 /// The measured and theoretical values of one run: the columns of
@@ -166,58 +196,59 @@ pub struct RunMetrics {
 impl RunMetrics {
     /// The metrics of a finished task.
     pub fn new(task: &Task, scenario: &Scenario, s: &RunSummary) -> Self {
+        // Every column named like a field of the summary or of its theory
+        // is taken from there by name; the rest are the task's, the
+        // scenario's and the level of service's.
+        let mut columns = fields(s);
+        columns.extend(fields(&s.theory));
         let area = scenario.reference.area;
-        let t = &s.theory;
         let los = s.level_of_service.as_ref();
         let queue = los.and_then(|l| l.theory.as_ref());
-        Self {
-            replicate: task.replicate,
-            seed: task.seed,
-            reference_lpp_m: t.reference_lpp_m,
-            width_m: scenario.fairway.width_m,
-            width_over_s: scenario.fairway.width_m / area.s_m,
-            r_m: area.r_m,
-            s_m: area.s_m,
-            flow_ships_per_h: s.flow_ships_per_h,
-            crossings: s.crossings,
-            headway_mean_s: s.headway_mean_s,
-            headway_cv: s.headway_cv,
-            density_per_km2: s.density_per_km2,
-            packing_rs: s.packing_rs,
-            space_mean_speed_kn: s.space_mean_speed_kn,
-            flow_over_kv: s.flow_over_kv,
-            saturated: s.saturated,
-            ships_entered: s.ships_entered,
-            ships_exited: s.ships_exited,
-            ships_present: s.ships_present,
-            intrusions: s.intrusions,
-            clearance_violations: s.clearance_violations,
-            hard_stops: s.steering_in_bends.map_or(0, |b| b.hard_stops),
-            eq10_ships_per_h: t.eq10_ships_per_h,
-            eq10_low_ships_per_h: t.eq10_low_ships_per_h,
-            eq10_high_ships_per_h: t.eq10_high_ships_per_h,
-            strip_ships_per_h: t.strip_ships_per_h,
-            strip_rows: t.strip_rows,
-            strip_packing_rs: t.strip_packing_rs,
-            strip_upper_bound_ships_per_h: t.strip_upper_bound_ships_per_h,
-            lanes_ships_per_h: t.lanes_ships_per_h,
-            lanes: t.lanes,
-            ratio_to_eq10: s.ratio_to_eq10,
-            ratio_to_strip: s.ratio_to_strip,
-            ratio_to_lanes: s.ratio_to_lanes,
-            packing_over_strip: s.packing_over_strip,
-            steps: s.steps,
-            ship_updates: s.ship_updates,
-            conservation_failures: s.conservation_failures,
-            dt_s: scenario.time.dt_s,
-            demand_ships_per_h: queue.map_or(f64::NAN, |q| q.demand_ships_per_h),
-            utilisation: queue.map_or(f64::NAN, |q| q.utilisation),
-            wait_theory_s: queue.map_or(f64::NAN, |q| q.wait_mean_s),
-            wait_mean_s: los.map_or(f64::NAN, |l| l.wait_mean_s),
-            wait_p95_s: los.map_or(f64::NAN, |l| l.wait_p95_s),
-            queue_mean: los.map_or(f64::NAN, |l| l.queue_mean),
-            packing_reference_rs: s.packing_reference_rs,
+        let nan = f64::NAN;
+        for (name, value) in [
+            ("replicate", serde_json::json!(task.replicate)),
+            ("seed", serde_json::json!(task.seed)),
+            ("width_m", serde_json::json!(scenario.fairway.width_m)),
+            (
+                "width_over_s",
+                serde_json::json!(scenario.fairway.width_m / area.s_m),
+            ),
+            ("r_m", serde_json::json!(area.r_m)),
+            ("s_m", serde_json::json!(area.s_m)),
+            (
+                "hard_stops",
+                serde_json::json!(s.steering_in_bends.map_or(0, |b| b.hard_stops)),
+            ),
+            ("dt_s", serde_json::json!(scenario.time.dt_s)),
+            (
+                "demand_ships_per_h",
+                serde_json::json!(queue.map_or(nan, |q| q.demand_ships_per_h)),
+            ),
+            (
+                "utilisation",
+                serde_json::json!(queue.map_or(nan, |q| q.utilisation)),
+            ),
+            (
+                "wait_theory_s",
+                serde_json::json!(queue.map_or(nan, |q| q.wait_mean_s)),
+            ),
+            (
+                "wait_mean_s",
+                serde_json::json!(los.map_or(nan, |l| l.wait_mean_s)),
+            ),
+            (
+                "wait_p95_s",
+                serde_json::json!(los.map_or(nan, |l| l.wait_p95_s)),
+            ),
+            (
+                "queue_mean",
+                serde_json::json!(los.map_or(nan, |l| l.queue_mean)),
+            ),
+        ] {
+            columns.insert(name.to_string(), value);
         }
+        serde_json::from_value(serde_json::Value::Object(columns))
+            .expect("the summary, its theory and the values above hold every column")
     }
 
     /// The first result that a run always measures or computes as a

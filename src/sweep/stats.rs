@@ -2,6 +2,7 @@
 //! the order given (replicate order), so results are reproducible.
 
 pub use crate::model::stats::t975;
+use crate::model::stats::{mean, sample_sd};
 
 /// Mean, SD and 95 % confidence interval of a sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,12 +31,8 @@ pub struct Estimate {
 /// ```
 pub fn estimate(values: &[f64]) -> Estimate {
     let n = values.len() as u64;
-    let mean = values.iter().sum::<f64>() / n as f64;
-    let sd = if n >= 2 {
-        (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt()
-    } else {
-        f64::NAN
-    };
+    let mean = mean(values);
+    let sd = sample_sd(values, mean);
     let half = t975(n.saturating_sub(1)) * sd / (n as f64).sqrt();
     Estimate {
         n,

@@ -2,6 +2,9 @@
 
 use serde::Serialize;
 
+use crate::model::stats::{mean, sample_sd};
+use crate::model::units::SECONDS_PER_HOUR;
+
 /// One bow crossing a gate.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Crossing {
@@ -50,14 +53,12 @@ pub fn gate_flow(crossings: &[Crossing], start_s: f64, end_s: f64) -> GateFlow {
         .filter(|t| (start_s..=end_s).contains(t))
         .collect();
     let gaps: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
-    let n = gaps.len() as f64;
-    let mean = gaps.iter().sum::<f64>() / n;
-    let sd = (gaps.iter().map(|g| (g - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+    let mean_s = mean(&gaps);
     GateFlow {
         crossings: times.len() as u64,
-        flow_ships_per_h: times.len() as f64 * 3600.0 / (end_s - start_s),
-        headway_mean_s: if gaps.is_empty() { f64::NAN } else { mean },
-        headway_cv: if gaps.len() < 2 { f64::NAN } else { sd / mean },
+        flow_ships_per_h: times.len() as f64 * SECONDS_PER_HOUR / (end_s - start_s),
+        headway_mean_s: mean_s,
+        headway_cv: sample_sd(&gaps, mean_s) / mean_s,
     }
 }
 

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use crate::fleet::ship::Ship;
-use crate::model::units::{M2_PER_KM2, mps_to_kn};
+use crate::model::units::{M2_PER_KM2, SECONDS_PER_HOUR, kn_to_mps, mps_to_kn};
 
 /// Running sums over region samples.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
@@ -41,6 +41,19 @@ impl RegionSums {
         self.r_s_m2 += s.r_m * s.s_m;
         self.speed_mps += s.speed_mps;
     }
+}
+
+/// `k W v`, ships/h: the flow the fundamental relation `q = k v` gives for
+/// a bow density of `density_per_km2` across `width_m` at a space-mean
+/// speed of `speed_kn` (`docs/simulator.md` §5, the check on `q = k v`).
+///
+/// ```
+/// // 40 per km² × 250 m × 8 kn (4.1156 m/s) = 0.041156 ships/s = 148.16 /h.
+/// let q = fairway::sim::measure::region::kv_ships_per_h(40.0, 250.0, 8.0);
+/// assert!((q - 148.16).abs() < 0.01);
+/// ```
+pub fn kv_ships_per_h(density_per_km2: f64, width_m: f64, speed_kn: f64) -> f64 {
+    density_per_km2 / M2_PER_KM2 * width_m * kn_to_mps(speed_kn) * SECONDS_PER_HOUR
 }
 
 /// Averages over the window.

@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+use crate::model::stats::mean;
+
 /// One ship that entered through the entrance (ships of a warm start are
 /// not recorded: they never arrived). Times in s; NaN where not (yet) known.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -308,7 +310,6 @@ impl LevelOfService {
             .map(|r| r.transit_s() - length_m / crate::model::units::kn_to_mps(r.speed_kn))
             .collect();
         let still_queued = queued.filter(|&t| in_window(t)).count() as u64;
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
         LevelOfService {
             arrivals: waits.len() as u64 + still_queued,
             entered: waits.len() as u64,

@@ -1,0 +1,143 @@
+//! Driving a run: the simulations of its directions stepped to the end of
+//! the window, sampled for the replay, then summed up.
+
+use std::time::Instant;
+
+use crate::fleet::ship::Ship;
+use crate::model::traffic::theory::CapacityTheory;
+use crate::scenario::{Direction, Scenario};
+use crate::sim::engine::Simulation;
+use crate::sim::measure::gate::Crossing;
+use crate::sim::measure::relative::RelativePosition;
+use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
+use crate::sim::measure::ships::{GateCrossing, ShipRecord};
+use crate::sim::replay::{ReplayFrame, ReplayShip};
+
+use super::finish::finish;
+use super::summary::RunSummary;
+use super::two_way::both_directions;
+
+/// Everything a run produces.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    /// The summary.
+    pub summary: RunSummary,
+    /// The full theory of the reference case.
+    pub theory: CapacityTheory,
+    /// Gate crossings, in time order.
+    pub crossings: Vec<Crossing>,
+    /// Relative positions sampled in the window.
+    pub relative_positions: Vec<RelativePosition>,
+    /// Ships in the fairway at the end, front to back (on a two-way
+    /// fairway, in `directions`).
+    pub final_ships: Vec<Ship>,
+    /// Every ship that entered, in order of entry (on a two-way fairway,
+    /// in `directions`).
+    pub ships: Vec<ShipRecord>,
+    /// The time series, interval by interval (on a two-way fairway, both
+    /// directions', down first).
+    pub timeseries: Vec<IntervalRow>,
+    /// Every gate's crossings by interval, gate by gate (two-way: both
+    /// directions', down first).
+    pub timeseries_gates: Vec<GateIntervalRow>,
+    /// Every ship's crossing of every gate, in time order (two-way: both
+    /// directions', merged in time).
+    pub gate_crossings: Vec<GateCrossing>,
+    /// On a two-way fairway, each direction's run.
+    pub directions: Vec<DirectionOutput>,
+}
+
+/// One direction's run on a two-way fairway.
+#[derive(Debug, Clone)]
+pub struct DirectionOutput {
+    /// The direction.
+    pub direction: Direction,
+    /// Its one-way scenario ([`Scenario::direction`]).
+    pub scenario: Scenario,
+    /// Its gate crossings, in time order.
+    pub crossings: Vec<Crossing>,
+    /// Its ships at the end, in its own coordinates.
+    pub final_ships: Vec<Ship>,
+    /// Every ship that entered in this direction, in order of entry.
+    pub ships: Vec<ShipRecord>,
+}
+
+/// Runs `scenario` to the end of its window. `progress(done, total)` is
+/// called every few hundred steps. A two-way fairway runs its two
+/// directions side by side, step by step.
+pub fn run(scenario: &Scenario, progress: &mut dyn FnMut(u64, u64)) -> RunOutput {
+    run_with_replay(scenario, None, progress).0
+}
+
+/// [`run`], with every ship sampled every `replay_interval_s` (from the
+/// first step end at or after each multiple) for the replay.
+pub fn run_with_replay(
+    scenario: &Scenario,
+    replay_interval_s: Option<f64>,
+    progress: &mut dyn FnMut(u64, u64),
+) -> (RunOutput, Vec<ReplayFrame>) {
+    let started = Instant::now();
+    let directions = scenario.directions();
+    let mut sims: Vec<Simulation> = directions.iter().map(|(_, s)| Simulation::new(s)).collect();
+    let steps = scenario.steps();
+    let mut frames = Vec::new();
+    let mut next_frame_s = 0.0;
+    for step in 0..steps {
+        for sim in &mut sims {
+            sim.step();
+        }
+        if let Some(interval_s) = replay_interval_s {
+            let t_s = sims[0].time_s();
+            if t_s + 1e-9 >= next_frame_s {
+                frames.push(ReplayFrame {
+                    t_s,
+                    ships: sims
+                        .iter()
+                        .enumerate()
+                        .flat_map(|(d, sim)| {
+                            let waterway = &sim.scenario().waterway;
+                            // Ships past the end have left at the step.
+                            sim.ships()
+                                .iter()
+                                .map(move |s| ReplayShip::of(s, d as u8, waterway))
+                        })
+                        .collect(),
+                });
+                while next_frame_s <= t_s + 1e-9 {
+                    next_frame_s += interval_s;
+                }
+            }
+        }
+        if step % 256 == 255 {
+            progress(step + 1, steps);
+        }
+    }
+    (
+        run_finished(scenario, &sims, &directions, steps, started, progress),
+        frames,
+    )
+}
+
+/// The output of the finished simulations `sims` of `directions`.
+pub(super) fn run_finished(
+    scenario: &Scenario,
+    sims: &[Simulation],
+    directions: &[(Direction, Scenario)],
+    steps: u64,
+    started: Instant,
+    progress: &mut dyn FnMut(u64, u64),
+) -> RunOutput {
+    progress(steps, steps);
+    let wall_s = started.elapsed().as_secs_f64();
+    if scenario.traffic.is_one_way() {
+        return finish(&sims[0], Direction::Down, steps, wall_s);
+    }
+    let mut outs: Vec<RunOutput> = sims
+        .iter()
+        .zip(directions)
+        .map(|(s, (direction, _))| finish(s, *direction, steps, wall_s))
+        .collect();
+    let up = outs.pop().expect("two directions");
+    let down = outs.pop().expect("two directions");
+    both_directions(scenario, [(&directions[0].1, down), (&directions[1].1, up)])
+}

@@ -1,0 +1,162 @@
+//! A two-way run from its two directions' runs: totals at the fairway's own
+//! gates and region, beside the theory of both halves.
+
+use crate::scenario::{Direction, Scenario, SectionTheory};
+use crate::sim::measure::gate::{Crossing, gate_flow};
+use crate::sim::measure::region::kv_ships_per_h;
+
+use super::driver::{DirectionOutput, RunOutput};
+use super::finish::{in_time_order, region_area_m2};
+use super::summary::{
+    BendSteering, Bottleneck, DirectionSummary, GateSummary, RunSummary, WindSummary,
+};
+
+/// The run of a two-way fairway from its two directions' runs: totals at
+/// the fairway's own gates and region, beside the theory of both halves.
+pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunOutput {
+    let [(down_scenario, down), (up_scenario, up)] = parts;
+    let spec = whole.measure;
+    let mut merged: Vec<Crossing> = down
+        .crossings
+        .iter()
+        .chain(&up.crossings)
+        .copied()
+        .collect();
+    merged.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let gate = gate_flow(&merged, spec.window_start_s, spec.window_end_s);
+    let flow = gate.flow_ships_per_h;
+    let (d, u) = (&down.summary, &up.summary);
+    // Region totals: bows (density × area) add up over the two halves.
+    let (area_d_m2, _) = region_area_m2(down_scenario);
+    let (area_u_m2, _) = region_area_m2(up_scenario);
+    let (whole_area_m2, whole_width_m) = region_area_m2(whole);
+    let bows_d = d.density_per_km2 * area_d_m2;
+    let bows_u = u.density_per_km2 * area_u_m2;
+    let density_per_km2 = (bows_d + bows_u) / whole_area_m2;
+    let packing_rs = (d.packing_rs * area_d_m2 + u.packing_rs * area_u_m2) / whole_area_m2;
+    let packing_reference_rs =
+        (d.packing_reference_rs * area_d_m2 + u.packing_reference_rs * area_u_m2) / whole_area_m2;
+    let weighted = |v: f64, w: f64| if w > 0.0 { v * w } else { 0.0 };
+    let space_mean_speed_kn = (weighted(d.space_mean_speed_kn, bows_d)
+        + weighted(u.space_mean_speed_kn, bows_u))
+        / (bows_d + bows_u);
+    let kv_ships_per_h = kv_ships_per_h(density_per_km2, whole_width_m, space_mean_speed_kn);
+    let theory = d.theory.both_directions();
+    let mut warnings = Vec::new();
+    for (direction, s) in [(Direction::Down, d), (Direction::Up, u)] {
+        let label = direction.label();
+        warnings.extend(s.warnings.iter().map(|w| format!("{label}: {w}")));
+    }
+    let l_m = whole.fairway.length_m;
+    let gates = d
+        .gates
+        .iter()
+        .zip(&u.gates)
+        .flat_map(|(gd, gu)| {
+            let up_gate = GateSummary {
+                chainage_m: l_m - gu.chainage_m,
+                direction: Direction::Up.label(),
+                ..gu.clone()
+            };
+            let both = GateSummary {
+                chainage_m: gd.chainage_m,
+                direction: "both",
+                flow_ships_per_h: gd.flow_ships_per_h + gu.flow_ships_per_h,
+                crossings: gd.crossings + gu.crossings,
+                theory_ships_per_h: gd.theory_ships_per_h + gu.theory_ships_per_h,
+            };
+            [gd.clone(), up_gate, both]
+        })
+        .collect();
+    let summary = RunSummary {
+        name: whole.name.clone(),
+        seed: whole.seed,
+        flow_ships_per_h: flow,
+        crossings: gate.crossings,
+        headway_mean_s: gate.headway_mean_s,
+        headway_cv: gate.headway_cv,
+        density_per_km2,
+        packing_rs,
+        packing_reference_rs,
+        space_mean_speed_kn,
+        flow_over_kv: flow / kv_ships_per_h,
+        saturated: d.saturated && u.saturated,
+        ships_entered: d.ships_entered + u.ships_entered,
+        ships_exited: d.ships_exited + u.ships_exited,
+        ships_present: d.ships_present + u.ships_present,
+        intrusions: d.intrusions + u.intrusions,
+        clearance_violations: d.clearance_violations + u.clearance_violations,
+        conservation_failures: d.conservation_failures + u.conservation_failures,
+        theory,
+        ratio_to_eq10: flow / theory.eq10_ships_per_h,
+        ratio_to_strip: flow / theory.strip_ships_per_h,
+        ratio_to_lanes: flow / theory.lanes_ships_per_h,
+        packing_over_strip: packing_rs / theory.strip_packing_rs,
+        wind: d.wind.map(|w| WindSummary {
+            possible_strip_ships_per_h: 2.0 * w.possible_strip_ships_per_h,
+            possible_lanes_ships_per_h: 2.0 * w.possible_lanes_ships_per_h,
+            ratio_to_possible_strip: flow / (2.0 * w.possible_strip_ships_per_h),
+            ..w
+        }),
+        relative_samples: d.relative_samples + u.relative_samples,
+        warnings,
+        measured_nothing: d.measured_nothing || u.measured_nothing,
+        steps: d.steps,
+        ship_updates: d.ship_updates + u.ship_updates,
+        fairway_length_m: d.fairway_length_m,
+        bottleneck: d.bottleneck.map(|b| Bottleneck {
+            width_m: 2.0 * b.width_m,
+            strip_ships_per_h: 2.0 * b.strip_ships_per_h,
+            ..b
+        }),
+        steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
+        sections: d
+            .sections
+            .iter()
+            .map(SectionTheory::both_directions)
+            .collect(),
+        gates,
+        directions: [
+            (Direction::Down, down_scenario, d),
+            (Direction::Up, up_scenario, u),
+        ]
+        .into_iter()
+        .map(|(dir, s, summary)| DirectionSummary {
+            direction: dir.label(),
+            lane_width_m: s.entrance_width_m(),
+            summary: summary.clone(),
+        })
+        .collect(),
+        level_of_service: None,
+        wall_s: d.wall_s,
+    };
+    let mut relative_positions = down.relative_positions;
+    relative_positions.extend(up.relative_positions);
+    RunOutput {
+        summary,
+        theory: whole.theory.clone(),
+        crossings: merged,
+        relative_positions,
+        final_ships: Vec::new(),
+        ships: Vec::new(),
+        timeseries: [down.timeseries, up.timeseries].concat(),
+        gate_crossings: in_time_order([down.gate_crossings, up.gate_crossings].concat()),
+        timeseries_gates: [down.timeseries_gates, up.timeseries_gates].concat(),
+        directions: vec![
+            DirectionOutput {
+                direction: Direction::Down,
+                scenario: down_scenario.clone(),
+                crossings: down.crossings,
+                final_ships: down.final_ships,
+                ships: down.ships,
+            },
+            DirectionOutput {
+                direction: Direction::Up,
+                scenario: up_scenario.clone(),
+                crossings: up.crossings,
+                final_ships: up.final_ships,
+                ships: up.ships,
+            },
+        ],
+    }
+}
