@@ -128,6 +128,78 @@ fn nomoto_ships_never_enter_an_area_steering_or_not() {
     }
 }
 
+#[test]
+fn a_lattice_start_keeps_sampled_ships_out_of_every_area() {
+    // Each ship brakes at its own sampled rate: on the strip slots, at the
+    // strip pitch, one that brakes less hard than the ship ahead could not
+    // stay out of its area once that ship braked (368 intrusions on the
+    // Keihin canal, 5505 at 1000 m wide, 873 two-way, 3601 at dt 0.1 s,
+    // in this window, when they started there).
+    let lattice = [
+        "time.initial=\"lattice\"",
+        "time.warmup_h=0.1",
+        "time.measure_h=0.2",
+    ];
+    let cases: [(&str, &[&str]); 4] = [
+        ("scenarios/keihin-canal.toml", &[]),
+        ("scenarios/keihin-canal.toml", &["fairway.width_m=1000"]),
+        ("scenarios/keihin-canal.toml", &["time.dt_s=0.1"]),
+        ("scenarios/two-way.toml", &[]),
+    ];
+    for (file, sets) in cases {
+        let all: Vec<&str> = lattice.iter().chain(sets).copied().collect();
+        let s = nomoto_run(file, &all);
+        assert_eq!(s.intrusions, 0, "{file} {sets:?}");
+        assert_eq!(s.clearance_violations + s.conservation_failures, 0);
+        assert!(s.crossings > 20, "{file} {sets:?}: {}", s.crossings);
+    }
+}
+
+#[test]
+fn a_nomoto_lattice_start_sets_followers_back_until_they_can_stop_behind_their_leaders() {
+    // The Keihin canal's two rows lie 139.2 m apart, beyond s = 110.8 m,
+    // so each ship's only leader is the one ahead in its row. Every ship
+    // starts at its desired speed, far enough behind that leader's area
+    // edge to stop behind it after a step, whichever of the two brakes as
+    // hard as it can (`Pursuit::moved_safe_mps`, as for an entering ship);
+    // at the strip pitch alone the second ship of the first row, braking
+    // at 0.059 m/s² behind one braking at 0.103 m/s², could hold 3.26 m/s,
+    // not its 4.31.
+    use fairway::model::manoeuvring::safe_speed::Pursuit;
+    let text = std::fs::read_to_string("scenarios/keihin-canal.toml").unwrap();
+    let sets = ["behaviour.dynamics=\"nomoto\"", "time.initial=\"lattice\""].map(String::from);
+    let text = fairway::scenario::overrides::apply(&text, &sets).unwrap();
+    let scenario = resolve::parse("keihin.toml", &text).unwrap();
+    let (pitch_m, dt_s) = (scenario.theory.strip.pitch_m, scenario.time.dt_s);
+    let sim = Simulation::new(&scenario);
+    let ships = sim.ships();
+    assert!(ships.len() > 40, "{}", ships.len());
+    let mut set_back = 0;
+    for (k, f) in ships.iter().enumerate() {
+        assert_eq!(f.speed_mps, f.desired_speed_mps, "ship {}", f.id);
+        let Some(l) = ships[..k].iter().rev().find(|l| l.y_m == f.y_m) else {
+            continue;
+        };
+        let gap_m = l.x_m - l.r_m - f.x_m;
+        let room = Pursuit {
+            gap_m,
+            leader_speed_mps: l.speed_mps,
+            leader_decel_mps2: l.steering.decel_mps2,
+            decel_mps2: f.steering.decel_mps2,
+            dt_s,
+        };
+        assert!(
+            room.moved_safe_mps() >= f.speed_mps * (1.0 - 1e-9),
+            "ship {} {gap_m} m behind ship {}",
+            f.id,
+            l.id
+        );
+        set_back += usize::from(l.x_m - f.x_m > pitch_m + 1.0);
+    }
+    // The sampled stopping distances set back about half the ships.
+    assert!(set_back > ships.len() / 4, "{set_back} of {}", ships.len());
+}
+
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(12))]
     #[test]
@@ -140,11 +212,21 @@ proptest::proptest! {
         speed_sd in 0.0..0.1f64,
         dt_s in 0.5..3.0f64,
         lateral_speed_mps in proptest::prop_oneof![proptest::strategy::Just(0.0), 0.1..1.5f64],
+        // A lattice start of one size fills every slot at the strip pitch,
+        // each ship with its own sampled braking; one of mixed sizes leaves
+        // the slots of the larger ships empty.
+        lattice_start in proptest::bool::ANY,
+        one_size in proptest::bool::ANY,
     ) {
+        let length_kind = if one_size {
+            // The reference ship of the mixed fleet: the middle λ.
+            let lpp_m = 10f64.powf(0.5 * (1.2 + lambda_max));
+            format!("{{ kind = \"fixed\", lpp_m = {lpp_m} }}")
+        } else {
+            format!("{{ kind = \"lambda_uniform\", lambda_min = 1.2, lambda_max = {lambda_max} }}")
+        };
         let case = Case {
-            length_kind: format!(
-                "{{ kind = \"lambda_uniform\", lambda_min = 1.2, lambda_max = {lambda_max} }}"
-            ),
+            length_kind,
             speed: format!("{{ kind = \"regression\", residual_sd = {speed_sd} }}"),
             length_m: 3000.0,
             warmup_h: 0.2,
@@ -154,7 +236,15 @@ proptest::proptest! {
             lateral_speed_mps,
             ..Case::fixed(width_m, "earliest")
         };
-        let scenario = nomoto(&case);
+        let text = case
+            .toml()
+            .replace("[time]", "dynamics = \"nomoto\"\n\n[time]");
+        let text = if lattice_start {
+            text.replace("[time]", "[time]\ninitial = \"lattice\"")
+        } else {
+            text
+        };
+        let scenario = resolve::parse("nomoto.toml", &text).unwrap();
         let mut sim = Simulation::new(&scenario);
         for _ in 0..scenario.steps() {
             sim.step();

@@ -159,6 +159,33 @@ impl Pursuit {
         }
         u
     }
+
+    /// The least gap (ignoring `gap_m`) at which a follower that has just
+    /// moved may have `speed_mps`, by [`Pursuit::moved_safe_mps`]: the
+    /// largest of 0, the stops' `(u − a dt/2)²/(2a) − u_l²/(2 a_l) + u_l dt/2`
+    /// (`u − a dt/2` taken as 0 below 0) and, where the follower brakes
+    /// harder, the closing's `dt (u − u_l − c/2)²/(2c)` (likewise).
+    ///
+    /// ```
+    /// use fairway::model::manoeuvring::safe_speed::Pursuit;
+    /// // Behind a leader at 4 m/s braking at 0.1 m/s², dt = 1 s, to hold
+    /// // 4 m/s itself braking at 0.05 m/s²: (3.975²/0.1) − 80 + 2 = 80.006 m.
+    /// let p = Pursuit { gap_m: 0.0, leader_speed_mps: 4.0, leader_decel_mps2: 0.1, decel_mps2: 0.05, dt_s: 1.0 };
+    /// let gap_m = p.moved_safe_gap_m(4.0);
+    /// assert!((gap_m - 80.00625).abs() < 1e-9);
+    /// assert!((Pursuit { gap_m, ..p }.moved_safe_mps() - 4.0).abs() < 1e-12);
+    /// ```
+    pub fn moved_safe_gap_m(&self, speed_mps: f64) -> f64 {
+        let (u, u_l, a, dt) = (speed_mps, self.leader_speed_mps, self.decel_mps2, self.dt_s);
+        let braked = (u - 0.5 * a * dt).max(0.0);
+        let mut gap_m = braked * braked / (2.0 * a) - u_l * u_l / (2.0 * self.leader_decel_mps2)
+            + 0.5 * u_l * dt;
+        if let Some(c) = self.closing_mps() {
+            let over = (u - u_l - 0.5 * c).max(0.0);
+            gap_m = gap_m.max(dt * over * over / (2.0 * c));
+        }
+        gap_m.max(0.0)
+    }
 }
 
 #[cfg(test)]
@@ -219,6 +246,25 @@ mod tests {
         ) {
             let u = pursuit(gap_m, u_l, a_l, a, dt).no_overrun_mps();
             proptest::prop_assert!(least_gap_m(gap_m, u_l, a_l, u, a, dt) >= -1e-9 * (1.0 + gap_m));
+        }
+
+        #[test]
+        fn the_moved_safe_gap_is_the_least_that_allows_the_speed(
+            u in 0.01..8.0f64,
+            u_l in 0.0..8.0f64,
+            a_l in 0.02..1.0f64,
+            a in 0.02..1.0f64,
+            dt in 0.2..5.0f64,
+        ) {
+            let p = pursuit(0.0, u_l, a_l, a, dt);
+            let gap_m = p.moved_safe_gap_m(u);
+            proptest::prop_assert!(gap_m >= 0.0);
+            let at = Pursuit { gap_m, ..p }.moved_safe_mps();
+            proptest::prop_assert!(at >= u * (1.0 - 1e-12), "{at} < {u} at {gap_m} m");
+            if gap_m > 0.0 {
+                let short = Pursuit { gap_m: gap_m - 1e-6 * (1.0 + gap_m), ..p }.moved_safe_mps();
+                proptest::prop_assert!(short < u, "{short} ≥ {u} short of {gap_m} m");
+            }
         }
     }
 

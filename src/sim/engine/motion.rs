@@ -560,6 +560,28 @@ pub fn safe_entry_speed_mps(
     Some(safe)
 }
 
+/// How far back from `entering.x_m` a ship placed as in
+/// [`safe_entry_speed_mps`] must lie, at the least, for that speed to reach
+/// its speed now: the most that any ship in `ships` whose swept area limits
+/// it asks ([`Pursuit::moved_safe_gap_m`]), 0 if none. Further back, the
+/// same ships limit it, and no others.
+pub fn entry_setback_m(ships: &[Ship], entering: &Ship, p: &MotionParams, around: &Around) -> f64 {
+    let reach_m = entering.x_m
+        + p.max_r_m * p.reach_factor
+        + stopping_reach_m(entering, p.dt_s)
+        + around.margin_m;
+    let mine = Reach::of(entering);
+    let mut setback_m: f64 = 0.0;
+    for s in ships.iter().rev().take_while(|s| s.x_m <= reach_m) {
+        if s.x_m >= entering.x_m
+            && let Some(q) = pursuit(entering, &mine, s, p.dt_s)
+        {
+            setback_m = setback_m.max(q.moved_safe_gap_m(entering.speed_mps) - q.gap_m);
+        }
+    }
+    setback_m
+}
+
 /// One way ship `idx` may sail this step under the Nomoto dynamics, and
 /// the speed it aims at (before the bounds on its change).
 struct Choice {
