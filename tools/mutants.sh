@@ -12,19 +12,19 @@
 #   AREA=report tools/mutants.sh --shard 0/4 --sharding round-robin
 #
 # Each area runs in three passes, the later ones only on what the earlier
-# left alive (`--iterate`), so that a caught mutant costs one short run:
-#   1. nextest on the area's own tests: its unit tests and the integration
-#      modules that exercise it;
-#   2. nextest on every test;
+# left alive (`--iterate`), so that most mutants cost one short build:
+#   1. nextest on the unit tests (`--lib`): one build of the library in
+#      test mode, and a few seconds of tests;
+#   2. nextest on every test (unit and integration), on what pass 1 left;
 #   3. the doc tests (`cargo test --doc`), which nextest does not run and
-#      which pin several hand-worked values.
+#      which pin several hand-worked values, on what pass 2 left.
 # What survives all three is missed; outcomes are in mutants.out/ (or the
 # folder given with -o): outcomes.json, missed.txt, caught.txt.
 #
-# Speed: the `mutants` profile (Cargo.toml) is the release build without
-# debug info and with incremental compilation: a one-line mutant rebuilds in
-# 5–20 s on 2 cores. Needs `cargo install cargo-mutants cargo-nextest
-# --locked`.
+# Speed: the `mutants` profile (Cargo.toml) builds at opt-level 1 with
+# incremental compilation and no debug info: a mutant's build is what
+# costs, and the unit tests do not need the full optimisation. Needs
+# `cargo install cargo-mutants cargo-nextest --locked`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v cargo-mutants >/dev/null || { echo "cargo install cargo-mutants first" >&2; exit 2; }
@@ -46,26 +46,21 @@ exclude_re=()
 case "$AREA" in
   core)
     files="src/model/**/*.rs src/blocking/*.rs src/sim/engine/motion.rs src/sim/engine/entry.rs"
-    own='test(/^(model|blocking|sim::engine)::/) | binary(it) & test(/^(flow_vs_theory|engine_invariants|entry_policies|golden_keihin|blocking_vs_parry|strip_properties|cli_capacity|cli_design)::/)'
     ;;
   measure)
     files="src/sim/measure/*.rs"
-    own='test(/^sim::measure::/) | binary(it) & test(/^(waits_and_queues|flow_vs_theory|golden_keihin|two_way|cli_run|bad_inputs)::/)'
     ;;
   observe)
     files="src/observe/*.rs"
     exclude_re+=(-E 'replace civil -> \(\(i64, i64, i64\), \(i64, i64, i64\)\) with')
-    own='test(/^observe::/) | binary(it) & test(/^(observe_ais|cli_observe|cli_fit|observe_closed_loop|bad_inputs)::/)'
     ;;
   geometry)
     files="src/geometry/*.rs"
-    own='test(/^geometry::/) | binary(it) & test(/^(waterways|two_way|bad_inputs|nomoto_dynamics)::/)'
     ;;
   report)
     files="src/report/*.rs"
     exclude_re+=(-E 'src/report/plots.rs.*(margin|label_area_size|font|stroke_width|caption|RGBColor)'
       -E 'with PlotResult::.*vec!\[[01]\]' -E 'with PlotResult::(from_iter|from)\(')
-    own='test(/^report::/) | binary(it) & test(/^(cli_|golden_keihin|replay_browser|bad_inputs|sweep_|output_safety)/)'
     ;;
   *) echo "AREA must be core, measure, observe, geometry or report" >&2; exit 2 ;;
 esac
@@ -83,8 +78,8 @@ for a in "$@"; do
   fi
 done
 
-echo "== pass 1: the area's own tests"
-cargo mutants "${common[@]}" --test-tool nextest "$@" -- -E "$own" || true
+echo "== pass 1: the unit tests"
+cargo mutants "${common[@]}" --test-tool nextest "$@" -- --lib || true
 echo "== pass 2: every test, on what pass 1 left"
 cargo mutants "${common[@]}" --test-tool nextest --iterate "$@" || true
 echo "== pass 3: the doc tests, on what pass 2 left"

@@ -4,7 +4,7 @@
 use fairway::model::traffic::blocking::BlockingArea;
 use fairway::model::traffic::packing::rho_max_per_m2;
 use fairway::model::traffic::strip::strip_packing;
-use fairway::model::traffic::theory::{CapacityCase, CapacityTheory};
+use fairway::model::traffic::theory::{CapacityCase, CapacityTheory, least_bank_clearance_m};
 use fairway::model::units::lambda_from_lpp;
 use proptest::prelude::*;
 
@@ -43,7 +43,7 @@ proptest! {
         extra_over_s in 0.0f64..3.0,
     ) {
         let s_m = BlockingArea::fujii(lpp_m).s_m;
-        let b_m = clearance_over_s * s_m;
+        let b_m = least_bank_clearance_m(lpp_m) + clearance_over_s * s_m;
         let narrow = theory(lpp_m, 2.0 * b_m + band_over_s * s_m + 1e-9, Some(b_m));
         let wide = theory(lpp_m, narrow.width_m + extra_over_s * s_m, Some(b_m));
         prop_assert!(wide.strip.ships_per_h >= narrow.strip.ships_per_h);
@@ -59,7 +59,8 @@ proptest! {
         band_over_s in 0.0f64..60.0,
     ) {
         let area = BlockingArea::fujii(lpp_m);
-        let b_m = clearance_over_s * area.s_m;
+        // The hull's half breadth is the least clearance a run accepts.
+        let b_m = least_bank_clearance_m(lpp_m) + clearance_over_s * area.s_m;
         let band_m = band_over_s * area.s_m;
         let width_m = 2.0 * b_m + band_m;
         prop_assume!(width_m > 0.0);
