@@ -9,7 +9,8 @@ use fairway::observe::Class;
 use fairway::observe::analysis::read_ships;
 use fairway::observe::fit::fit;
 use fairway::output::fit_files::fit_files;
-use fairway::output::store::{OutputKind, check_target, write_folder};
+use fairway::output::kind::OutputKind;
+use fairway::output::store::{check_target, write_folder};
 use fairway::report::observe_table::render_fit;
 
 use super::observe::AisArgs;

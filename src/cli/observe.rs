@@ -11,8 +11,9 @@ use fairway::observe::ais::ShipType;
 use fairway::observe::analysis::{AnalysisOptions, analyse};
 use fairway::observe::estimate::Estimator;
 use fairway::observe::resample::AisOptions;
+use fairway::output::kind::OutputKind;
 use fairway::output::observe_files::observe_files;
-use fairway::output::store::{OutputKind, check_target, write_folder};
+use fairway::output::store::{check_target, write_folder};
 use fairway::report::observe_table::render;
 
 use super::{print_json, reading, within};

@@ -7,8 +7,9 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use fairway::output::kind::OutputKind;
 use fairway::output::run_files::{REPLAY_PAGE, is_replay_page};
-use fairway::output::store::{OutputKind, manifest_command, write_own_file};
+use fairway::output::store::{manifest_command, write_own_file};
 use fairway::scenario::{self, DEFAULT_SCENARIO_SOURCE};
 use fairway::sim::run::run_with_replay;
 

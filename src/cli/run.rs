@@ -5,8 +5,9 @@ use std::process::ExitCode;
 
 use anyhow::Result;
 use clap::Args;
+use fairway::output::kind::OutputKind;
 use fairway::output::run_files::{Manifest, run_files};
-use fairway::output::store::{OutputKind, check_target, write_folder};
+use fairway::output::store::{check_target, write_folder};
 use fairway::report::replay_html::{DEFAULT_BUDGET_BYTES, render_replay};
 use fairway::report::run_summary::render_run;
 use fairway::scenario::{self, Scenario};

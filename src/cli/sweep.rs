@@ -6,8 +6,9 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use fairway::output::kind::OutputKind;
 use fairway::output::shard_files::{check_shard_target, write_shard};
-use fairway::output::store::{OutputKind, check_target, write_files, write_folder};
+use fairway::output::store::{check_target, write_files, write_folder};
 use fairway::output::sweep_files::sweep_files;
 use fairway::report::sweep_table;
 use fairway::scenario;

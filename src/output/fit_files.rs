@@ -3,7 +3,8 @@
 
 use serde::Serialize;
 
-use super::store::{NamedFile, OutputKind, with_manifest};
+use super::kind::OutputKind;
+use super::store::{NamedFile, with_manifest};
 use crate::observe::fit::FleetFit;
 
 /// Every file a fit writes into its folder.

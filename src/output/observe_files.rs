@@ -4,7 +4,8 @@
 
 use serde::Serialize;
 
-use super::store::{NamedFile, OutputKind, with_manifest};
+use super::kind::OutputKind;
+use super::store::{NamedFile, with_manifest};
 use crate::observe::Class;
 use crate::observe::analysis::Analysis;
 use crate::observe::density::density_map;

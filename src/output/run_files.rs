@@ -6,7 +6,8 @@
 use serde::Serialize;
 
 use crate::columns::csv_bytes;
-use crate::output::store::{NamedFile, OutputKind, with_manifest};
+use crate::output::kind::OutputKind;
+use crate::output::store::{NamedFile, with_manifest};
 use crate::report::snapshot_svg::{render_snapshot, render_two_way_snapshot, snapshot_window_m};
 use crate::scenario::Scenario;
 use crate::sim::measure::ships::ShipRow;

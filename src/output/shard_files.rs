@@ -5,7 +5,8 @@
 
 use std::path::Path;
 
-use super::store::{StoreError, check_path, is_staging_folder, write_file};
+use super::staging::is_staging_folder;
+use super::store::{StoreError, check_path, write_file};
 use crate::sweep::Sweep;
 use crate::sweep::cluster;
 use crate::sweep::record::{RunRecord, csv_bytes, header, intervals_csv_bytes};

@@ -9,8 +9,8 @@
 //!   command's names, [`OutputKind::files`]), a run's `replay.html` that is
 //!   fairway's replay page, or a staging folder of fairway's (below).
 //!   Anything else is refused, naming the first foreign entry in sorted
-//!   order; a folder holding the shards of a cluster sweep (`sweep.json`
-//!   and `shards/`) is refused saying how many it holds. Forcing replaces
+//!   order; a folder the command's [`OutputKind`] protects (one holding
+//!   the shards of a cluster sweep) is refused saying why. Forcing replaces
 //!   the folder whole, and [`Replaced`] names what the old folder held
 //!   that the new output does not.
 //! - A path that is a symbolic link, a file or a device is never written
@@ -37,63 +37,23 @@
 //!   unmarked leftovers of earlier versions (`.NAME.writing-*`,
 //!   `.NAME.old-*`): those are the user's to delete.
 
-use std::collections::BTreeSet;
 use std::ffi::{OsStr, OsString};
 use std::fs;
 use std::io::{self, Read};
 use std::path::{Path, PathBuf};
-use std::time::Duration;
 
 use serde::Serialize;
 
-use super::run_files::{REPLAY_PAGE, is_replay_page};
-use crate::sweep::shard;
+use super::kind::OutputKind;
+use super::staging::{
+    NEW, OLD, Staging, clean_leftovers, exchange, is_staging_folder, parent_and_name,
+};
 
 /// A file to write: its name inside the folder, and its bytes.
 pub type NamedFile = (&'static str, Vec<u8>);
 
 /// The name of the manifest in every output folder.
 pub const MANIFEST: &str = "manifest.json";
-
-/// The kinds of output folder, as their `manifest.json` names them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum OutputKind {
-    /// `fairway run`.
-    Run,
-    /// `fairway sweep` (and `sweep merge`).
-    Sweep,
-    /// `fairway observe --out`.
-    Observe,
-    /// `fairway fit --out`.
-    Fit,
-}
-
-impl OutputKind {
-    /// Every kind.
-    pub const ALL: [Self; 4] = [Self::Run, Self::Sweep, Self::Observe, Self::Fit];
-
-    /// The command's name.
-    pub fn command(self) -> &'static str {
-        match self {
-            Self::Run => "run",
-            Self::Sweep => "sweep",
-            Self::Observe => "observe",
-            Self::Fit => "fit",
-        }
-    }
-
-    /// Every file name the command may write into its folder: what its
-    /// own entries are when a manifest lists none.
-    pub fn files(self) -> &'static [&'static str] {
-        match self {
-            Self::Run => super::run_files::FILES,
-            Self::Sweep => super::sweep_files::FILES,
-            Self::Observe => super::observe_files::FILES,
-            Self::Fit => super::fit_files::FILES,
-        }
-    }
-}
 
 /// Why an output could not be written.
 #[derive(Debug, thiserror::Error)]
@@ -117,7 +77,8 @@ pub enum StoreError {
     },
 }
 
-fn at(path: &Path) -> impl FnOnce(io::Error) -> StoreError + '_ {
+/// The error of an I/O operation on `path`.
+pub(super) fn at(path: &Path) -> impl FnOnce(io::Error) -> StoreError + '_ {
     move |source| StoreError::Io {
         path: path.to_path_buf(),
         source,
@@ -176,13 +137,7 @@ fn read_manifest(dir: &Path) -> ManifestSays {
     };
     let command = match value.get("command") {
         Some(command) => command.as_str().map(str::to_string),
-        // Manifests of earlier versions named no command; they are known
-        // by their fields: a sweep's lists its replicate seeds, a run's its
-        // overrides.
-        None if value.get("crate_version").is_none() => None,
-        None if value.get("replicate_seeds").is_some() => Some("sweep".into()),
-        None if value.get("overrides").is_some() => Some("run".into()),
-        None => None,
+        None => OutputKind::of_earlier_manifest(&value).map(|kind| kind.command().to_string()),
     };
     let files = value.get("files").and_then(|list| {
         list.as_array()?
@@ -241,28 +196,6 @@ fn entries(dir: &Path) -> Result<Vec<OsString>, StoreError> {
     Ok(names)
 }
 
-/// The number of shards in `dir` when it is the folder of a cluster sweep
-/// (it holds `sweep.json` and `shards/`): the distinct `shard-I-of-N` of
-/// the files in `shards/`, complete or not.
-fn cluster_shards(dir: &Path) -> Option<usize> {
-    let shards = dir.join(shard::SHARDS_DIR);
-    let is_cluster = fs::symlink_metadata(&shards).is_ok_and(|m| m.is_dir())
-        && fs::symlink_metadata(shard::definition_path(dir)).is_ok_and(|m| m.is_file());
-    if !is_cluster {
-        return None;
-    }
-    let stems: BTreeSet<String> = fs::read_dir(&shards)
-        .ok()?
-        .flatten()
-        .filter_map(|entry| {
-            let name = entry.file_name().into_string().ok()?;
-            let stem = name.split('.').next()?;
-            (stem.starts_with("shard-") && stem.contains("-of-")).then(|| stem.to_string())
-        })
-        .collect();
-    Some(stems.len())
-}
-
 /// Whether the entry `name` of `dir`, a folder of a `kind` output whose
 /// manifest lists `listed`, is one the command itself writes.
 fn is_own_entry(dir: &Path, name: &OsStr, kind: OutputKind, listed: Option<&[String]>) -> bool {
@@ -279,10 +212,8 @@ fn is_own_entry(dir: &Path, name: &OsStr, kind: OutputKind, listed: Option<&[Str
     if !meta.file_type().is_file() {
         return false;
     }
-    if kind == OutputKind::Run && name == REPLAY_PAGE {
-        // `fairway replay` adds it after the run, so no manifest lists it:
-        // the page itself says whose it is.
-        return head(&path).is_ok_and(|bytes| is_replay_page(&bytes));
+    if let Some(own) = kind.owns_by_content(name, || head(&path).ok()) {
+        return own;
     }
     name == MANIFEST
         || match listed {
@@ -317,23 +248,13 @@ fn refusal(dir: &Path, kind: OutputKind) -> Result<Option<String>, StoreError> {
         return Ok(None);
     }
     let command = kind.command();
-    if let Some(count) = cluster_shards(dir) {
-        let merge = if kind == OutputKind::Sweep {
-            format!("merge them with `fairway sweep merge {}`, ", dir.display())
-        } else {
-            String::new()
-        };
-        return Ok(Some(format!(
-            "holds {count} shard{s} of a cluster sweep ({}/, sweep.json), which a `fairway {command}` \
-             here would delete; {merge}{OUT_OR_FORCE}",
-            shard::SHARDS_DIR,
-            s = if count == 1 { "" } else { "s" },
-        )));
+    if let Some(why) = kind.protection(dir) {
+        return Ok(Some(format!("{why}; {OUT_OR_FORCE}")));
     }
     let manifest = read_manifest(dir);
     let written_by = manifest
         .command
-        .filter(|c| OutputKind::ALL.iter().any(|k| k.command() == c));
+        .filter(|c| OutputKind::of_command(c).is_some());
     let foreign = |is_own: &dyn Fn(&OsStr) -> bool| {
         names
             .iter()
@@ -404,214 +325,6 @@ impl Replaced {
             dir.trim_end_matches('/')
         ))
     }
-}
-
-fn parent_and_name(path: &Path) -> (PathBuf, String) {
-    let parent = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "output".to_string());
-    (parent, name)
-}
-
-/// The marker file in every staging folder, written first.
-const MARKER: &str = ".fairway-staging";
-/// The first line of every marker.
-const MARKER_LINE: &str = "fairway staging folder";
-/// In a staging folder: the output being built (after an exchange, the old
-/// output), and the old output parked by the two-rename exchange.
-const NEW: &str = "new";
-const OLD: &str = "old";
-/// The random part of a staging folder's name: as many letters and digits.
-const RANDOM_CHARS: usize = 6;
-/// A staging folder lives only while its bytes are written; one this old
-/// has no writer, whatever host its marker names.
-const ABANDONED_AFTER: Duration = Duration::from_secs(3600);
-
-/// A staging folder: created with its marker, removed when dropped.
-struct Staging(tempfile::TempDir);
-
-impl Staging {
-    fn new(parent: &Path, name: &str) -> Result<Self, StoreError> {
-        let dir = tempfile::Builder::new()
-            .prefix(&staging_prefix(name))
-            .rand_bytes(RANDOM_CHARS)
-            .tempdir_in(parent)
-            .map_err(at(parent))?;
-        let marker = dir.path().join(MARKER);
-        let text = format!(
-            "{MARKER_LINE}\nhost {}\npid {}\n",
-            this_host().unwrap_or_default(),
-            std::process::id()
-        );
-        fs::write(&marker, text).map_err(at(&marker))?;
-        Ok(Self(dir))
-    }
-
-    fn join(&self, entry: &str) -> PathBuf {
-        self.0.path().join(entry)
-    }
-}
-
-fn staging_prefix(name: &str) -> String {
-    format!(".{name}.writing-")
-}
-
-/// Whether the entry `name` of `dir` is a staging folder of fairway's
-/// (see the module doc), which a later write removes.
-pub fn is_staging_folder(dir: &Path, name: &OsStr) -> bool {
-    is_staging_name(name) && staging_marker(&dir.join(name)).is_some()
-}
-
-/// Whether `name` has the shape of a staging folder's name:
-/// `.NAME.writing-` and the random letters and digits.
-fn is_staging_name(name: &OsStr) -> bool {
-    let Some(name) = name.to_str() else {
-        return false;
-    };
-    name.starts_with('.')
-        && name.rsplit_once(".writing-").is_some_and(|(_, random)| {
-            random.len() == RANDOM_CHARS && random.bytes().all(|b| b.is_ascii_alphanumeric())
-        })
-}
-
-/// What a staging folder's marker says.
-#[derive(Debug)]
-struct Marker {
-    host: Option<String>,
-    pid: Option<u32>,
-    age: Option<Duration>,
-}
-
-/// The marker of `path` when it is a staging folder of fairway's: a real
-/// folder holding a marker file whose first line is [`MARKER_LINE`], and
-/// nothing but the marker, [`NEW`] and [`OLD`].
-fn staging_marker(path: &Path) -> Option<Marker> {
-    if !fs::symlink_metadata(path).ok()?.is_dir() {
-        return None;
-    }
-    let marker = path.join(MARKER);
-    let meta = fs::symlink_metadata(&marker).ok()?;
-    if !meta.file_type().is_file() || meta.len() > 4096 {
-        return None;
-    }
-    let text = fs::read_to_string(&marker).ok()?;
-    let mut lines = text.lines();
-    if lines.next()? != MARKER_LINE {
-        return None;
-    }
-    for entry in fs::read_dir(path).ok()? {
-        let name = entry.ok()?.file_name();
-        if name != MARKER && name != NEW && name != OLD {
-            return None;
-        }
-    }
-    let mut says = Marker {
-        host: None,
-        pid: None,
-        age: meta.modified().ok().and_then(|t| t.elapsed().ok()),
-    };
-    for line in lines {
-        match line.split_once(' ') {
-            Some(("host", host)) if !host.is_empty() => says.host = Some(host.to_string()),
-            Some(("pid", pid)) => says.pid = pid.parse().ok(),
-            _ => {}
-        }
-    }
-    Some(says)
-}
-
-impl Marker {
-    /// Whether its writer is gone: it names this host and a process no
-    /// longer running (or this one, whose writes do not overlap), or it is
-    /// older than [`ABANDONED_AFTER`]. A writer on another host cannot be
-    /// asked, so its folder is left alone until then.
-    fn is_abandoned(&self) -> bool {
-        let old = self.age.is_some_and(|age| age > ABANDONED_AFTER);
-        let here = this_host().is_some_and(|h| self.host.as_deref() == Some(h.as_str()));
-        let gone = self
-            .pid
-            .is_some_and(|pid| pid == std::process::id() || !is_running(pid));
-        old || (here && gone)
-    }
-}
-
-/// This host's name, where the system tells it simply.
-fn this_host() -> Option<String> {
-    #[cfg(target_os = "linux")]
-    {
-        let name = fs::read_to_string("/proc/sys/kernel/hostname").ok()?;
-        let name = name.trim();
-        (!name.is_empty()).then(|| name.to_string())
-    }
-    #[cfg(not(target_os = "linux"))]
-    None
-}
-
-/// Whether process `pid` of this host is running; where that cannot be
-/// asked, it is taken to be.
-fn is_running(pid: u32) -> bool {
-    #[cfg(target_os = "linux")]
-    {
-        Path::new("/proc").join(pid.to_string()).exists()
-    }
-    #[cfg(not(target_os = "linux"))]
-    {
-        let _ = pid;
-        true
-    }
-}
-
-/// Removes the staging folders an interrupted write to `parent/name` left,
-/// and nothing else: only a staging folder of fairway's (its name, its
-/// marker, its contents) whose writer is gone.
-fn clean_leftovers(parent: &Path, name: &str) {
-    let prefix = staging_prefix(name);
-    let Ok(entries) = fs::read_dir(parent) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let file_name = entry.file_name();
-        let ours = file_name
-            .to_str()
-            .is_some_and(|n| n.starts_with(&prefix) && is_staging_name(&file_name));
-        if ours && staging_marker(&entry.path()).is_some_and(|m| m.is_abandoned()) {
-            let _ = fs::remove_dir_all(entry.path());
-        }
-    }
-}
-
-/// Puts the folder `new` in the place of `dir` in one step where the
-/// system can; `old`, in the same staging folder as `new`, is where the
-/// old output is parked where it cannot. Either way `new`'s staging
-/// folder holds the old output afterwards.
-fn exchange(new: &Path, dir: &Path, old: &Path) -> io::Result<()> {
-    #[cfg(target_os = "linux")]
-    {
-        use rustix::fs::{CWD, RenameFlags, renameat_with};
-        match renameat_with(CWD, new, CWD, dir, RenameFlags::EXCHANGE) {
-            Ok(()) => return Ok(()),
-            Err(e) if e == rustix::io::Errno::INVAL || e == rustix::io::Errno::NOSYS => {}
-            Err(e) => return Err(e.into()),
-        }
-    }
-    exchange_by_renames(new, dir, old)
-}
-
-/// Two renames: a kill between them leaves the old output in the marked
-/// staging folder (and `dir` missing), which the next write to `dir`
-/// removes as it writes the output that was to replace it.
-fn exchange_by_renames(new: &Path, dir: &Path, old: &Path) -> io::Result<()> {
-    fs::rename(dir, old)?;
-    if let Err(e) = fs::rename(new, dir) {
-        let _ = fs::rename(old, dir);
-        return Err(e);
-    }
-    Ok(())
 }
 
 /// Writes `files` as the folder `dir` for a `kind` output, replacing what
@@ -750,6 +463,7 @@ pub fn write_files(dir: &Path, kind: OutputKind, files: &[NamedFile]) -> Result<
 
 #[cfg(test)]
 mod tests {
+    use super::super::staging::{ABANDONED_AFTER, MARKER, MARKER_LINE, Staging, this_host};
     use super::*;
 
     /// A manifest of `kind` that lists no files, as earlier versions wrote.
@@ -959,7 +673,7 @@ mod tests {
             e,
             format!(
                 "holds 2 shards of a cluster sweep (shards/, sweep.json), which a `fairway sweep` \
-                 here would delete; merge them with `fairway sweep merge {}`, choose another \
+                 here would delete; merge them with `fairway sweep merge {}`; choose another \
                  --out, or pass --force to replace the folder and everything in it",
                 dir.display()
             )
@@ -1047,40 +761,6 @@ mod tests {
             assert!(write_file(&link, b"x").is_err());
         }
         assert_eq!(fs::read_to_string(&file).unwrap(), "keep");
-    }
-
-    #[test]
-    fn a_staging_folder_holds_its_marker_first_and_only_its_own_names() {
-        let root = tempfile::tempdir().unwrap();
-        let staging = Staging::new(root.path(), "run").unwrap();
-        let path = staging.0.path().to_path_buf();
-        assert_eq!(names(&path), [MARKER]);
-        let name = path.file_name().unwrap();
-        assert!(is_staging_name(name), "{name:?}");
-        let marker = fs::read_to_string(path.join(MARKER)).unwrap();
-        assert!(
-            marker.starts_with(&format!("{MARKER_LINE}\nhost ")),
-            "{marker}"
-        );
-        assert!(
-            marker.ends_with(&format!("\npid {}\n", std::process::id())),
-            "{marker}"
-        );
-        assert!(staging_marker(&path).is_some());
-        fs::create_dir(path.join(NEW)).unwrap();
-        assert!(staging_marker(&path).is_some());
-        fs::write(path.join("draft.md"), "a user's").unwrap();
-        assert!(staging_marker(&path).is_none());
-        drop(staging);
-        assert!(!path.exists());
-        for name in [
-            ".run.writing-notes",
-            ".run.writing-abc12",
-            ".run.old-abc123",
-            "run.writing-abc123",
-        ] {
-            assert!(!is_staging_name(OsStr::new(name)), "{name}");
-        }
     }
 
     /// A staging folder beside `parent/name` as an interrupted write leaves
@@ -1173,27 +853,6 @@ mod tests {
             ]
         );
         assert_eq!(names(&d.join("results")), ["manifest.json", "summary.json"]);
-    }
-
-    #[test]
-    fn the_exchange_by_renames_parks_the_old_output_in_the_marked_staging_folder() {
-        let root = tempfile::tempdir().unwrap();
-        let d = root.path();
-        let dir = d.join("run");
-        fs::create_dir(&dir).unwrap();
-        fs::write(dir.join("old.txt"), "old").unwrap();
-        let staging = Staging::new(d, "run").unwrap();
-        fs::create_dir(staging.join(NEW)).unwrap();
-        fs::write(staging.join(NEW).join("new.txt"), "new").unwrap();
-        exchange_by_renames(&staging.join(NEW), &dir, &staging.join(OLD)).unwrap();
-        assert_eq!(names(&dir), ["new.txt"]);
-        assert_eq!(names(&staging.join(OLD)), ["old.txt"]);
-        assert!(staging_marker(staging.0.path()).is_some());
-        // A failed second rename puts the old output back.
-        let other = Staging::new(d, "run").unwrap();
-        let e = exchange_by_renames(&other.join(NEW), &dir, &other.join(OLD));
-        assert!(e.is_err());
-        assert_eq!(names(&dir), ["new.txt"]);
     }
 
     #[test]

@@ -2,11 +2,14 @@
 //! `intervals.csv`, the plots and `manifest.json`, from the records of
 //! every task.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
+use std::fs;
+use std::path::Path;
 
 use serde::Serialize;
 
-use crate::output::store::{NamedFile, OutputKind, with_manifest};
+use crate::output::kind::OutputKind;
+use crate::output::store::{NamedFile, with_manifest};
 use crate::report::plots::{
     Point, Series, StatePoint, capacity_vs_bend_radius, capacity_vs_width, fundamental_diagram,
     packing_vs_width, waits_vs_utilisation,
@@ -14,6 +17,7 @@ use crate::report::plots::{
 use crate::sweep::Sweep;
 use crate::sweep::grid::{Axis, replicate_seed};
 use crate::sweep::record::{self, RunRecord, header};
+use crate::sweep::shard;
 use crate::sweep::summary::{self, GridSummary, summarize};
 
 /// Axis keys that are the x of the plots rather than a series.
@@ -36,6 +40,28 @@ pub const FILES: &[&str] = &[
     "fundamental_diagram.svg",
     "fundamental_diagram.png",
 ];
+
+/// The number of shards in `dir` when it is the folder of a cluster sweep
+/// (it holds `sweep.json` and `shards/`): the distinct `shard-I-of-N` of
+/// the files in `shards/`, complete or not.
+pub fn cluster_shards(dir: &Path) -> Option<usize> {
+    let shards = dir.join(shard::SHARDS_DIR);
+    let is_cluster = fs::symlink_metadata(&shards).is_ok_and(|m| m.is_dir())
+        && fs::symlink_metadata(shard::definition_path(dir)).is_ok_and(|m| m.is_file());
+    if !is_cluster {
+        return None;
+    }
+    let stems: BTreeSet<String> = fs::read_dir(&shards)
+        .ok()?
+        .flatten()
+        .filter_map(|entry| {
+            let name = entry.file_name().into_string().ok()?;
+            let stem = name.split('.').next()?;
+            (stem.starts_with("shard-") && stem.contains("-of-")).then(|| stem.to_string())
+        })
+        .collect();
+    Some(stems.len())
+}
 
 /// `manifest.json` of a sweep.
 /// [`with_manifest`] adds the list of the folder's files.

@@ -578,7 +578,7 @@ fn manifest_files(dir: &Path) -> Vec<String> {
 
 #[test]
 fn every_output_folder_lists_its_files_and_they_are_its_commands_own() {
-    use fairway::output::store::OutputKind;
+    use fairway::output::kind::OutputKind;
     let tmp = with_tiny_sweep();
     let d = tmp.path();
     assert!(run_into(d, "run", &[MIXED, "--replay"]).status.success());
