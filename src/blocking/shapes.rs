@@ -106,7 +106,7 @@ mod tests {
     }
 
     #[test]
-    fn the_inscribed_polygon_misses_the_ellipse_by_the_stated_factor() {
+    fn the_inscribed_polygon_falls_short_by_the_stated_factor() {
         // n = 4 chords of the unit half disc subtend 45° each: their
         // midpoints lie at cos 22.5° = 0.923 880.
         assert!((inscribed_polygon_shortfall(4) - 0.923_879_53).abs() < 1e-8);

@@ -602,7 +602,7 @@ mod tests {
     }
 
     #[test]
-    fn bends_are_found_within_a_stretch_and_sections_touching_them_are_straight() {
+    fn bends_are_found_in_a_stretch_and_touching_ones_are_straight() {
         let c =
             Centreline::new(&[[0.0, 0.0], [1000.0, 0.0], [1000.0, -1000.0]], Some(200.0)).unwrap();
         // The arc runs from 800 to 800 + 100π.

@@ -461,7 +461,7 @@ mod tests {
         "a position is [longitude, latitude], optionally followed by an altitude (ignored)";
 
     #[test]
-    fn a_centreline_position_of_one_number_is_refused_with_its_index() {
+    fn a_one_number_centreline_position_is_refused_with_its_index() {
         let err = project(r#"{"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.93]]}"#)
             .unwrap_err();
         assert_eq!(
@@ -486,7 +486,7 @@ mod tests {
     }
 
     #[test]
-    fn a_centreline_altitude_is_ignored_and_a_fourth_number_refused() {
+    fn a_centreline_altitude_is_ignored_a_fourth_number_refused() {
         let flat =
             project(r#"{"type": "LineString", "coordinates": [[-30.0, 40.0], [-29.93, 40.0]]}"#)
                 .unwrap();
@@ -509,7 +509,7 @@ mod tests {
     }
 
     #[test]
-    fn an_area_position_of_one_number_is_refused_with_its_ring_and_index() {
+    fn a_one_number_area_position_is_refused_with_ring_and_index() {
         let err = read_area(
             r#"{"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1], [0, 1], [0, 0]]]}"#,
         )

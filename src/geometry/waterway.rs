@@ -355,7 +355,7 @@ mod tests {
     }
 
     #[test]
-    fn a_ship_off_the_narrow_band_is_stopped_where_it_would_leave_it() {
+    fn a_ship_off_the_narrow_band_stops_where_it_would_leave_it() {
         let w = narrowing();
         // y = 100: 400 m to starboard of the centreline. The taper's side
         // slopes 0.75, so 10 m from the bank take 12.5 m across: the bow
@@ -431,7 +431,7 @@ mod tests {
     }
 
     #[test]
-    fn the_reversed_waterway_is_the_same_water_sailed_the_other_way() {
+    fn the_reversed_waterway_is_the_same_water_sailed_backwards() {
         let c = Centreline::new(
             &[
                 [0.0, 0.0],

@@ -499,7 +499,7 @@ mod tests {
     }
 
     #[test]
-    fn a_dma_row_gives_its_length_from_the_antenna_offsets_when_length_is_empty() {
+    fn a_dma_row_without_length_takes_it_from_the_antenna_offsets() {
         let cols = Columns::from_header(&[
             "# Timestamp",
             "Type of mobile",
@@ -561,7 +561,7 @@ mod tests {
     }
 
     #[test]
-    fn a_negative_marine_cadastre_course_plus_409_6_degrees_is_the_heading() {
+    fn a_negative_marine_cadastre_course_plus_409_6_is_the_heading() {
         let cols = Columns::from_header(&[
             "BaseDateTime",
             "MMSI",

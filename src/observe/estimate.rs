@@ -670,7 +670,7 @@ mod tests {
     }
 
     #[test]
-    fn the_pilot_takes_the_five_percent_quantiles_behind_and_beside() {
+    fn the_pilot_takes_the_five_percent_quantiles_behind_and_abeam() {
         // 40 points behind (|ξ| ≥ |η|) at ξ = −1 … −40, η = 0, and 40 beside
         // at η = 1 … 40, ξ = −0.5: the 5 % quantile is the third of each
         // (index 40/20 = 2): r 3, s 3. Four of each are too few.
@@ -694,7 +694,7 @@ mod tests {
     }
 
     #[test]
-    fn the_edge_distance_is_zero_on_the_edge_and_of_first_order_near_it() {
+    fn the_edge_distance_is_zero_on_it_and_first_order_near_it() {
         // r = 2, s = 1: (−3, 0) is 1 outside, to first order
         // (ρ² − 1)/|∇ρ²| = (9/4 − 1)/(3/2) = 5/6; (0, 0.5) is 0.5 inside,
         // to first order (1/4 − 1)/1 = −3/4.

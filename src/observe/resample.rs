@@ -675,7 +675,7 @@ mod tests {
     const MARINE_CADASTRE: &str = "MMSI,BaseDateTime,LAT,LON,SOG,COG,Heading,Length\n";
 
     #[test]
-    fn reports_exactly_the_longest_gap_apart_are_bridged_and_one_second_more_are_not() {
+    fn reports_the_longest_gap_apart_are_bridged_a_second_more_not() {
         let options = AisOptions {
             sample_s: 30.0,
             max_gap_s: 60.0,
@@ -704,7 +704,7 @@ mod tests {
     }
 
     #[test]
-    fn a_spike_is_judged_by_a_neighbour_exactly_the_longest_gap_after_it() {
+    fn a_spike_is_judged_by_a_neighbour_the_longest_gap_after_it() {
         let options = AisOptions {
             sample_s: 30.0,
             max_gap_s: 60.0,
@@ -767,7 +767,7 @@ mod tests {
     }
 
     #[test]
-    fn a_negative_marine_cadastre_course_is_used_where_the_heading_is_not_available() {
+    fn a_negative_marine_cadastre_course_stands_in_for_no_heading() {
         // −159.8 is 249.8° and −110.0 is 299.6° (the course less 409.6°).
         let rows = "1,2023-01-01T00:00:00,55.0000,12.0,10,-159.8,511,100\n\
                     1,2023-01-01T00:00:30,55.0014,12.0,10,-110.0,511,100\n";

@@ -192,7 +192,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn errors_after_overrides_point_at_the_override_or_the_files_own_line() {
+    fn errors_after_overrides_name_the_override_or_the_files_line() {
         let text = "name = \"k\"\n[fairway]\nwidth_m = 250.0\n[time]\ndt_s = 1.0\n";
         let sets = [
             "fairway.length_m=20".to_string(),

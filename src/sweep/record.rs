@@ -609,7 +609,7 @@ pub(crate) mod tests {
     }
 
     #[test]
-    fn a_result_that_is_not_finite_is_refused_and_a_missing_wait_is_not() {
+    fn a_non_finite_result_is_refused_and_a_missing_wait_is_not() {
         let record = RunRecord {
             task_id: 0,
             grid_point: 0,

@@ -176,7 +176,7 @@ mod tests {
     }
 
     #[test]
-    fn intervals_are_cut_at_zero_and_missing_values_are_empty_cells() {
+    fn intervals_are_cut_at_zero_and_missing_values_left_empty() {
         // Flows 0, 0, 10: mean 3.333, SD 5.774, half-width 4.303 · 5.774 / √3
         // = 14.34, so the interval [−11.01, 17.68] is cut to [0, 17.68].
         let rows = summarize(&[record(0, 0, 0.0), record(1, 0, 0.0), record(2, 0, 10.0)]);

@@ -48,7 +48,7 @@ fn rudder_json_has_every_rule() {
 }
 
 #[test]
-fn manoeuvre_follows_a_bend_and_ships_that_turn_worse_sweep_wider() {
+fn manoeuvre_follows_a_bend_and_poorer_turners_sweep_wider() {
     // Without --bend-radius-m the JSON has no `bend`.
     assert!(
         json(&["manoeuvre", "--lpp", "100", "--json"])

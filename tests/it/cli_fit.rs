@@ -69,7 +69,7 @@ fn a_runs_fleet_is_fitted_back_and_its_block_runs() {
 }
 
 #[test]
-fn ais_input_gives_the_contract_fields_and_two_ships_are_too_few() {
+fn ais_input_gives_the_contract_fields_and_two_ships_too_few() {
     let dir = tempfile::tempdir().unwrap();
     // Four ships of 20, 50, 100 and 200 m LOA, each moving north at a
     // steady speed with three reports 10 s apart.

@@ -5,7 +5,7 @@
 use crate::common::{fairway, number};
 
 #[test]
-fn a_run_folder_gives_pairs_and_estimates_with_the_contract_fields() {
+fn a_run_folder_gives_pairs_and_estimates_in_the_contract() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     let out = fairway(&[

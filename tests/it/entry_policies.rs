@@ -42,7 +42,7 @@ fn lanes_fill_from_the_lowest_and_then_the_lane_free_longest() {
 }
 
 #[test]
-fn a_ship_enters_at_its_desired_speed_wherever_in_the_step_it_crosses() {
+fn a_ship_enters_at_its_desired_speed_wherever_in_the_step() {
     // Half-second steps, so ships become free to enter part-way through a
     // step: each is placed where it would be at the step's end, V0 times the
     // time since it crossed x = 0, and sails on at V0 (4.30 m/s for 25 m

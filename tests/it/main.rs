@@ -1,7 +1,6 @@
 //! The integration tests, one binary; each module is named for the
 //! behaviour it checks.
 
-mod bad_inputs;
 mod blocking_vs_parry;
 mod cli_capacity;
 mod cli_design;
@@ -19,8 +18,8 @@ mod nomoto_dynamics;
 mod observe_ais;
 mod observe_closed_loop;
 mod output_safety;
+mod rejected_input;
 mod replay_browser;
-mod scenario_errors;
 mod scenario_reference;
 mod scenario_resolve;
 mod strip_properties;

@@ -70,7 +70,7 @@ fn kinematic_stays_the_default() {
 }
 
 #[test]
-fn nomoto_ships_steer_with_the_table2_fit_of_the_reference_length() {
+fn nomoto_ships_steer_with_the_table2_fit_at_reference_length() {
     // 25 m ships: K′ 1.3311, T′ 0.4788 (docs/models.md §2.6), fitted once
     // at resolve; dimensional K = K′ V / L and T = T′ L / V at each ship's
     // own speed.
@@ -156,7 +156,7 @@ fn a_lattice_start_keeps_sampled_ships_out_of_every_area() {
 }
 
 #[test]
-fn a_nomoto_lattice_start_sets_followers_back_until_they_can_stop_behind_their_leaders() {
+fn a_nomoto_lattice_sets_followers_back_to_stop_behind_leaders() {
     // The Keihin canal's two rows lie 139.2 m apart, beyond s = 110.8 m,
     // so each ship's only leader is the one ahead in its row. Every ship
     // starts at its desired speed, far enough behind that leader's area
@@ -297,7 +297,7 @@ fn nomoto_refuses_a_bend_its_autopilot_takes_hard_over() {
 }
 
 #[test]
-fn nomoto_ships_in_bends_widen_area_and_clearance_by_their_autopilots_sweep() {
+fn nomoto_bends_widen_area_and_clearance_by_autopilot_sweep() {
     use fairway::model::manoeuvring::path_following::{Autopilot, track_bend};
     let kinematic = resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "kinematic")).unwrap();
     let nomoto = resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "nomoto")).unwrap();

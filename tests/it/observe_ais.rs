@@ -293,7 +293,7 @@ fn the_length_class_drops_the_rows_of_ships_outside_it() {
 }
 
 #[test]
-fn a_gap_longer_than_the_longest_is_not_bridged_and_a_missing_speed_is_kept_at_no_minimum() {
+fn long_gaps_are_not_bridged_speedless_rows_pass_no_minimum() {
     let dir = tempfile::tempdir().unwrap();
     // One ship north at 10 kn (0.0025° of latitude in 30 s is 278 m, 18 kn
     // allowed): reports at 0 and 30 s, a silence, then 600 and 630 s; the

@@ -142,7 +142,7 @@ fn with_position_errors(pairs: &[Pair], sd_m: f64, seed: u64) -> Vec<Pair> {
 /// makes the hole easy to find; the goal is checked with 5 m position
 /// errors added, and the table printed for both.
 #[test]
-fn the_hole_estimator_is_within_ten_percent_at_300_pairs_and_five_at_1000() {
+fn hole_estimates_are_within_10_percent_at_300_pairs_5_at_1000() {
     let (exact, truth) = simulated_pairs(4.0);
     assert!(exact.len() > 6000, "{} pairs", exact.len());
     let draws = 20;

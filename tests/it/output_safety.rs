@@ -74,7 +74,7 @@ fn run_refuses_a_folder_of_user_files_and_force_replaces_it() {
 }
 
 #[test]
-fn run_never_writes_through_a_file_a_link_or_the_current_folder() {
+fn run_never_writes_through_a_file_link_or_the_current_folder() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     fs::write(d.join("notes.txt"), "keep").unwrap();
@@ -158,7 +158,7 @@ fn sweep_and_observe_refuse_folders_that_are_not_theirs() {
 }
 
 #[test]
-fn shards_go_into_a_folder_holding_only_fairways_own_slurm_logs() {
+fn shards_go_into_a_folder_of_only_fairways_own_slurm_logs() {
     // The Slurm driver makes OUT/slurm/ for its logs before the first shard.
     let tmp = with_tiny_sweep();
     let d = tmp.path();
@@ -237,7 +237,7 @@ fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
 }
 
 #[test]
-fn a_second_run_refuses_a_folder_holding_a_users_files_and_force_names_what_it_removed() {
+fn a_rerun_refuses_user_files_and_force_names_them() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     assert!(run_into(d, "out", &[]).status.success());
@@ -271,7 +271,7 @@ fn a_second_run_refuses_a_folder_holding_a_users_files_and_force_names_what_it_r
 }
 
 #[test]
-fn observe_and_fit_refuse_their_folders_once_they_hold_a_users_files() {
+fn observe_and_fit_refuse_their_folders_holding_user_files() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     assert!(run_into(d, "run", &[MIXED]).status.success());
@@ -344,7 +344,7 @@ fn merged_cluster_sweep(d: &Path) {
 }
 
 #[test]
-fn a_sweep_onto_a_merged_cluster_sweep_is_refused_unless_forced() {
+fn a_sweep_onto_a_merged_cluster_sweep_needs_force() {
     let tmp = with_tiny_sweep();
     let d = tmp.path();
     merged_cluster_sweep(d);
@@ -577,7 +577,7 @@ fn manifest_files(dir: &Path) -> Vec<String> {
 }
 
 #[test]
-fn every_output_folder_lists_its_files_and_they_are_its_commands_own() {
+fn every_output_folder_lists_its_files_all_its_commands_own() {
     use fairway::output::kind::OutputKind;
     let tmp = with_tiny_sweep();
     let d = tmp.path();
@@ -614,7 +614,7 @@ fn every_output_folder_lists_its_files_and_they_are_its_commands_own() {
 }
 
 #[test]
-fn a_folder_whose_manifest_lists_no_files_is_replaced_by_its_commands_own_names() {
+fn a_manifest_without_a_file_list_takes_the_commands_names() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     assert!(run_into(d, "out", &["--replay"]).status.success());
@@ -639,7 +639,7 @@ fn a_folder_whose_manifest_lists_no_files_is_replaced_by_its_commands_own_names(
 
 #[cfg(target_os = "linux")]
 #[test]
-fn what_an_interrupted_shard_left_is_fairways_own_and_the_next_shard_removes_it() {
+fn the_next_shard_removes_what_an_interrupted_one_left() {
     let tmp = with_tiny_sweep();
     let d = tmp.path();
     // A staging folder as a killed first shard leaves it: marked, its

@@ -36,7 +36,7 @@ proptest! {
 
     /// The same with a bank clearance given in metres.
     #[test]
-    fn strip_capacity_never_decreases_with_width_at_fixed_clearance(
+    fn strip_capacity_never_falls_with_width_at_fixed_clearance(
         lpp_m in 10.0f64..250.0,
         clearance_over_s in 0.0f64..1.0,
         band_over_s in 0.0f64..20.0,

@@ -103,7 +103,7 @@ fn replicate_seeds_are_paired_across_grid_points() {
 }
 
 #[test]
-fn a_killed_shard_leaves_nothing_complete_and_the_rerun_completes_it() {
+fn a_killed_shard_completes_nothing_and_its_rerun_completes_it() {
     let dir = setup();
     let d = dir.path();
     ok(fairway(
@@ -233,7 +233,7 @@ fn bad_axes_stop_the_sweep_before_any_run() {
 }
 
 #[test]
-fn a_demand_sweep_gives_waits_against_utilisation_the_same_in_shards() {
+fn a_demand_sweep_gives_waits_by_utilisation_alike_in_shards() {
     // The one-lane fairway of 25 m ships (76.93 ships/h) at ρ = 0.3 and
     // 0.6, 3 replicates of 3 h: every run has its waits and the M/D/1 wait
     // beside them; the merged shards give the same bytes.

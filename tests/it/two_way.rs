@@ -56,7 +56,7 @@ fn same_run(a: &RunSummary, b: &RunSummary, what: &str) {
 }
 
 #[test]
-fn each_direction_of_a_two_way_fairway_is_the_one_way_run_of_its_half() {
+fn each_two_way_direction_is_the_one_way_run_of_its_half() {
     // 560 m wide, a 20 m separation zone and 40 m passing distance: each
     // half is 280 − 30 = 250 m. The gates and the region are asymmetric, so
     // that the up direction's mirrored ones are checked.
@@ -159,7 +159,7 @@ fn hull(
 }
 
 #[test]
-fn opposing_hulls_keep_the_passing_distance_through_a_bend_and_a_narrowing() {
+fn opposing_hulls_keep_passing_distance_in_bend_and_narrowing() {
     // A bend to port, then a narrowing from 900 m to 600 m: a 30 m
     // separation zone and a 60 m passing distance.
     let whole = parsed(&scenario_text(

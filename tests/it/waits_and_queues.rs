@@ -183,7 +183,7 @@ fn scheduled(dir: &std::path::Path, csv: &str) -> Result<fairway::scenario::Scen
 }
 
 #[test]
-fn a_schedule_brings_its_ships_at_their_times_with_their_lengths_and_speeds() {
+fn a_schedule_brings_ships_at_their_times_lengths_and_speeds() {
     let dir = tempfile::tempdir().unwrap();
     let csv = "arrival_s,lpp_m,speed_kn\n10,20,8\n10,30,\n400.5,40,9.5\n";
     let scenario = scheduled(dir.path(), csv).unwrap();
@@ -311,7 +311,7 @@ fn every_gate_has_its_time_series_and_it_adds_up_to_its_flow() {
 }
 
 #[test]
-fn a_two_way_run_labels_each_direction_in_its_series_and_crossings() {
+fn a_two_way_run_labels_each_direction_in_series_and_crossings() {
     let text = std::fs::read_to_string("scenarios/two-way.toml").unwrap();
     let scenario = fairway::scenario::resolve::parse("scenarios/two-way.toml", &text).unwrap();
     let out = run(&scenario, &mut |_, _| {});

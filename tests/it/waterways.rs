@@ -95,7 +95,7 @@ fn a_narrowing_is_passed_without_intrusions_or_grounding() {
 }
 
 #[test]
-fn ships_held_at_a_taper_at_two_second_steps_stop_inside_their_band() {
+fn ships_held_at_a_taper_stop_inside_their_band_at_2_s_steps() {
     // Shifting across at only 0.05 m/s, ships from the wide part cannot
     // merge in time: the bank bound holds them at the taper, one step of
     // 2 s looked ahead (v dt, not v or v/dt).
@@ -259,7 +259,7 @@ proptest! {
 /// measured 90.5 ships/h against a strip capacity of 153.9 (a ratio of
 /// 0.59); a ratio above 1 at the bound would be a broken rule.
 #[test]
-fn the_flow_past_a_narrowing_is_set_below_the_narrow_sections_bound() {
+fn the_flow_past_a_narrowing_stays_below_the_narrow_bound() {
     let text = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
     let s = parse("scenarios/narrowing.toml", &text).unwrap();
     assert_eq!(s.fairway.width_m, 250.0, "the theory is the bottleneck's");

@@ -183,7 +183,7 @@ mod tests {
     }
 
     #[test]
-    fn a_leader_lying_across_the_lane_needs_the_stopping_distance_and_half_a_beam() {
+    fn a_leader_lying_across_needs_stopping_distance_and_half_beam() {
         // The leader has swung to 90° at once and lies still across the
         // follower's lane, its bow 5 m to port of the lane's centre line:
         // its hull spans x ∈ [h − B/2, h + B/2] on the line. The follower
@@ -225,7 +225,7 @@ mod tests {
     }
 
     #[test]
-    fn a_leader_that_never_turns_needs_the_follower_to_stop_behind_it() {
+    fn a_leader_that_never_turns_needs_the_follower_to_stop_behind() {
         // K = 0: the leader sails straight on at V while the follower brakes,
         // so any headway above LOA is safe; the search finds LOA.
         let model = FirstOrder {

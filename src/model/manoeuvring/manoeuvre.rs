@@ -485,7 +485,7 @@ mod tests {
     }
 
     #[test]
-    fn the_first_zigzag_switch_comes_when_the_closed_form_heading_reaches_it() {
+    fn the_first_zigzag_switch_is_when_the_closed_form_reaches_it() {
         // K′ = 2, T′ = 1, L = 100 m, V = 6 m/s: K = 0.12 /s, T = 16.667 s;
         // the rudder reaches 10° after 10/2.32 = 4.310 s and holds. The
         // heading then follows `heading_after_ramp_rad` (first order: T2 =
@@ -511,7 +511,7 @@ mod tests {
     }
 
     #[test]
-    fn the_first_overshoot_follows_the_closed_form_by_superposition() {
+    fn the_first_overshoot_is_the_closed_form_by_superposition() {
         // The K–T model is linear: after the switch at t_w the rudder ramps
         // from +10° to −10°, i.e. a ramp of −20° over twice the time added to
         // the first. The heading is the first ramp's closed form less that of
@@ -636,7 +636,7 @@ mod tests {
     }
 
     #[test]
-    fn a_turn_of_growing_curvature_has_a_transfer_of_at_least_half_its_tactical_diameter() {
+    fn a_tightening_turn_transfers_at_least_half_its_diameter() {
         // Curvature that never falls gives D_t ≥ D_T / 2 (docs/models.md
         // §2.6), so Table 2's D_t / D_T = 32.49 / 80.16 = 0.405 at 25 m is
         // out of reach: the transfer ratio over the tactical-diameter ratio

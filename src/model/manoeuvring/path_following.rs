@@ -255,8 +255,7 @@ mod tests {
     }
 
     #[test]
-    fn with_the_wheel_over_a_lag_ahead_the_open_loop_cuts_inside_by_half_the_lag_distance_squared_over_r()
-     {
+    fn wheel_over_a_lag_early_cuts_inside_by_lag_squared_over_2r() {
         // Feed-forward only, rudder at once: r = uκ(1 − e^{−(t+T)/T}) from
         // t = −T, so the heading error vanishes in the integral and the
         // bow settles (u T)² κ / 2 inside the lane: T = 60 s, u = 5 m/s,
@@ -298,7 +297,7 @@ mod tests {
     }
 
     #[test]
-    fn the_autopilot_brings_the_ship_back_onto_the_lane_with_the_steady_rudder_in_the_arc() {
+    fn the_autopilot_regains_the_lane_with_the_arcs_steady_rudder() {
         let (m, u) = ship(3.0);
         let bend = Bend {
             radius_m: 2000.0,
@@ -358,7 +357,7 @@ mod tests {
     }
 
     #[test]
-    fn in_distance_the_track_does_not_depend_on_the_speed_when_the_rudder_keeps_pace() {
+    fn the_track_is_the_same_at_any_speed_if_the_rudder_keeps_pace() {
         // K = K′u/L and T = T′L/u: at twice the speed with a gear twice as
         // fast, the bow sails the same track (the step scales with T).
         let bend = Bend {

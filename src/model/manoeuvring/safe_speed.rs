@@ -223,7 +223,7 @@ mod tests {
 
     proptest::proptest! {
         #[test]
-        fn a_ship_that_has_moved_at_its_safe_speed_never_passes_the_edge(
+        fn a_ship_moving_at_its_safe_speed_never_passes_the_edge(
             gap_m in 0.0..300.0f64,
             u_l in 0.0..8.0f64,
             a_l in 0.02..1.0f64,

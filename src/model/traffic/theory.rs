@@ -468,7 +468,7 @@ mod tests {
     }
 
     #[test]
-    fn a_clearance_below_half_s_lets_the_strip_exceed_the_plane_and_says_why() {
+    fn a_small_clearance_lets_the_strip_beat_the_plane_saying_why() {
         // b = 30 m < s/2 = 55.4 m: the strip packs more than 2/√3 per unit of
         // fairway area; at the default b = s/2 it does not.
         let t = CapacityTheory::evaluate(&CapacityCase {

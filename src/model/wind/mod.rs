@@ -276,7 +276,7 @@ mod tests {
     }
 
     #[test]
-    fn ferries_are_passenger_ships_tankers_tankers_and_the_rest_cargo() {
+    fn ferries_are_passenger_ships_tankers_tankers_the_rest_cargo() {
         let classes: Vec<StandardClass> =
             ShipType::ALL.iter().map(|t| t.standard_class()).collect();
         use StandardClass::{Cargo, Passenger, Tanker};

@@ -253,7 +253,7 @@ mod tests {
     }
 
     #[test]
-    fn on_a_wide_lattice_each_follower_takes_the_leader_the_scan_takes() {
+    fn on_a_wide_lattice_each_follower_takes_the_scans_leader() {
         // 40 rows 100 m apart (4 km, seven strips of 559 m) by 30 ships
         // 200 m apart, odd rows staggered by 100 m: a follower has two
         // leaders at the same distance, ahead and to either side, and
