@@ -236,7 +236,7 @@ mod tests {
     }
 
     #[test]
-    fn a_staging_folder_holds_its_marker_first_and_only_its_own_names() {
+    fn a_staging_folder_holds_its_marker_and_only_its_names() {
         let root = tempfile::tempdir().unwrap();
         let staging = Staging::new(root.path(), "run").unwrap();
         let path = staging.0.path().to_path_buf();
@@ -270,7 +270,7 @@ mod tests {
     }
 
     #[test]
-    fn the_exchange_by_renames_parks_the_old_output_in_the_marked_staging_folder() {
+    fn the_rename_exchange_parks_the_old_output_when_staged() {
         let root = tempfile::tempdir().unwrap();
         let d = root.path();
         let dir = d.join("run");

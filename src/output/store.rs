@@ -555,7 +555,7 @@ mod tests {
     }
 
     #[test]
-    fn the_first_foreign_entry_in_sorted_order_is_named_and_forcing_reports_every_one() {
+    fn the_first_foreign_entry_is_named_and_force_lists_all() {
         let root = tempfile::tempdir().unwrap();
         let dir = root.path().join("run");
         let files = listed(OutputKind::Run, vec![("summary.json", b"{}".to_vec())]);
@@ -604,7 +604,7 @@ mod tests {
     }
 
     #[test]
-    fn a_manifest_without_a_list_falls_back_to_the_commands_own_names() {
+    fn a_manifest_without_a_list_uses_the_commands_names() {
         let root = tempfile::tempdir().unwrap();
         let dir = root.path().join("obs");
         fs::create_dir(&dir).unwrap();
@@ -653,7 +653,7 @@ mod tests {
     }
 
     #[test]
-    fn a_folder_holding_shards_of_a_cluster_sweep_is_refused_saying_how_many() {
+    fn a_cluster_sweeps_folder_is_refused_with_its_shard_count() {
         let root = tempfile::tempdir().unwrap();
         let dir = root.path().join("cluster");
         let files = listed(OutputKind::Sweep, vec![("runs.csv", b"task_id\n".to_vec())]);
@@ -774,7 +774,7 @@ mod tests {
     }
 
     #[test]
-    fn a_leftover_is_removed_only_when_it_is_fairways_and_its_writer_is_gone() {
+    fn only_fairways_leftovers_of_a_gone_writer_are_removed() {
         let root = tempfile::tempdir().unwrap();
         let d = root.path();
         let host = this_host().unwrap_or_default();
@@ -856,7 +856,7 @@ mod tests {
     }
 
     #[test]
-    fn a_file_of_fairways_is_replaced_and_a_forced_foreign_one_is_reported() {
+    fn a_file_of_fairways_is_replaced_a_forced_foreign_one_said() {
         let root = tempfile::tempdir().unwrap();
         let path = root.path().join("w.svg");
         let ours = |bytes: &[u8]| bytes.starts_with(b"<!-- ours -->");

@@ -93,7 +93,7 @@ mod tests {
     }
 
     #[test]
-    fn level_bows_intrude_both_ways_and_a_bow_behind_into_each_area_it_is_in() {
+    fn level_bows_intrude_both_ways_a_bow_behind_into_each() {
         // Areas 50 m long and 20 m across. A and B level, 10 m apart: each
         // bow is in the other's area, (0/50)² + (10/20)² = 0.25 < 1. C 40 m
         // behind: in A's, (40/50)² = 0.64, and in B's, 0.64 + 0.25 = 0.89.
@@ -116,7 +116,7 @@ mod tests {
     }
 
     #[test]
-    fn intrusions_are_counted_as_a_scan_of_every_ordered_pair_counts_them() {
+    fn intrusions_are_counted_as_a_scan_of_every_pair() {
         // A dense tangle on a coarse raster, so that many bows are level
         // and many lie in other areas, with areas of three sizes.
         let ships: Vec<Ship> = (0..400)

@@ -539,7 +539,7 @@ pub(super) mod tests {
         /// another step's end, or after a wider ship entered (then it starts
         /// again).
         #[test]
-        fn the_search_kept_across_a_step_places_as_the_search_from_scratch(
+        fn the_kept_search_places_as_the_search_from_scratch(
             ships in proptest::collection::vec((0u32..26, 0u32..50, 0usize..3, 1u32..6), 0..30),
             attempts in proptest::collection::vec(
                 (0usize..8, 0usize..5, (0u32..3, 0u32..50, 0usize..3, 1u32..6), proptest::bool::ANY),
@@ -602,7 +602,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn crossing_of_two_areas_at_different_x_is_where_their_bounds_meet() {
+    fn two_areas_at_different_x_cross_where_their_bounds_meet() {
         // r 200, s 110; one bow at (300, 0), the other 50 m further back at
         // (250, 150). Their edges overlap across 40–110 m and cross where
         // 300 − 200 √(1 − (y/110)²) = 250 − 200 √(1 − ((y − 150)/110)²):
@@ -651,7 +651,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn a_ship_within_the_window_but_beyond_both_semi_axes_sets_no_bound() {
+    fn a_ship_beyond_both_semi_axes_sets_no_bound() {
         // The ship at y = 400 (s = 120 m) widens the window to 120 m, so
         // the ship at y = 0 (s = 80 m) is read for a bow at 100 m, 100 m
         // across: beyond its own s and the entering ship's (80 m). It binds
@@ -724,7 +724,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn a_ship_placed_level_with_a_binding_ship_leaves_the_first_ones_speed() {
+    fn a_ship_placed_level_with_a_binding_one_keeps_its_speed() {
         // A band of one y, 50 m. One ship 205 m in at 50 m, at 5 m/s, holds
         // it until its edge passes the entrance, at 59 s of a step that
         // ends at 60 s. Then one is placed at the same place at 1 m/s: the
@@ -789,7 +789,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn the_search_starts_again_when_near_grew_by_more_than_one_ship_or_by_a_wider_one() {
+    fn the_search_restarts_when_more_or_wider_ships_come_near() {
         // Two ships 10 m in at the band's ends: 150 m (s from the lower
         // one) is free already and nearest a bank.
         let ship = entering(100.0);
@@ -873,7 +873,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn earliest_takes_a_place_free_already_over_one_nearer_the_bank_that_frees_later() {
+    fn earliest_takes_a_free_place_over_one_that_frees_later() {
         // 500 m wide, band 50–450 m. A ship 205 m in at 50 m (r 200 m, at
         // 5 m/s) holds the starboard band end until its area's edge passes
         // the entrance, 5 m on, at 59 s of a step that ends at 60 s. The
@@ -909,7 +909,7 @@ pub(super) mod tests {
     }
 
     #[test]
-    fn an_area_edge_meets_the_level_limit_of_a_narrower_ship_behind() {
+    fn an_area_edge_meets_a_narrower_ships_level_limit() {
         // Edge area at x = 100 (r 200, s 100), a ship of s 80 50 m behind
         // it: 50 m into the area its edge is s √(1 − (50/200)²) = 96.825 m
         // to each side of its centre line, where the entering ship (s 100)

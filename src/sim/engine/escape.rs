@@ -316,7 +316,7 @@ mod tests {
     }
 
     #[test]
-    fn an_escape_settles_only_when_heading_yaw_and_rudder_are_all_below_the_threshold() {
+    fn an_escape_settles_when_heading_yaw_and_rudder_are_small() {
         let st = Steering {
             k_per_s: 0.1,
             t_s: 10.0,
@@ -388,7 +388,7 @@ mod tests {
     }
 
     #[test]
-    fn the_engine_at_full_rudder_sails_the_turning_circle_of_the_manoeuvre_model() {
+    fn full_rudder_sails_the_manoeuvre_models_turning_circle() {
         // A 100 m ship at eq. 4's 12.47 kn with Table 2's fitted K′, T′,
         // stepped the engine's way (autopilot ordering far beyond its
         // heading, so the rudder runs to 35° at the rule's rate; bow along
@@ -446,7 +446,7 @@ mod tests {
     proptest::proptest! {
         #![proptest_config(proptest::prelude::ProptestConfig::with_cases(2000))]
         #[test]
-        fn a_bow_behind_the_swept_edge_is_in_no_turned_area_of_the_reach(
+        fn a_bow_behind_the_swept_edge_is_in_no_turned_area(
             r_m in 20.0..400.0f64, s_m in 10.0..200.0f64, own_s_m in 10.0..200.0f64,
             ly in 0.0..1.0f64, lw in 0.0..60.0f64, fy in -1.0..1.0f64, fw in 0.0..60.0f64,
             lh in 0.0..0.3f64, fh in 0.0..0.3f64,

@@ -317,7 +317,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_merging_ship_shifts_towards_its_merge_y_by_one_lateral_step() {
+    fn a_merging_ship_shifts_one_lateral_step_to_its_merge_y() {
         use crate::geometry::waterway::Waterway;
         // A straight fairway 200 m wide (y from 0 to 200) that narrows
         // far ahead, so that nothing but the merge moves the ship across.
@@ -345,7 +345,7 @@ mod tests {
     }
 
     #[test]
-    fn a_follower_is_found_behind_a_shift_at_steps_shorter_than_a_metre() {
+    fn a_follower_behind_a_shift_is_found_at_short_steps() {
         // dt = 0.1 s: shifting to y = 150 with the bow at 1000.5 m would put
         // the ship at 900 m, 100 m behind on that line, inside its area.
         let p = MotionParams {
@@ -386,7 +386,7 @@ mod tests {
     }
 
     #[test]
-    fn the_leader_ahead_is_found_at_ten_second_steps_across_a_cell_boundary() {
+    fn the_leader_is_found_at_ten_second_steps_across_cells() {
         // dt = 10 s at 5 m/s: a step is 50 m. The leader's bow is 240 m
         // ahead, in the next 200 m grid cell (at 1005 m, the follower at
         // 765 m): the search must reach r + 2·50 m ahead, past 1000 m, to
@@ -396,7 +396,7 @@ mod tests {
     }
 
     #[test]
-    fn a_follower_just_inside_the_area_across_a_cell_boundary_is_found() {
+    fn a_follower_just_inside_across_a_cell_edge_is_found() {
         // The ship moves to 1195 m, so its area (r 200 m) reaches back to
         // 995 m; a follower on its line at 998 m, in the 200 m grid cell
         // below 1000 m, is inside it. The search must reach r and a step

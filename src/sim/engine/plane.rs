@@ -325,7 +325,7 @@ mod tests {
     }
 
     #[test]
-    fn a_move_into_a_plane_area_is_cut_to_its_edge_and_hard_only_beyond_braking() {
+    fn a_move_into_an_area_is_cut_to_its_edge_hard_past_braking() {
         let w = bend();
         let leader = PlaneArea::of_ship(&w, &ship(0, 2600.0, 300.0, 0.0));
         let at = |x_m: f64| PlaneArea::turned(&w, x_m, 300.0, 200.0, 100.0, 0.0);

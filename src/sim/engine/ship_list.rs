@@ -90,7 +90,7 @@ mod tests {
     }
 
     #[test]
-    fn removed_ships_are_gone_and_inserts_land_among_the_ships_present() {
+    fn removed_ships_are_gone_and_inserts_land_among_the_rest() {
         let mut list = list_of(10);
         list.remove_front(3);
         assert_eq!(ids(&list), [3, 4, 5, 6, 7, 8, 9]);
@@ -106,7 +106,7 @@ mod tests {
     }
 
     #[test]
-    fn ships_that_left_are_removed_once_they_are_a_sixty_fourth_of_the_storage() {
+    fn ships_that_left_are_removed_at_a_64th_of_the_storage() {
         let mut list = list_of(640);
         // 9 of 640 is less than a 64th: kept, and skipped.
         list.remove_front(9);

@@ -431,7 +431,7 @@ mod tests {
     }
 
     #[test]
-    fn a_follower_brakes_to_gipps_safe_speed_behind_a_stopped_leader() {
+    fn a_follower_brakes_to_gipps_speed_behind_a_stopped_ship() {
         // Leader stopped with its bow at 1000 m: its area ends at 800 m on its
         // centre line. The follower's bow at 790 m, 10 m short, at 3 m/s,
         // braking at 0.5 m/s²: Gipps with the 1 s step as reaction time gives
@@ -451,7 +451,7 @@ mod tests {
     }
 
     #[test]
-    fn a_crash_stop_behind_a_stopped_ship_runs_its_stopping_distance_in_steps() {
+    fn a_crash_stop_runs_its_stopping_distance_in_steps() {
         // V0 = 5 m/s, a = 0.5 m/s² (D_stop = V0²/(2a) = 25 m, eq. 13's
         // distance for this ship), dt = 1 s, 22.501 m short of a stopped
         // leader's area edge (800 m): the ship must brake as hard as it can
@@ -532,7 +532,7 @@ mod tests {
     }
 
     #[test]
-    fn a_ship_that_cannot_stop_short_of_an_edge_brakes_and_does_not_steer() {
+    fn a_ship_unable_to_stop_short_brakes_and_does_not_steer() {
         // The state of the test above at 3.5 m/s: braking at 0.5 m/s², the
         // ship needs more than 1.06 m to stop, so no escape stays behind the
         // edge wherever the turn takes it, and it only brakes, rudder
@@ -547,7 +547,7 @@ mod tests {
     }
 
     #[test]
-    fn a_follower_in_the_next_cell_across_must_still_brake_behind_a_swept_area() {
+    fn a_follower_a_cell_across_brakes_behind_a_swept_area() {
         // A stopped ship at y = 94 whose escape may take its bow to y = 99
         // turned by up to 0.05 rad (spread 2 sin(0.025) 200 = 10.0 m). A
         // follower 85 m behind at y = 202, in the grid's next row of cells
@@ -573,7 +573,7 @@ mod tests {
     }
 
     #[test]
-    fn a_held_ship_with_no_side_to_shift_to_keeps_its_rudder_amidships() {
+    fn a_held_ship_with_no_side_keeps_its_rudder_amidships() {
         // Held behind the stopped leader, lateral moves allowed, but pinned
         // to y = 100 by its band: the kinematic rule would not shift it, so
         // no heading is ordered (not a turn to port).
@@ -653,7 +653,7 @@ mod tests {
     }
 
     #[test]
-    fn at_half_second_steps_the_rule_caps_the_step_and_braking_sheds_a_dt() {
+    fn half_second_steps_cap_the_step_and_braking_sheds_a_dt() {
         // The leader at 4 m/s, its area's edge at 800 m; the follower 1 m
         // short at 2 m/s, dt = 0.5 s. Gipps in steps allows
         // 0.5 (−0.5 + √(0.25 + 4 (1 − 1 + 16))) = 3.758 m/s, the rule only
