@@ -83,6 +83,7 @@ impl PlacedArea {
 
     /// `r √(1 − u²)` at `u = η/s`: the depth where `|u| < 1` (NaN where
     /// `|u| > 1`).
+    #[inline(always)]
     fn depth_of_m(&self, u: f64) -> f64 {
         self.r_m * (1.0 - u * u).sqrt()
     }
@@ -120,8 +121,20 @@ impl PlacedArea {
         self.edge_or_level_bound_m(eta_m, own_s_m)
     }
 
+    /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, without its
+    /// screening test: the division is made for every ship. Nearly every
+    /// ship ahead of a follower in the forward query is within `s` across,
+    /// and there the test costs more than the division it would skip (in
+    /// the step's instruction counts); in the entry search, where many are
+    /// not, the screened form is the cheaper one.
+    #[inline(always)]
+    pub fn max_follower_bow_x_unscreened_m(&self, y_m: f64, own_s_m: f64) -> f64 {
+        self.edge_or_level_bound_m(y_m - self.y_m, own_s_m)
+    }
+
     /// The bound at `η = eta_m` across: behind the edge where `|η/s| < 1`,
     /// else level with the bow where `|η| < own_s_m`, else none.
+    #[inline(always)]
     fn edge_or_level_bound_m(&self, eta_m: f64, own_s_m: f64) -> f64 {
         let u = eta_m / self.s_m;
         if u.abs() < 1.0 {
@@ -134,11 +147,13 @@ impl PlacedArea {
     }
 
     /// The bound behind this area's edge at `u = η/s` (`|u| < 1`).
+    #[inline(always)]
     fn edge_bound_m(&self, u: f64) -> f64 {
         self.x_m - self.depth_of_m(u) - BOUNDARY_MARGIN_M
     }
 
     /// The bound of a follower that may not draw level with this bow.
+    #[inline(always)]
     fn level_bound_m(&self) -> f64 {
         self.x_m - BOUNDARY_MARGIN_M
     }
@@ -330,7 +345,9 @@ mod tests {
             let follower_y_m = y_m + across_m;
             let expected = bound_case_by_case(&a, follower_y_m, own_s_m).to_bits();
             let screened = a.max_follower_bow_x_m(follower_y_m, own_s_m);
+            let unscreened = a.max_follower_bow_x_unscreened_m(follower_y_m, own_s_m);
             proptest::prop_assert_eq!(screened.to_bits(), expected);
+            proptest::prop_assert_eq!(unscreened.to_bits(), expected);
         }
     }
 

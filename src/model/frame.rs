@@ -36,6 +36,7 @@ impl Heading {
     /// // Heading 0 leaves the offset as it is, to the bit.
     /// assert_eq!(Heading::ALONG_X.to_bow_frame(-7.5, 2.25), (-7.5, 2.25));
     /// ```
+    #[inline]
     pub fn to_bow_frame(&self, dx_m: f64, dy_m: f64) -> (f64, f64) {
         (
             self.cos * dx_m + self.sin * dy_m,

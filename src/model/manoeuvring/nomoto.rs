@@ -57,6 +57,7 @@ impl FirstOrder {
     /// assert!((rate - 0.0126424).abs() < 1e-7);
     /// assert!((dpsi - 0.0735759).abs() < 1e-7);
     /// ```
+    #[inline]
     pub fn step(&self, yaw_rate_per_s: f64, rudder_rad: f64, dt_s: f64) -> (f64, f64) {
         let target = self.k_per_s * rudder_rad;
         let decay = (-dt_s / self.t_s).exp();

@@ -10,7 +10,9 @@ use crate::scenario::Dynamics;
 
 /// How many of the two bows lie inside the other's area, for aligned areas
 /// (the kinematic model): only the ship behind can be inside the other's,
-/// and either when they are level.
+/// and either when they are level. Inlined into the pair loop, with the
+/// order of the two bows tested once.
+#[inline(always)]
 fn pair_intrudes(a: &GridItem, b: &GridItem) -> u64 {
     let inside =
         |bow: &GridItem, area: &GridItem| u64::from(area.area().contains(bow.x_m, bow.y_m));

@@ -10,9 +10,7 @@
 //! that has moved kept this one's bow out of its area.
 
 use super::grid::Grid;
-use super::kinematic::Move;
-use super::motion::MotionParams;
-use super::steered::SteeredMove;
+use super::motion::{MotionParams, Move, SteeredMove};
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
