@@ -13,22 +13,25 @@
 #
 # Each area runs in three passes, the later ones only on what the earlier
 # left alive (`--iterate`), so that most mutants cost one short build:
-#   1. nextest on the unit tests (`--lib`): one build of the library in
+#   1. the unit tests (`cargo test --lib`): one build of the library in
 #      test mode, and a few seconds of tests;
-#   2. nextest on every test (unit and integration), on what pass 1 left;
-#   3. the doc tests (`cargo test --doc`), which nextest does not run and
-#      which pin several hand-worked values, on what pass 2 left.
+#   2. the unit and integration tests (`--tests`), on what pass 1 left;
+#   3. the doc tests (`--doc`), which pin several hand-worked values, on
+#      what pass 2 left.
+# Passes 2 and 3 skip the unmutated baseline (pass 1 has built and passed
+# the tree) and give each mutant TIMEOUT seconds (default 900).
+# A sample of an area (every Nth mutant) estimates its missed share:
+#   AREA=observe tools/mutants.sh --shard 0/40 --sharding round-robin
 # What survives all three is missed; outcomes are in mutants.out/ (or the
 # folder given with -o): outcomes.json, missed.txt, caught.txt.
 #
 # Speed: the `mutants` profile (Cargo.toml) builds at opt-level 1 with
 # incremental compilation and no debug info: a mutant's build is what
 # costs, and the unit tests do not need the full optimisation. Needs
-# `cargo install cargo-mutants cargo-nextest --locked`.
+# `cargo install cargo-mutants --locked`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v cargo-mutants >/dev/null || { echo "cargo install cargo-mutants first" >&2; exit 2; }
-command -v cargo-nextest >/dev/null || { echo "cargo install cargo-nextest first" >&2; exit 2; }
 
 AREA=${AREA:-core}
 # Mutations that say nothing new, each excluded for a reason:
@@ -78,9 +81,10 @@ for a in "$@"; do
   fi
 done
 
+later=(--iterate --baseline skip --timeout "${TIMEOUT:-900}")
 echo "== pass 1: the unit tests"
-cargo mutants "${common[@]}" --test-tool nextest "$@" -- --lib || true
-echo "== pass 2: every test, on what pass 1 left"
-cargo mutants "${common[@]}" --test-tool nextest --iterate "$@" || true
+cargo mutants "${common[@]}" "$@" -- --lib || true
+echo "== pass 2: unit and integration tests, on what pass 1 left"
+cargo mutants "${common[@]}" "${later[@]}" "$@" -- --tests || true
 echo "== pass 3: the doc tests, on what pass 2 left"
-cargo mutants "${common[@]}" --test-tool cargo --iterate "$@" -- --doc || true
+cargo mutants "${common[@]}" "${later[@]}" "$@" -- --doc || true
