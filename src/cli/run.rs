@@ -82,6 +82,14 @@ pub fn exec(args: &RunArgs) -> Result<ExitCode> {
         );
         return Ok(ExitCode::from(3));
     }
+    if out.summary.stalled {
+        eprintln!(
+            "error: ships stalled in the window (see the stall above): the flow measured is not a \
+             capacity; see `stalls` in {}/summary.json",
+            dir.display()
+        );
+        return Ok(ExitCode::from(3));
+    }
     Ok(ExitCode::SUCCESS)
 }
 

@@ -229,14 +229,21 @@ fn run(args: &SweepArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-/// Exit code 3, said on stderr, when no run measured anything (no ship
-/// crossed its gate in the window); a warning when some did not.
+/// Exit code 3, said on stderr, when no run measured a flow (no ship
+/// crossed its gate in the window, or its ships stalled in it); a warning
+/// when some did not.
 fn measured(records: &[fairway::sweep::record::RunRecord], dir: &Path) -> ExitCode {
     let nothing = records.iter().filter(|r| r.metrics.crossings == 0).count();
-    if nothing > 0 && nothing == records.len() {
+    let stalled = records.iter().filter(|r| r.metrics.stalled).count();
+    let no_flow = records
+        .iter()
+        .filter(|r| r.metrics.crossings == 0 || r.metrics.stalled)
+        .count();
+    if no_flow > 0 && no_flow == records.len() {
         eprintln!(
-            "error: no run of the sweep measured anything (no ship crossed the gate in the \
-             window); see {}/runs.csv",
+            "error: no run of the sweep measured a flow ({nothing} with no ship across the gate \
+             in the window, {stalled} with ships stalled in it); see `crossings` and `stalled` \
+             in {}/runs.csv",
             dir.display()
         );
         return ExitCode::from(3);
@@ -245,6 +252,14 @@ fn measured(records: &[fairway::sweep::record::RunRecord], dir: &Path) -> ExitCo
         eprintln!(
             "warning: {nothing} of the {} runs measured nothing (no ship crossed the gate in the \
              window): their flow 0 is not a capacity; see `crossings` in {}/runs.csv",
+            records.len(),
+            dir.display()
+        );
+    }
+    if stalled > 0 {
+        eprintln!(
+            "warning: ships stalled in {stalled} of the {} runs: their flows are not capacities; \
+             see `stalled` in {}/runs.csv",
             records.len(),
             dir.display()
         );

@@ -151,6 +151,8 @@ pub const AIS_MIN_SOG_KN: Bounds = Bounds::closed(0.0, 60.0, "kn");
 pub const REPLAY_INTERVAL_S: Bounds = Bounds::closed(1.0, 86_400.0, "s");
 /// Interval of the time series.
 pub const INTERVAL_S: Bounds = Bounds::closed(1.0, 1_000_000.0, "s");
+/// The time without progress after which a ship has stopped.
+pub const STALL_AFTER_S: Bounds = Bounds::closed(10.0, 1_000_000.0, "s");
 /// Most intervals of a run's time series.
 pub const MAX_INTERVALS: f64 = 100_000.0;
 /// Poisson demand.

@@ -304,6 +304,9 @@ pub struct MeasureFile {
     pub relative_sample_s: Option<Spanned<f64>>,
     /// Interval of the time series, s; default 300.
     pub interval_s: Option<Spanned<f64>>,
+    /// A ship that advances less than a hundredth of its desired speed for
+    /// this long has stopped (a stall), s; default 300.
+    pub stall_after_s: Option<Spanned<f64>>,
 }
 
 /// `gate_chainage_m`: one gate or several.

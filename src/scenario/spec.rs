@@ -144,6 +144,9 @@ pub struct MeasureSpec {
     /// Interval of the time series (`timeseries.csv`), s: from the start
     /// of the run, the last one cut at its end.
     pub interval_s: f64,
+    /// A ship present that advances less than a hundredth of its desired
+    /// speed over this long has stopped (a stall), s.
+    pub stall_after_s: f64,
 }
 
 impl MeasureSpec {

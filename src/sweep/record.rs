@@ -191,6 +191,9 @@ pub struct RunMetrics {
     /// per unit area; the two differ for mixed lengths).
     #[serde(serialize_with = "display", deserialize_with = "number")]
     pub packing_reference_rs: f64,
+    /// Whether ships stalled in the window (`docs/simulator.md` §5
+    /// "Stalls"): the flow is then not a capacity.
+    pub stalled: bool,
 }
 
 impl RunMetrics {
@@ -294,9 +297,10 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 46);
+    /// assert_eq!(columns.len(), 47);
     /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
     /// assert_eq!((columns[44], columns[45]), ("queue_mean", "packing_reference_rs"));
+    /// assert_eq!(columns[46], "stalled");
     /// ```
     pub fn columns() -> &'static [&'static str] {
         crate::columns::of::<Self>()
@@ -531,7 +535,7 @@ pub(crate) mod tests {
     pub(crate) fn metrics() -> RunMetrics {
         let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
                     446,398,48,0,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
-                    0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03,0.851";
+                    0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03,0.851,false";
         csv::StringRecord::from(text.split(',').collect::<Vec<_>>())
             .deserialize(None)
             .unwrap()
@@ -561,7 +565,7 @@ pub(crate) mod tests {
         let text = String::from_utf8(bytes.clone()).unwrap();
         // Display, not an exponent, and 25 rather than 25.0.
         assert!(text.contains(",0.0000001,50,"), "{text}");
-        assert!(text.ends_with(",9.5,0.03,0.851\n"), "{text}");
+        assert!(text.ends_with(",9.5,0.03,0.851,false\n"), "{text}");
         assert!(text.contains("\n3,1,earliest,0,7,25,250,"), "{text}");
         assert_eq!(
             parse_csv(&bytes, &sweep_header()).unwrap(),

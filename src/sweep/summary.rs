@@ -62,6 +62,9 @@ pub struct GridSummary {
     pub intrusions: u64,
     /// Hard stops summed over the replicates.
     pub hard_stops: u64,
+    /// Replicates whose ships stalled in the window: their flows are not
+    /// capacities.
+    pub stalled_runs: u64,
 }
 
 impl GridSummary {
@@ -115,6 +118,7 @@ pub fn summarize(records: &[RunRecord]) -> Vec<GridSummary> {
                 saturated_runs: group.iter().filter(|r| r.metrics.saturated).count() as u64,
                 intrusions: group.iter().map(|r| r.metrics.intrusions).sum(),
                 hard_stops: group.iter().map(|r| r.metrics.hard_stops).sum(),
+                stalled_runs: group.iter().filter(|r| r.metrics.stalled).count() as u64,
             }
         })
         .collect()
@@ -134,6 +138,7 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
     header.push("saturated_runs".into());
     header.push("intrusions".into());
     header.push("hard_stops".into());
+    header.push("stalled_runs".into());
     let mut writer = csv::Writer::from_writer(Vec::new());
     writer.write_record(&header)?;
     for row in rows {
@@ -151,6 +156,7 @@ pub fn csv_bytes(axis_keys: &[String], rows: &[GridSummary]) -> Result<Vec<u8>, 
         cells.push(row.saturated_runs.to_string());
         cells.push(row.intrusions.to_string());
         cells.push(row.hard_stops.to_string());
+        cells.push(row.stalled_runs.to_string());
         writer.write_record(&cells)?;
     }
     writer

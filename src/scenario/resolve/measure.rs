@@ -17,6 +17,11 @@ pub const DEFAULT_RELATIVE_SAMPLE_S: f64 = 60.0;
 /// Default interval of the time series, s.
 pub const DEFAULT_INTERVAL_S: f64 = 300.0;
 
+/// Default time without progress after which a ship has stopped, s: five
+/// minutes, in which a ship of any length at its desired speed sails
+/// several of its areas.
+pub const DEFAULT_STALL_AFTER_S: f64 = 300.0;
+
 pub(super) fn time(file: &ScenarioFile, ctx: &Ctx) -> Result<TimeSpec, ScenarioError> {
     let t = &file.time;
     let spec = TimeSpec {
@@ -154,6 +159,12 @@ pub(super) fn measure(
             None => DEFAULT_INTERVAL_S
                 .max((time.warmup_h + time.measure_h) * SECONDS_PER_HOUR / domain::MAX_INTERVALS),
         },
+        stall_after_s: m
+            .stall_after_s
+            .as_ref()
+            .map(|v| ctx.within(v, "measure.stall_after_s", domain::STALL_AFTER_S))
+            .transpose()?
+            .unwrap_or(DEFAULT_STALL_AFTER_S),
     };
     Ok((spec, gates_m))
 }

@@ -38,6 +38,7 @@ use crate::sim::measure::region::RegionSums;
 use crate::sim::measure::relative::{self, RelativePosition};
 use crate::sim::measure::series::{IntervalSums, interval_of};
 use crate::sim::measure::ships::{QueueSamples, Records, ShipCrossing, ShipRecord};
+use crate::sim::measure::stalls::StallWatch;
 
 /// How far ahead of the place where its band runs out a ship starts to
 /// merge, beyond the stretch it needs to shift across: in the fleet's
@@ -108,6 +109,7 @@ pub struct Simulation {
     records: Records,
     queue_samples: QueueSamples,
     series: Vec<IntervalSums>,
+    stalls: StallWatch,
 }
 
 fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
@@ -218,6 +220,11 @@ impl Simulation {
             other_gate_times_s: vec![Vec::new(); scenario.gates_m.len().saturating_sub(1)],
             region: RegionSums::default(),
             relative: Vec::new(),
+            stalls: StallWatch::new(
+                scenario.measure.stall_after_s,
+                scenario.time.dt_s,
+                scenario.first_reach_s(),
+            ),
             next_relative_s: scenario.measure.window_start_s,
             records: Records::default(),
             queue_samples: QueueSamples::default(),
@@ -346,6 +353,11 @@ impl Simulation {
     /// Relative-position samples so far.
     pub fn relative_positions(&self) -> &[RelativePosition] {
         &self.relative
+    }
+
+    /// The stalls seen so far (ships that made no progress).
+    pub fn stall_watch(&self) -> &StallWatch {
+        &self.stalls
     }
 
     /// The record of every ship that has entered, in order of entry.
@@ -655,6 +667,8 @@ impl Simulation {
     }
 
     fn measure(&mut self, t1_s: f64) {
+        let last_crossing_s = self.crossings.last().map(|c| c.t_s);
+        self.stalls.observe(t1_s, &self.ships, last_crossing_s);
         let spec = self.scenario.measure;
         let waiting = self.queue.len();
         let interval = self.interval_mut(t1_s);

@@ -1,9 +1,10 @@
 //! Measurement (`docs/simulator.md` §5), as traffic engineering does it: a gate
 //! line for flow and headways, a region for density and space-mean speed,
-//! the saturation flag, and relative positions of followers.
+//! the saturation flag, relative positions of followers, and stalls.
 
 pub mod gate;
 pub mod region;
 pub mod relative;
 pub mod series;
 pub mod ships;
+pub mod stalls;

@@ -4,12 +4,13 @@
 use crate::model::traffic::packing::HEX_PACKING_NUMBER;
 use crate::model::traffic::theory::bank_overhang_warning;
 use crate::model::units::{M2_PER_KM2, SECONDS_PER_HOUR};
-use crate::scenario::{DemandModel, Direction, Scenario};
+use crate::scenario::{DemandModel, Direction, MeasureSpec, Scenario};
 use crate::sim::engine::Simulation;
 use crate::sim::measure::gate::gate_flow;
 use crate::sim::measure::region::kv_ships_per_h;
 use crate::sim::measure::series::{GateIntervalRow, gate_interval_rows, interval_rows};
 use crate::sim::measure::ships::{GateCrossing, LevelOfService, QueueTheory};
+use crate::sim::measure::stalls::Stall;
 
 use super::driver::RunOutput;
 use super::summary::{
@@ -134,6 +135,22 @@ pub(super) fn run_warnings(
     warnings
 }
 
+/// What a stall says: where and when ships stopped, and whether that was
+/// in the window, whose flow it then makes no capacity.
+pub(super) fn stall_warning(s: &Stall, spec: &MeasureSpec) -> String {
+    let ships = if s.ships == 1 { "ship" } else { "ships" };
+    let when = if s.overlaps(spec.window_start_s, spec.window_end_s) {
+        "in the window: the flow measured is that of a locked fairway, not a capacity"
+    } else {
+        "before the window, which it leaves alone"
+    };
+    format!(
+        "stall: {} {ships} stopped, the foremost at {:.0} m, from {:.0} s to {:.0} s (no progress \
+             for measure.stall_after_s = {:.0} s), {when}",
+        s.ships, s.chainage_m, s.from_s, s.to_s, spec.stall_after_s
+    )
+}
+
 /// The gates of a run: the first from its crossings, the others from their
 /// times; each beside the strip capacity of its section.
 pub(super) fn gate_summaries(
@@ -232,6 +249,24 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
             los.still_queued, los.arrivals
         ));
     }
+    // At the fairway's chainage: the up ships sail a mirrored waterway.
+    let length_m = scenario.fairway.length_m;
+    let stalls: Vec<Stall> = sim
+        .stall_watch()
+        .stalls(direction.label())
+        .into_iter()
+        .map(|s| match direction {
+            Direction::Down => s,
+            Direction::Up => Stall {
+                chainage_m: length_m - s.chainage_m,
+                ..s
+            },
+        })
+        .collect();
+    warnings.extend(stalls.iter().map(|s| stall_warning(s, &spec)));
+    let stalled = stalls
+        .iter()
+        .any(|s| s.overlaps(spec.window_start_s, spec.window_end_s));
     let summary = RunSummary {
         name: scenario.name.clone(),
         seed: scenario.seed,
@@ -281,6 +316,8 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         relative_samples: sim.relative_positions().len() as u64,
         warnings,
         measured_nothing: gate.crossings == 0,
+        stalls,
+        stalled,
         steps,
         ship_updates: counters.ship_updates,
         level_of_service,

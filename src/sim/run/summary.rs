@@ -2,6 +2,7 @@
 //! theory (`docs/simulator.md` §5); the fields are the JSON of
 //! `summary.json`.
 
+use crate::sim::measure::stalls::Stall;
 use serde::Serialize;
 
 use crate::model::traffic::theory::CapacityTheory;
@@ -152,6 +153,12 @@ pub struct RunSummary {
     /// No ship crossed the gate in the window: the run measured nothing
     /// (the command then exits with code 3).
     pub measured_nothing: bool,
+    /// Ships that stopped in the fairway (`docs/simulator.md` §5
+    /// "Stalls"): where, from when to when, how many; empty when none.
+    pub stalls: Vec<Stall>,
+    /// A stall overlapped the window: the flow measured is that of a
+    /// locked fairway, not a capacity (the command then exits with code 3).
+    pub stalled: bool,
     /// Steps simulated.
     pub steps: u64,
     /// Ship-updates (ship-steps) simulated.

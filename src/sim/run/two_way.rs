@@ -101,6 +101,8 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
         relative_samples: d.relative_samples + u.relative_samples,
         warnings,
         measured_nothing: d.measured_nothing || u.measured_nothing,
+        stalls: [d.stalls.as_slice(), &u.stalls].concat(),
+        stalled: d.stalled || u.stalled,
         steps: d.steps,
         ship_updates: d.ship_updates + u.ship_updates,
         fairway_length_m: d.fairway_length_m,

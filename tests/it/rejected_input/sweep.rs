@@ -93,7 +93,8 @@ fn a_sweep_that_measured_nothing_exits_3() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
     assert!(
-        stderr.contains("error: no run of the sweep measured anything"),
+        stderr
+            .contains("error: no run of the sweep measured a flow (1 with no ship across the gate"),
         "{stderr}"
     );
     assert!(dir.path().join("out/runs.csv").exists());

@@ -1,0 +1,306 @@
+//! Stalls: ships in the fairway that make no progress (`docs/simulator.md`
+//! §5 "Stalls"). A run whose ships lock (in a bend, at a narrowing, in a
+//! wind) still lets a few ships cross the gate, and its flow would pass for
+//! a capacity; a stall says instead where and when ships stood still.
+//!
+//! A ship has stopped when its bow has advanced less than
+//! [`STALL_SPEED_FRACTION`] of its desired speed over the last
+//! `stall_after_s`: less than 12.9 m in 5 minutes for a 25 m ship at its
+//! median 8.37 kn. Ships stopped are a stall only while the flow has
+//! stopped too: no ship crossed the gate over the same time. A queue in the
+//! fairway that still discharges past the gate (ships waiting to merge at
+//! a narrowing, say) is the bottleneck's flow, not a stall.
+//!
+//! The ships are looked at every tenth of `stall_after_s` (and at least
+//! every step), so the times are known to that: a ship has stopped at a
+//! look when its bow has advanced less than that since the last look at
+//! least `stall_after_s` before. A stall lasts from the start of that
+//! stretch for the first of its ships to the last look at which one was
+//! still stopped and the gate still had no crossing.
+
+use std::collections::{HashMap, VecDeque};
+
+use serde::Serialize;
+
+use crate::fleet::ship::Ship;
+
+/// A ship whose average speed over the stall time is below this share of
+/// its desired speed has stopped.
+pub const STALL_SPEED_FRACTION: f64 = 0.01;
+
+/// How many looks at the ships a stall time holds.
+pub const LOOKS_PER_STALL_TIME: f64 = 10.0;
+
+/// Ships stopped in the fairway over one stretch of time.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Stall {
+    /// The direction's label: `"down"`, or `"up"` on a two-way fairway.
+    pub direction: &'static str,
+    /// Chainage of the foremost stopped ship's bow when the most ships were
+    /// stopped, m (in a run's summary, along the fairway from its down
+    /// entrance, for the up ships too).
+    pub chainage_m: f64,
+    /// When the first of its ships last made progress, s.
+    pub from_s: f64,
+    /// The last look at which a ship was still stopped, s.
+    pub to_s: f64,
+    /// The most ships stopped at once.
+    pub ships: u64,
+}
+
+impl Stall {
+    /// Whether the stall and the window `[start_s, end_s]` overlap.
+    pub fn overlaps(&self, start_s: f64, end_s: f64) -> bool {
+        self.from_s <= end_s && self.to_s >= start_s
+    }
+}
+
+/// What the watch keeps of one ship: its bow at the recent looks (oldest
+/// first, back to the last look at least the stall time ago), and since
+/// when it has been stopped.
+#[derive(Debug, Clone, Default)]
+struct Track {
+    looks: VecDeque<(f64, f64)>,
+    stopped_since_s: Option<f64>,
+}
+
+/// Watches the ships of one simulation for stalls.
+#[derive(Debug, Clone)]
+pub struct StallWatch {
+    after_s: f64,
+    first_reach_s: f64,
+    look_every_s: f64,
+    next_look_s: f64,
+    tracks: HashMap<u64, Track>,
+    current: Option<Stall>,
+    stalls: Vec<Stall>,
+}
+
+impl StallWatch {
+    /// A watch for ships that make no progress for `after_s`, looked at
+    /// every tenth of it and at least every step of `dt_s`, on a fairway
+    /// whose gate the first ship can reach at `first_reach_s`.
+    pub fn new(after_s: f64, dt_s: f64, first_reach_s: f64) -> Self {
+        let look_every_s = (after_s / LOOKS_PER_STALL_TIME).max(dt_s);
+        Self {
+            after_s,
+            first_reach_s,
+            look_every_s,
+            next_look_s: look_every_s,
+            tracks: HashMap::new(),
+            current: None,
+            stalls: Vec::new(),
+        }
+    }
+
+    /// Looks at `ships` at time `t_s`, if a look is due; the last ship
+    /// crossed the gate at `last_crossing_s` (`None` if none has: the flow
+    /// is then taken to have stopped from when the first ship could have
+    /// crossed).
+    pub fn observe(&mut self, t_s: f64, ships: &[Ship], last_crossing_s: Option<f64>) {
+        if t_s < self.next_look_s {
+            return;
+        }
+        self.next_look_s = t_s + self.look_every_s;
+        let last_crossing_s = last_crossing_s.unwrap_or(self.first_reach_s);
+        let window_start_s = t_s - self.after_s;
+        let (mut stopped, mut foremost_m, mut since_s) = (0, f64::NEG_INFINITY, f64::INFINITY);
+        for ship in ships {
+            let track = self.tracks.entry(ship.id).or_default();
+            // Keep the last look at or before the window's start, and after.
+            while track
+                .looks
+                .get(1)
+                .is_some_and(|&(t, _)| t <= window_start_s)
+            {
+                track.looks.pop_front();
+            }
+            let then = track.looks.front().filter(|&&(t, _)| t <= window_start_s);
+            let least_m = STALL_SPEED_FRACTION * ship.desired_speed_mps * self.after_s;
+            match then {
+                Some(&(then_s, then_x_m)) if ship.x_m - then_x_m < least_m => {
+                    let since = *track.stopped_since_s.get_or_insert(then_s);
+                    stopped += 1;
+                    foremost_m = foremost_m.max(ship.x_m);
+                    since_s = since_s.min(since);
+                }
+                _ => track.stopped_since_s = None,
+            }
+            track.looks.push_back((t_s, ship.x_m));
+        }
+        // The ships that have left were not looked at now.
+        self.tracks
+            .retain(|_, track| track.looks.back().is_some_and(|&(t, _)| t == t_s));
+        if stopped == 0 || t_s - last_crossing_s < self.after_s {
+            self.stalls.extend(self.current.take());
+            return;
+        }
+        let stall = self.current.get_or_insert(Stall {
+            direction: "down",
+            chainage_m: foremost_m,
+            from_s: since_s,
+            to_s: t_s,
+            ships: stopped,
+        });
+        stall.to_s = t_s;
+        stall.from_s = stall.from_s.min(since_s);
+        if stopped >= stall.ships {
+            stall.ships = stopped;
+            stall.chainage_m = foremost_m;
+        }
+    }
+
+    /// Every stall seen, in time order, the one still going on included,
+    /// labelled with the simulation's `direction`.
+    pub fn stalls(&self, direction: &'static str) -> Vec<Stall> {
+        self.stalls
+            .iter()
+            .chain(&self.current)
+            .map(|s| Stall { direction, ..*s })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Ships at `xs` (bows, m), ids 0, 1, …, all at 5 m/s desired.
+    fn ships(xs: &[f64]) -> Vec<Ship> {
+        xs.iter()
+            .enumerate()
+            .map(|(i, &x)| Ship::for_tests(i as u64, x, 5.0))
+            .collect()
+    }
+
+    #[test]
+    fn ships_that_keep_moving_never_stall() {
+        // 100 s stall time: looks every 10 s; each ship 5 m/s · 10 s ahead.
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=100 {
+            let t = k as f64 * 10.0;
+            watch.observe(
+                t,
+                &ships(&[1000.0 + 50.0 * t / 10.0, 500.0 + 50.0 * t / 10.0]),
+                None,
+            );
+        }
+        assert!(watch.stalls("down").is_empty());
+    }
+
+    #[test]
+    fn a_ship_standing_still_stalls_from_its_last_progress() {
+        // Ship 0 moves until t = 200 s and then stands at 2000 m; ship 1
+        // keeps going. With a 100 s stall time and 5 m/s, progress means 5 m.
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=60 {
+            let t = k as f64 * 10.0;
+            let x0 = if t <= 200.0 { 1000.0 + 5.0 * t } else { 2000.0 };
+            watch.observe(t, &ships(&[x0, 5.0 * t]), None);
+        }
+        let stalls = watch.stalls("down");
+        assert_eq!(stalls.len(), 1, "{stalls:?}");
+        let s = stalls[0];
+        // Last progress at 200 s; stopped from the look at 300 s to the end.
+        assert_eq!((s.from_s, s.to_s, s.ships), (200.0, 600.0, 1));
+        assert_eq!(s.chainage_m, 2000.0);
+        assert_eq!(s.direction, "down");
+        assert!(s.overlaps(550.0, 700.0) && s.overlaps(0.0, 200.0));
+        assert!(!s.overlaps(601.0, 700.0) && !s.overlaps(0.0, 199.0));
+    }
+
+    #[test]
+    fn a_stall_ends_when_its_ships_move_again_and_counts_the_most() {
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        let mut t = 0.0;
+        let mut look = |xs: &[f64], watch: &mut StallWatch| {
+            t += 10.0;
+            watch.observe(t, &ships(xs), None);
+        };
+        // Both stand still at 800 m and 600 m for 200 s (looks 10–200 s).
+        for _ in 0..20 {
+            look(&[800.0, 600.0], &mut watch);
+        }
+        // Then ship 0 moves on and ship 1 stays for 100 s more.
+        for k in 1..=10 {
+            look(&[800.0 + 50.0 * k as f64, 600.0], &mut watch);
+        }
+        // Then both move.
+        for k in 1..=10 {
+            look(
+                &[1300.0 + 50.0 * k as f64, 600.0 + 50.0 * k as f64],
+                &mut watch,
+            );
+        }
+        let stalls = watch.stalls("down");
+        assert_eq!(stalls.len(), 1, "{stalls:?}");
+        let s = stalls[0];
+        // First seen at 10 s; stopped from the look at 110 s; both until
+        // 200 s; ship 1 alone until 300 s; gone at 310 s.
+        assert_eq!((s.from_s, s.to_s, s.ships), (10.0, 300.0, 2));
+        assert_eq!(s.chainage_m, 800.0);
+        assert_eq!(watch.stalls("up")[0].direction, "up");
+    }
+
+    #[test]
+    fn ships_stopped_while_the_gate_still_counts_are_a_queue() {
+        // Ship 0 stands at 2000 m from the start; a ship crosses the gate
+        // every 60 s until 400 s, then none: stopped from 100 s on, but a
+        // stall only once the gate has had no crossing for 100 s (500 s).
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=80 {
+            let t = k as f64 * 10.0;
+            let last_crossing_s = (t.min(400.0) / 60.0).floor() * 60.0;
+            watch.observe(t, &ships(&[2000.0]), Some(last_crossing_s));
+        }
+        let stalls = watch.stalls("down");
+        assert_eq!(stalls.len(), 1, "{stalls:?}");
+        // Stopped since the first look (10 s); the stall seen from 500 s.
+        assert_eq!((stalls[0].from_s, stalls[0].to_s), (10.0, 800.0));
+        // With crossings to the end, none.
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=80 {
+            let t = k as f64 * 10.0;
+            watch.observe(t, &ships(&[2000.0]), Some((t / 60.0).floor() * 60.0));
+        }
+        assert!(watch.stalls("down").is_empty());
+        // Before any crossing, from when the first ship could cross (600 s).
+        let mut watch = StallWatch::new(100.0, 1.0, 600.0);
+        for k in 1..=80 {
+            watch.observe(k as f64 * 10.0, &ships(&[2000.0]), None);
+        }
+        let stalls = watch.stalls("down");
+        assert_eq!((stalls[0].from_s, stalls[0].to_s), (10.0, 800.0));
+        let mut watch = StallWatch::new(100.0, 1.0, 750.0);
+        for k in 1..=80 {
+            watch.observe(k as f64 * 10.0, &ships(&[2000.0]), None);
+        }
+        assert!(watch.stalls("down").is_empty());
+    }
+
+    #[test]
+    fn a_creeping_ship_below_a_hundredth_of_its_speed_stalls() {
+        // 0.04 m/s against 5 m/s desired: 4 m in 100 s, less than 5 m.
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=30 {
+            let t = k as f64 * 10.0;
+            watch.observe(t, &ships(&[1000.0 + 0.04 * t]), None);
+        }
+        assert_eq!(watch.stalls("down").len(), 1);
+        // 0.06 m/s: 6 m in 100 s, progress.
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=30 {
+            let t = k as f64 * 10.0;
+            watch.observe(t, &ships(&[1000.0 + 0.06 * t]), None);
+        }
+        assert!(watch.stalls("down").is_empty());
+    }
+
+    #[test]
+    fn looks_are_a_tenth_of_the_stall_time_or_a_step() {
+        let watch = StallWatch::new(300.0, 1.0, 0.0);
+        assert_eq!(watch.look_every_s, 30.0);
+        let watch = StallWatch::new(300.0, 60.0, 0.0);
+        assert_eq!(watch.look_every_s, 60.0);
+    }
+}

@@ -1,0 +1,165 @@
+//! Stalls: a fairway whose ships lock is never reported as a capacity. The
+//! run names where and when ships stopped, lists it in `summary.json`,
+//! marks the sweep's records, and exits with code 3; a fairway that flows,
+//! with a queue in it or not, has no stall.
+
+use super::common::fairway;
+
+const GRIDLOCK: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/gridlock-bend.toml"
+);
+
+fn summary(dir: &std::path::Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn a_locked_bend_exits_3_naming_where_ships_stopped() {
+    let root = tempfile::tempdir().unwrap();
+    let out_dir = root.path().join("out");
+    let out = fairway(&["run", GRIDLOCK, "--out", out_dir.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(3), "{stderr}");
+    assert!(stderr.contains("ships stalled in the window"), "{stderr}");
+    let warning = stdout
+        .lines()
+        .find(|l| l.contains("stall: "))
+        .unwrap_or_else(|| panic!("{stdout}"));
+    assert!(
+        warning.contains("21 ships stopped") && warning.contains("in the window"),
+        "{warning}"
+    );
+    let s = summary(&out_dir);
+    assert_eq!(s["stalled"], true);
+    assert_eq!(
+        s["measured_nothing"], false,
+        "ships crossed before the lock"
+    );
+    let stalls = s["stalls"].as_array().unwrap();
+    assert_eq!(stalls.len(), 1, "{stalls:?}");
+    let stall = &stalls[0];
+    // The bend's arc runs from chainage 7 732 m to 8 256 m; the ships stop
+    // in it, and stay stopped to the end of the run (12 600 s).
+    let chainage_m = stall["chainage_m"].as_f64().unwrap();
+    assert!((7732.0..=8256.0).contains(&chainage_m), "{stall}");
+    assert_eq!(stall["to_s"].as_f64().unwrap(), 12_600.0);
+    let from_s = stall["from_s"].as_f64().unwrap();
+    assert!(from_s < 12_600.0 - 300.0, "{stall}");
+    // Every ship present at the end is stopped in the lock.
+    assert_eq!(stall["ships"], s["ships_present"], "{stall}");
+    assert_eq!(stall["direction"], "down");
+}
+
+#[test]
+fn a_longer_stall_time_sees_the_lock_later_or_not() {
+    let root = tempfile::tempdir().unwrap();
+    let dir = |name: &str| root.path().join(name);
+    let short = dir("short");
+    fairway(&["run", GRIDLOCK, "--out", short.to_str().unwrap()]);
+    // Longer than the whole run: no ship can be stopped for that long.
+    let never = dir("never");
+    let out = fairway(&[
+        "run",
+        GRIDLOCK,
+        "--out",
+        never.to_str().unwrap(),
+        "--set",
+        "measure.stall_after_s=20000",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&never);
+    assert_eq!(s["stalls"].as_array().unwrap().len(), 0);
+    assert_eq!(s["stalled"], false);
+    // Twice the default: the same lock, found from the same last progress.
+    let long = dir("long");
+    fairway(&[
+        "run",
+        GRIDLOCK,
+        "--out",
+        long.to_str().unwrap(),
+        "--set",
+        "measure.stall_after_s=600",
+    ]);
+    let (a, b) = (&summary(&short)["stalls"][0], &summary(&long)["stalls"][0]);
+    assert_eq!(a["ships"], b["ships"]);
+    assert!(b["from_s"].as_f64() >= a["from_s"].as_f64(), "{a} {b}");
+}
+
+#[test]
+fn a_queue_discharging_through_a_narrowing_is_no_stall() {
+    // Ships wait in the fairway to merge at the narrowing, some for more
+    // than five minutes, while the gate past it counts ships all along.
+    let root = tempfile::tempdir().unwrap();
+    let out_dir = root.path().join("out");
+    let scenario = concat!(env!("CARGO_MANIFEST_DIR"), "/scenarios/narrowing.toml");
+    let out = fairway(&["run", scenario, "--out", out_dir.to_str().unwrap()]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let s = summary(&out_dir);
+    assert_eq!(s["stalls"].as_array().unwrap().len(), 0, "{}", s["stalls"]);
+    assert_eq!(s["stalled"], false);
+}
+
+#[test]
+fn a_sweep_marks_its_stalled_runs() {
+    let root = tempfile::tempdir().unwrap();
+    let scenario = root.path().join("bends.toml");
+    let text = std::fs::read_to_string(GRIDLOCK).unwrap()
+        + "\n[sweep]\nreplicates = 1\n\n[sweep.axes]\n\"fairway.bend_radius_m\" = [1000.0, 20000.0]\n";
+    std::fs::write(&scenario, text).unwrap();
+    let out_dir = root.path().join("out");
+    let out = fairway(&[
+        "sweep",
+        scenario.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    // One of the two runs flows: the sweep measured, and warns.
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("ships stalled in 1 of the 2 runs"),
+        "{stderr}"
+    );
+    let mut runs = csv::Reader::from_path(out_dir.join("runs.csv")).unwrap();
+    let header = runs.headers().unwrap().clone();
+    let radius = header
+        .iter()
+        .position(|h| h == "fairway.bend_radius_m")
+        .unwrap();
+    let stalled = header.iter().position(|h| h == "stalled").unwrap();
+    let mut seen: Vec<(String, String)> = runs
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            (r[radius].to_string(), r[stalled].to_string())
+        })
+        .collect();
+    seen.sort();
+    assert_eq!(
+        seen,
+        [
+            ("1000.0".to_string(), "true".to_string()),
+            ("20000.0".to_string(), "false".to_string())
+        ]
+    );
+    let mut summary = csv::Reader::from_path(out_dir.join("summary.csv")).unwrap();
+    let header = summary.headers().unwrap().clone();
+    let column = header.iter().position(|h| h == "stalled_runs").unwrap();
+    let counts: Vec<String> = summary
+        .records()
+        .map(|r| r.unwrap()[column].to_string())
+        .collect();
+    assert_eq!(counts.iter().filter(|c| *c == "1").count(), 1, "{counts:?}");
+}
