@@ -20,8 +20,10 @@
 #      what pass 2 left.
 # Passes 2 and 3 skip the unmutated baseline (pass 1 has built and passed
 # the tree) and give each mutant TIMEOUT seconds (default 900).
-# A sample of an area (every Nth mutant) estimates its missed share:
-#   AREA=observe tools/mutants.sh --shard 0/40 --sharding round-robin
+# A sample of an area (every Nth mutant) estimates its missed share;
+# --in-place mutates the tree itself (use a worktree of its own), so that
+# the build is incremental instead of a copy built from scratch each pass:
+#   AREA=observe tools/mutants.sh --in-place --shard 0/40 --sharding round-robin
 # What survives all three is missed; outcomes are in mutants.out/ (or the
 # folder given with -o): outcomes.json, missed.txt, caught.txt.
 #
@@ -73,7 +75,9 @@ args=()
 for f in $files; do args+=(-f "$f"); done
 set +f
 common=("${args[@]}" "${excludes[@]}" "${exclude_re[@]}" --profile mutants
-  --jobs "${JOBS:-1}" --minimum-test-timeout 60)
+  --minimum-test-timeout 60)
+# Parallel build folders (JOBS=2) only when not mutating in place.
+[[ -n "${JOBS:-}" ]] && common+=(--jobs "$JOBS")
 
 for a in "$@"; do
   if [[ "$a" == "--list" ]]; then

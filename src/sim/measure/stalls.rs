@@ -12,13 +12,16 @@
 //! a narrowing, say) is the bottleneck's flow, not a stall.
 //!
 //! The ships are looked at every tenth of `stall_after_s` (and at least
-//! every step), so the times are known to that: a ship has stopped at a
-//! look when its bow has advanced less than that since the last look at
-//! least `stall_after_s` before. A stall lasts from the start of that
-//! stretch for the first of its ships to the last look at which one was
+//! every step), so the times are known to that. At each look a ship whose
+//! bow is that far ahead of where it last made progress has made progress
+//! again; one that has not for `stall_after_s` has stopped. (A ship
+//! creeping at less than a hundredth of its desired speed makes progress
+//! every so often, and is stopped in between.) A stall lasts from when the
+//! first of its ships last made progress to the last look at which one was
 //! still stopped and the gate still had no crossing.
 
-use std::collections::{HashMap, VecDeque};
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use serde::Serialize;
 
@@ -55,13 +58,11 @@ impl Stall {
     }
 }
 
-/// What the watch keeps of one ship: its bow at the recent looks (oldest
-/// first, back to the last look at least the stall time ago), and since
-/// when it has been stopped.
-#[derive(Debug, Clone, Default)]
-struct Track {
-    looks: VecDeque<(f64, f64)>,
-    stopped_since_s: Option<f64>,
+/// Where a ship last made progress: its bow then, and the time.
+#[derive(Debug, Clone, Copy)]
+struct Progress {
+    x_m: f64,
+    t_s: f64,
 }
 
 /// Watches the ships of one simulation for stalls.
@@ -71,9 +72,31 @@ pub struct StallWatch {
     first_reach_s: f64,
     look_every_s: f64,
     next_look_s: f64,
-    tracks: HashMap<u64, Track>,
+    /// By ship id; a ship not looked at in the last look has left.
+    progress: HashMap<u64, (Progress, f64), BuildHasherDefault<IdHasher>>,
     current: Option<Stall>,
     stalls: Vec<Stall>,
+}
+
+/// The ships' ids are distinct integers handed out in order: they are
+/// their own hash.
+#[derive(Debug, Clone, Copy, Default)]
+struct IdHasher(u64);
+
+impl Hasher for IdHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 << 8) | u64::from(b);
+        }
+    }
+
+    fn write_u64(&mut self, id: u64) {
+        self.0 = id;
+    }
 }
 
 impl StallWatch {
@@ -87,7 +110,7 @@ impl StallWatch {
             first_reach_s,
             look_every_s,
             next_look_s: look_every_s,
-            tracks: HashMap::new(),
+            progress: HashMap::default(),
             current: None,
             stalls: Vec::new(),
         }
@@ -103,34 +126,22 @@ impl StallWatch {
         }
         self.next_look_s = t_s + self.look_every_s;
         let last_crossing_s = last_crossing_s.unwrap_or(self.first_reach_s);
-        let window_start_s = t_s - self.after_s;
         let (mut stopped, mut foremost_m, mut since_s) = (0, f64::NEG_INFINITY, f64::INFINITY);
         for ship in ships {
-            let track = self.tracks.entry(ship.id).or_default();
-            // Keep the last look at or before the window's start, and after.
-            while track
-                .looks
-                .get(1)
-                .is_some_and(|&(t, _)| t <= window_start_s)
-            {
-                track.looks.pop_front();
-            }
-            let then = track.looks.front().filter(|&&(t, _)| t <= window_start_s);
             let least_m = STALL_SPEED_FRACTION * ship.desired_speed_mps * self.after_s;
-            match then {
-                Some(&(then_s, then_x_m)) if ship.x_m - then_x_m < least_m => {
-                    let since = *track.stopped_since_s.get_or_insert(then_s);
-                    stopped += 1;
-                    foremost_m = foremost_m.max(ship.x_m);
-                    since_s = since_s.min(since);
-                }
-                _ => track.stopped_since_s = None,
+            let now = Progress { x_m: ship.x_m, t_s };
+            let (last, looked_s) = self.progress.entry(ship.id).or_insert((now, t_s));
+            *looked_s = t_s;
+            if ship.x_m - last.x_m >= least_m {
+                *last = now;
+            } else if t_s - last.t_s >= self.after_s {
+                stopped += 1;
+                foremost_m = foremost_m.max(ship.x_m);
+                since_s = since_s.min(last.t_s);
             }
-            track.looks.push_back((t_s, ship.x_m));
         }
         // The ships that have left were not looked at now.
-        self.tracks
-            .retain(|_, track| track.looks.back().is_some_and(|&(t, _)| t == t_s));
+        self.progress.retain(|_, (_, looked_s)| *looked_s == t_s);
         if stopped == 0 || t_s - last_crossing_s < self.after_s {
             self.stalls.extend(self.current.take());
             return;
@@ -279,21 +290,39 @@ mod tests {
     }
 
     #[test]
-    fn a_creeping_ship_below_a_hundredth_of_its_speed_stalls() {
-        // 0.04 m/s against 5 m/s desired: 4 m in 100 s, less than 5 m.
+    fn a_creeping_ship_is_stopped_between_its_progress() {
+        // 0.04 m/s against 5 m/s desired: 5 m of progress takes 125 s, more
+        // than the stall time of 100 s. From its first look (10 s) it is
+        // stopped at the looks of 110–130 s, makes progress at 140 s, and
+        // is stopped again from 240 s to 260 s, and so on.
         let mut watch = StallWatch::new(100.0, 1.0, 0.0);
         for k in 1..=30 {
             let t = k as f64 * 10.0;
             watch.observe(t, &ships(&[1000.0 + 0.04 * t]), None);
         }
-        assert_eq!(watch.stalls("down").len(), 1);
-        // 0.06 m/s: 6 m in 100 s, progress.
+        let spans: Vec<(f64, f64)> = watch
+            .stalls("down")
+            .iter()
+            .map(|s| (s.from_s, s.to_s))
+            .collect();
+        assert_eq!(spans, [(10.0, 130.0), (140.0, 260.0)]);
+        // 0.06 m/s: 5 m in under 100 s, always progress.
         let mut watch = StallWatch::new(100.0, 1.0, 0.0);
         for k in 1..=30 {
             let t = k as f64 * 10.0;
             watch.observe(t, &ships(&[1000.0 + 0.06 * t]), None);
         }
         assert!(watch.stalls("down").is_empty());
+    }
+
+    #[test]
+    fn ids_hash_to_themselves() {
+        let mut h = IdHasher::default();
+        h.write_u64(123_456);
+        assert_eq!(h.finish(), 123_456);
+        let mut h = IdHasher::default();
+        h.write(&[1, 2]);
+        assert_eq!(h.finish(), 0x0102);
     }
 
     #[test]
