@@ -14,11 +14,23 @@ fn summary(dir: &std::path::Path) -> serde_json::Value {
     serde_json::from_slice(&std::fs::read(dir.join("summary.json")).unwrap()).unwrap()
 }
 
+/// The gridlocking run into `dir` with `overrides`: its output and summary.
+fn gridlock(
+    dir: &std::path::Path,
+    overrides: &[&str],
+) -> (std::process::Output, serde_json::Value) {
+    let mut args = vec!["run", GRIDLOCK, "--out", dir.to_str().unwrap()];
+    for o in overrides {
+        args.extend(["--set", o]);
+    }
+    let out = fairway(&args);
+    (out, summary(dir))
+}
+
 #[test]
 fn a_locked_bend_exits_3_naming_where_ships_stopped() {
     let root = tempfile::tempdir().unwrap();
-    let out_dir = root.path().join("out");
-    let out = fairway(&["run", GRIDLOCK, "--out", out_dir.to_str().unwrap()]);
+    let (out, s) = gridlock(&root.path().join("out"), &[]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert_eq!(out.status.code(), Some(3), "{stderr}");
@@ -31,7 +43,6 @@ fn a_locked_bend_exits_3_naming_where_ships_stopped() {
         warning.contains("21 ships stopped") && warning.contains("in the window"),
         "{warning}"
     );
-    let s = summary(&out_dir);
     assert_eq!(s["stalled"], true);
     assert_eq!(
         s["measured_nothing"], false,
@@ -53,43 +64,25 @@ fn a_locked_bend_exits_3_naming_where_ships_stopped() {
 }
 
 #[test]
-fn a_longer_stall_time_sees_the_lock_later_or_not() {
+fn the_stall_time_sets_when_a_lock_is_seen() {
     let root = tempfile::tempdir().unwrap();
-    let dir = |name: &str| root.path().join(name);
-    let short = dir("short");
-    fairway(&["run", GRIDLOCK, "--out", short.to_str().unwrap()]);
+    let (_, short) = gridlock(&root.path().join("short"), &[]);
     // Longer than the whole run: no ship can be stopped for that long.
-    let never = dir("never");
-    let out = fairway(&[
-        "run",
-        GRIDLOCK,
-        "--out",
-        never.to_str().unwrap(),
-        "--set",
-        "measure.stall_after_s=20000",
-    ]);
+    let (out, never) = gridlock(&root.path().join("never"), &["measure.stall_after_s=20000"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert_eq!(never["stalls"].as_array().unwrap().len(), 0);
+    assert_eq!(never["stalled"], false);
+    // Twice the default: the same lock, the same ships at the same place,
+    // its start known to the longer look interval (60 s instead of 30 s).
+    let (_, long) = gridlock(&root.path().join("long"), &["measure.stall_after_s=600"]);
+    let (a, b) = (&short["stalls"][0], &long["stalls"][0]);
     assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+        (&a["ships"], &a["chainage_m"]),
+        (&b["ships"], &b["chainage_m"])
     );
-    let s = summary(&never);
-    assert_eq!(s["stalls"].as_array().unwrap().len(), 0);
-    assert_eq!(s["stalled"], false);
-    // Twice the default: the same lock, found from the same last progress.
-    let long = dir("long");
-    fairway(&[
-        "run",
-        GRIDLOCK,
-        "--out",
-        long.to_str().unwrap(),
-        "--set",
-        "measure.stall_after_s=600",
-    ]);
-    let (a, b) = (&summary(&short)["stalls"][0], &summary(&long)["stalls"][0]);
-    assert_eq!(a["ships"], b["ships"]);
-    assert!(b["from_s"].as_f64() >= a["from_s"].as_f64(), "{a} {b}");
+    let (a_s, b_s) = (a["from_s"].as_f64().unwrap(), b["from_s"].as_f64().unwrap());
+    assert!((a_s - b_s).abs() <= 60.0, "{a} {b}");
 }
 
 #[test]

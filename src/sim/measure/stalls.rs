@@ -176,143 +176,115 @@ impl StallWatch {
 mod tests {
     use super::*;
 
-    /// Ships at `xs` (bows, m), ids 0, 1, …, all at 5 m/s desired.
-    fn ships(xs: &[f64]) -> Vec<Ship> {
-        xs.iter()
-            .enumerate()
-            .map(|(i, &x)| Ship::for_tests(i as u64, x, 5.0))
-            .collect()
+    /// The stalls a watch with a stall time of 100 s (looks every 10 s,
+    /// steps of 1 s, the gate first reachable at `first_reach_s`) sees at
+    /// the looks 10 s, 20 s, … `end_s` of ships (ids 0, 1, …, all at
+    /// 5 m/s desired, so that progress is 5 m) whose bows are at
+    /// `bows_m(t)`, the last crossing of the gate at `crossing_s(t)`.
+    fn seen(
+        first_reach_s: f64,
+        end_s: f64,
+        bows_m: impl Fn(f64) -> Vec<f64>,
+        crossing_s: impl Fn(f64) -> Option<f64>,
+    ) -> Vec<Stall> {
+        let mut watch = StallWatch::new(100.0, 1.0, first_reach_s);
+        for k in 1..=(end_s / 10.0) as u32 {
+            let t = f64::from(k) * 10.0;
+            let ships: Vec<Ship> = bows_m(t)
+                .iter()
+                .enumerate()
+                .map(|(i, &x)| Ship::for_tests(i as u64, x, 5.0))
+                .collect();
+            watch.observe(t, &ships, crossing_s(t));
+        }
+        watch.stalls("down")
+    }
+
+    fn never(_: f64) -> Option<f64> {
+        None
+    }
+
+    fn spans(stalls: &[Stall]) -> Vec<(f64, f64, u64)> {
+        stalls.iter().map(|s| (s.from_s, s.to_s, s.ships)).collect()
     }
 
     #[test]
     fn ships_that_keep_moving_never_stall() {
-        // 100 s stall time: looks every 10 s; each ship 5 m/s · 10 s ahead.
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=100 {
-            let t = k as f64 * 10.0;
-            watch.observe(
-                t,
-                &ships(&[1000.0 + 50.0 * t / 10.0, 500.0 + 50.0 * t / 10.0]),
-                None,
-            );
-        }
-        assert!(watch.stalls("down").is_empty());
+        let stalls = seen(
+            0.0,
+            1000.0,
+            |t| vec![1000.0 + 5.0 * t, 500.0 + 5.0 * t],
+            never,
+        );
+        assert!(stalls.is_empty());
     }
 
     #[test]
     fn a_ship_standing_still_stalls_from_its_last_progress() {
-        // Ship 0 moves until t = 200 s and then stands at 2000 m; ship 1
-        // keeps going. With a 100 s stall time and 5 m/s, progress means 5 m.
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=60 {
-            let t = k as f64 * 10.0;
-            let x0 = if t <= 200.0 { 1000.0 + 5.0 * t } else { 2000.0 };
-            watch.observe(t, &ships(&[x0, 5.0 * t]), None);
-        }
-        let stalls = watch.stalls("down");
-        assert_eq!(stalls.len(), 1, "{stalls:?}");
+        // Ship 0 moves until 200 s and then stands at 2000 m; ship 1 keeps
+        // going. Last progress at 200 s; stopped from the look at 300 s to
+        // the end.
+        let bows = |t: f64| vec![if t <= 200.0 { 1000.0 + 5.0 * t } else { 2000.0 }, 5.0 * t];
+        let stalls = seen(0.0, 600.0, bows, never);
+        assert_eq!(spans(&stalls), [(200.0, 600.0, 1)]);
         let s = stalls[0];
-        // Last progress at 200 s; stopped from the look at 300 s to the end.
-        assert_eq!((s.from_s, s.to_s, s.ships), (200.0, 600.0, 1));
-        assert_eq!(s.chainage_m, 2000.0);
-        assert_eq!(s.direction, "down");
+        assert_eq!((s.chainage_m, s.direction), (2000.0, "down"));
         assert!(s.overlaps(550.0, 700.0) && s.overlaps(0.0, 200.0));
         assert!(!s.overlaps(601.0, 700.0) && !s.overlaps(0.0, 199.0));
     }
 
     #[test]
     fn a_stall_ends_when_its_ships_move_again_and_counts_the_most() {
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        let mut t = 0.0;
-        let mut look = |xs: &[f64], watch: &mut StallWatch| {
-            t += 10.0;
-            watch.observe(t, &ships(xs), None);
+        // Both stand still at 800 m and 600 m until 200 s; then ship 0
+        // moves on, ship 1 stays until 300 s; then both move. Stopped from
+        // the look at 110 s; both until 200 s, ship 1 alone until 300 s.
+        let bows = |t: f64| match t {
+            t if t <= 200.0 => vec![800.0, 600.0],
+            t if t <= 300.0 => vec![800.0 + 5.0 * (t - 200.0), 600.0],
+            t => vec![800.0 + 5.0 * (t - 200.0), 600.0 + 5.0 * (t - 300.0)],
         };
-        // Both stand still at 800 m and 600 m for 200 s (looks 10–200 s).
-        for _ in 0..20 {
-            look(&[800.0, 600.0], &mut watch);
+        let stalls = seen(0.0, 400.0, bows, never);
+        assert_eq!(spans(&stalls), [(10.0, 300.0, 2)]);
+        assert_eq!(stalls[0].chainage_m, 800.0);
+    }
+
+    #[test]
+    fn a_stall_is_labelled_with_its_direction() {
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        for k in 1..=20 {
+            watch.observe(f64::from(k) * 10.0, &[Ship::for_tests(0, 500.0, 5.0)], None);
         }
-        // Then ship 0 moves on and ship 1 stays for 100 s more.
-        for k in 1..=10 {
-            look(&[800.0 + 50.0 * k as f64, 600.0], &mut watch);
-        }
-        // Then both move.
-        for k in 1..=10 {
-            look(
-                &[1300.0 + 50.0 * k as f64, 600.0 + 50.0 * k as f64],
-                &mut watch,
-            );
-        }
-        let stalls = watch.stalls("down");
-        assert_eq!(stalls.len(), 1, "{stalls:?}");
-        let s = stalls[0];
-        // First seen at 10 s; stopped from the look at 110 s; both until
-        // 200 s; ship 1 alone until 300 s; gone at 310 s.
-        assert_eq!((s.from_s, s.to_s, s.ships), (10.0, 300.0, 2));
-        assert_eq!(s.chainage_m, 800.0);
         assert_eq!(watch.stalls("up")[0].direction, "up");
+        assert_eq!(watch.stalls("down")[0].direction, "down");
     }
 
     #[test]
     fn ships_stopped_while_the_gate_still_counts_are_a_queue() {
-        // Ship 0 stands at 2000 m from the start; a ship crosses the gate
-        // every 60 s until 400 s, then none: stopped from 100 s on, but a
-        // stall only once the gate has had no crossing for 100 s (500 s).
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=80 {
-            let t = k as f64 * 10.0;
-            let last_crossing_s = (t.min(400.0) / 60.0).floor() * 60.0;
-            watch.observe(t, &ships(&[2000.0]), Some(last_crossing_s));
-        }
-        let stalls = watch.stalls("down");
-        assert_eq!(stalls.len(), 1, "{stalls:?}");
-        // Stopped since the first look (10 s); the stall seen from 500 s.
-        assert_eq!((stalls[0].from_s, stalls[0].to_s), (10.0, 800.0));
-        // With crossings to the end, none.
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=80 {
-            let t = k as f64 * 10.0;
-            watch.observe(t, &ships(&[2000.0]), Some((t / 60.0).floor() * 60.0));
-        }
-        assert!(watch.stalls("down").is_empty());
-        // Before any crossing, from when the first ship could cross (600 s).
-        let mut watch = StallWatch::new(100.0, 1.0, 600.0);
-        for k in 1..=80 {
-            watch.observe(k as f64 * 10.0, &ships(&[2000.0]), None);
-        }
-        let stalls = watch.stalls("down");
-        assert_eq!((stalls[0].from_s, stalls[0].to_s), (10.0, 800.0));
-        let mut watch = StallWatch::new(100.0, 1.0, 750.0);
-        for k in 1..=80 {
-            watch.observe(k as f64 * 10.0, &ships(&[2000.0]), None);
-        }
-        assert!(watch.stalls("down").is_empty());
+        // A ship stands at 2000 m from the start. A ship crosses the gate
+        // every 60 s until 400 s: a stall only once the gate has had no
+        // crossing for 100 s, but stopped since its first look (10 s).
+        let until_400 = |t: f64| Some((t.min(400.0) / 60.0).floor() * 60.0);
+        let stalls = seen(0.0, 800.0, |_| vec![2000.0], until_400);
+        assert_eq!(spans(&stalls), [(10.0, 800.0, 1)]);
+        // Crossings to the end: none.
+        let always = |t: f64| Some((t / 60.0).floor() * 60.0);
+        assert!(seen(0.0, 800.0, |_| vec![2000.0], always).is_empty());
+        // Before any crossing, from when the first ship could cross.
+        let stalls = seen(600.0, 800.0, |_| vec![2000.0], never);
+        assert_eq!(spans(&stalls), [(10.0, 800.0, 1)]);
+        assert!(seen(750.0, 800.0, |_| vec![2000.0], never).is_empty());
     }
 
     #[test]
     fn a_creeping_ship_is_stopped_between_its_progress() {
-        // 0.04 m/s against 5 m/s desired: 5 m of progress takes 125 s, more
-        // than the stall time of 100 s. From its first look (10 s) it is
-        // stopped at the looks of 110–130 s, makes progress at 140 s, and
-        // is stopped again from 240 s to 260 s, and so on.
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=30 {
-            let t = k as f64 * 10.0;
-            watch.observe(t, &ships(&[1000.0 + 0.04 * t]), None);
-        }
-        let spans: Vec<(f64, f64)> = watch
-            .stalls("down")
-            .iter()
-            .map(|s| (s.from_s, s.to_s))
-            .collect();
-        assert_eq!(spans, [(10.0, 130.0), (140.0, 260.0)]);
+        // 0.04 m/s: 5 m of progress takes 125 s, more than the stall time
+        // of 100 s. From its first look (10 s) it is stopped at the looks
+        // of 110–130 s, makes progress at 140 s, is stopped again from 240 s
+        // to 260 s.
+        let stalls = seen(0.0, 300.0, |t| vec![1000.0 + 0.04 * t], never);
+        assert_eq!(spans(&stalls), [(10.0, 130.0, 1), (140.0, 260.0, 1)]);
         // 0.06 m/s: 5 m in under 100 s, always progress.
-        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
-        for k in 1..=30 {
-            let t = k as f64 * 10.0;
-            watch.observe(t, &ships(&[1000.0 + 0.06 * t]), None);
-        }
-        assert!(watch.stalls("down").is_empty());
+        assert!(seen(0.0, 300.0, |t| vec![1000.0 + 0.06 * t], never).is_empty());
     }
 
     #[test]
@@ -327,9 +299,7 @@ mod tests {
 
     #[test]
     fn looks_are_a_tenth_of_the_stall_time_or_a_step() {
-        let watch = StallWatch::new(300.0, 1.0, 0.0);
-        assert_eq!(watch.look_every_s, 30.0);
-        let watch = StallWatch::new(300.0, 60.0, 0.0);
-        assert_eq!(watch.look_every_s, 60.0);
+        assert_eq!(StallWatch::new(300.0, 1.0, 0.0).look_every_s, 30.0);
+        assert_eq!(StallWatch::new(300.0, 60.0, 0.0).look_every_s, 60.0);
     }
 }
