@@ -9,10 +9,12 @@ use crate::sweep::summary::GridSummary;
 
 /// Renders the grid points of a sweep whose axes are `axis_keys`.
 /// A column of hard stops (summed over the replicates) is added when any
-/// run had one (`docs/simulator.md` §7.7).
+/// run had one (`docs/simulator.md` §7.7), and one of the replicates whose
+/// ships stalled in the window when any did (§5 "Stalls").
 pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
     let mut out = String::new();
     let hard = rows.iter().any(|r| r.hard_stops > 0);
+    let stalls = rows.iter().any(|r| r.stalled_runs > 0);
     for key in axis_keys {
         let label = key.rsplit('.').next().unwrap_or(key);
         let _ = write!(out, "{label:>14} ");
@@ -25,6 +27,10 @@ pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
     if hard {
         out.pop();
         let _ = writeln!(out, " {:>10}", "hard stops");
+    }
+    if stalls {
+        out.pop();
+        let _ = writeln!(out, " {:>7}", "stalled");
     }
     let mean = |row: &GridSummary, name: &str| row.estimate(name).map_or(f64::NAN, |e| e.mean);
     for row in rows {
@@ -56,6 +62,10 @@ pub fn render(axis_keys: &[String], rows: &[GridSummary]) -> String {
         if hard {
             out.pop();
             let _ = writeln!(out, " {:>10}", row.hard_stops);
+        }
+        if stalls {
+            out.pop();
+            let _ = writeln!(out, " {:>7}", format!("{}/{}", row.stalled_runs, row.n()));
         }
     }
     out

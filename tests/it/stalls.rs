@@ -125,6 +125,24 @@ fn a_sweep_marks_its_stalled_runs() {
         stderr.contains("ships stalled in 1 of the 2 runs"),
         "{stderr}"
     );
+    // The table's stalled column: the replicates that stalled of all.
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let header = stdout.lines().find(|l| l.contains("flow/h")).unwrap();
+    assert!(header.trim_end().ends_with("stalled"), "{stdout}");
+    let row = |radius: &str| {
+        stdout
+            .lines()
+            .find(|l| l.trim_start().starts_with(radius))
+            .unwrap_or_else(|| panic!("{stdout}"))
+            .split_whitespace()
+            .last()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(
+        (row("1000.0"), row("20000.0")),
+        ("1/1".into(), "0/1".into())
+    );
     let mut runs = csv::Reader::from_path(out_dir.join("runs.csv")).unwrap();
     let header = runs.headers().unwrap().clone();
     let radius = header
