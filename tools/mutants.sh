@@ -18,8 +18,9 @@
 #   2. the unit and integration tests (`--tests`), on what pass 1 left;
 #   3. the doc tests (`--doc`), which pin several hand-worked values, on
 #      what pass 2 left.
-# Passes 2 and 3 skip the unmutated baseline (pass 1 has built and passed
-# the tree) and give each mutant TIMEOUT seconds (default 900).
+# Passes 2 and 3 test only the mutants the pass before left alive, skip
+# the unmutated baseline (pass 1 has built and passed the tree) and give
+# each mutant TIMEOUT seconds (default 900).
 # A sample of an area (every Nth mutant) estimates its missed share;
 # --in-place mutates the tree itself (use a worktree of its own), so that
 # the build is incremental instead of a copy built from scratch each pass:
@@ -79,16 +80,43 @@ common=("${args[@]}" "${excludes[@]}" "${exclude_re[@]}" --profile mutants
 # Parallel build folders (JOBS=2) only when not mutating in place.
 [[ -n "${JOBS:-}" ]] && common+=(--jobs "$JOBS")
 
+all=("$@")
 for a in "$@"; do
   if [[ "$a" == "--list" ]]; then
     exec cargo mutants "${common[@]}" "$@"
   fi
 done
 
-later=(--iterate --baseline skip --timeout "${TIMEOUT:-900}")
+# The later passes test exactly what the pass before left alive, named one
+# by one (`--re`), and take neither --shard nor --sharding: sharding the
+# remaining list again would pick other mutants. (cargo-mutants 27.1 lets
+# its "delete field" mutants through `--re`: a later pass may test a few
+# more than were left.)
+out=.
+rest=()
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    -o|--output) out=$2; rest+=("$1" "$2"); shift 2 ;;
+    --shard|--sharding) shift 2 ;;
+    *) rest+=("$1"); shift ;;
+  esac
+done
+survivors() {
+  local re=()
+  while IFS= read -r name; do
+    [[ -n "$name" ]] && re+=(--re "^$(printf '%s' "$name" | sed 's/[][\.*^$(){}?+|]/\\&/g')\$")
+  done < <(cat "$out/mutants.out/missed.txt" "$out/mutants.out/timeout.txt" 2>/dev/null)
+  [[ ${#re[@]} -eq 0 ]] || printf '%s\0' "${re[@]}"
+}
+later=(--baseline skip --timeout "${TIMEOUT:-900}")
 echo "== pass 1: the unit tests"
-cargo mutants "${common[@]}" "$@" -- --lib || true
-echo "== pass 2: unit and integration tests, on what pass 1 left"
-cargo mutants "${common[@]}" "${later[@]}" "$@" -- --tests || true
-echo "== pass 3: the doc tests, on what pass 2 left"
-cargo mutants "${common[@]}" "${later[@]}" "$@" -- --doc || true
+cargo mutants "${common[@]}" "${all[@]}" -- --lib || true
+for pass in "2: unit and integration tests|--tests" "3: the doc tests|--doc"; do
+  mapfile -d '' re < <(survivors)
+  if [[ ${#re[@]} -eq 0 ]]; then
+    echo "== nothing left alive"
+    break
+  fi
+  echo "== pass ${pass%%|*}, on the $(( ${#re[@]} / 2 )) left alive"
+  cargo mutants "${common[@]}" "${later[@]}" "${rest[@]}" "${re[@]}" -- "${pass##*|}" || true
+done
