@@ -184,7 +184,17 @@ impl Pursuit {
             let over = (u - u_l - 0.5 * c).max(0.0);
             gap_m = gap_m.max(dt * over * over / (2.0 * c));
         }
-        gap_m.max(0.0)
+        let mut gap_m = gap_m.max(0.0);
+        // Where the follower stops within its first step (`u ≤ a dt/2`),
+        // this gap leaves `moved_safe_mps`'s reserve exactly 0, which
+        // rounding may put a few units in the last place below: up to them.
+        for _ in 0..16 {
+            if (Pursuit { gap_m, ..*self }).moved_safe_mps() >= u * (1.0 - 1e-12) {
+                break;
+            }
+            gap_m = gap_m.next_up();
+        }
+        gap_m
     }
 }
 
@@ -266,6 +276,25 @@ mod tests {
                 proptest::prop_assert!(short < u, "{short} ≥ {u} short of {gap_m} m");
             }
         }
+    }
+
+    #[test]
+    fn the_moved_safe_gap_allows_a_crawl_that_stops_in_one_step() {
+        // u = 0.01 m/s ≤ a dt/2 = 0.045 m/s: the gap is u_l dt/2 − u_l²/(2 a_l)
+        // = 3.5267 − 1.4583 = 2.0683 m, where the reserve is 0 and the safe
+        // speed a dt/2 = 0.0454 m/s; rounding once left it just below 0.
+        let p = pursuit(
+            0.0,
+            1.553767991683988,
+            0.8277209711327588,
+            0.02,
+            4.539519214194201,
+        );
+        let gap_m = p.moved_safe_gap_m(0.01);
+        assert!((gap_m - 2.068341).abs() < 1e-6, "{gap_m}");
+        let at = Pursuit { gap_m, ..p }.moved_safe_mps();
+        // (plus √(2 a R) of the few units in the last place of the reserve)
+        assert!((at - 0.5 * 0.02 * 4.539519214194201).abs() < 1e-7, "{at}");
     }
 
     #[test]
