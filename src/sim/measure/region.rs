@@ -82,3 +82,47 @@ impl RegionSums {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_sample_sums_the_bows_in_the_region_only() {
+        // Region [50, 200] m; bows at 100 m (3 m/s) and 150 m (5 m/s) in it,
+        // 300 m out. Each area is 200 × 100 m.
+        let ships = [
+            Ship::for_tests(0, 300.0, 1.0),
+            Ship::for_tests(1, 150.0, 5.0),
+            Ship::for_tests(2, 100.0, 3.0),
+        ];
+        let mut sums = RegionSums::default();
+        sums.sample(&ships, 50.0, 200.0);
+        sums.sample(&ships[..2], 50.0, 200.0);
+        assert_eq!(sums.samples, 2);
+        assert_eq!(sums.bows, 3.0);
+        assert_eq!(sums.r_s_m2, 3.0 * 20_000.0);
+        assert_eq!(sums.speed_mps, 5.0 + 3.0 + 5.0);
+    }
+
+    #[test]
+    fn window_averages_by_hand() {
+        // 3 bows over 2 samples in 0.5 km² (500 000 m²): 1.5 bows a sample,
+        // 3 per km²; Σ r s = 60 000 m² over 2 samples and 500 000 m²: 0.06;
+        // speed 13 m/s over 3 bows = 4.3333 m/s = 8.4233 kn.
+        let sums = RegionSums {
+            samples: 2,
+            bows: 3.0,
+            r_s_m2: 60_000.0,
+            speed_mps: 13.0,
+        };
+        let stats = sums.stats(500_000.0);
+        assert!((stats.density_per_km2 - 3.0).abs() < 1e-12);
+        assert!((stats.packing_rs - 0.06).abs() < 1e-15);
+        assert!((stats.space_mean_speed_kn - 8.42333).abs() < 1e-4);
+        // No bow in the region: no speed, and no division by zero samples.
+        let empty = RegionSums::default().stats(500_000.0);
+        assert_eq!(empty.density_per_km2, 0.0);
+        assert!(empty.space_mean_speed_kn.is_nan());
+    }
+}

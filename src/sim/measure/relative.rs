@@ -177,6 +177,14 @@ pub fn sample(ships: &[Ship], t_s: f64, out: &mut Vec<RelativePosition>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_window_diagonal_is_twenty_by_ten_lengths() {
+        // √(20² + 10²) = 22.360680 follower lengths, widened by 1e-9.
+        let d = window_diagonal_lpp();
+        assert!((d - 22.360_679_775).abs() < 1e-7, "{d}");
+        assert!(d > 20.0_f64.hypot(10.0));
+    }
     use proptest::prelude::*;
 
     /// A 25 m ship with its bow at `(x_m, y_m)`.
