@@ -59,8 +59,8 @@ proptest! {
         band_over_s in 0.0f64..60.0,
     ) {
         let area = BlockingArea::fujii(lpp_m);
-        // The hull's half breadth is the least clearance a run accepts.
-        let b_m = least_bank_clearance_m(lpp_m) + clearance_over_s * area.s_m;
+        // The packing's bounds hold for any clearance, from 0.
+        let b_m = clearance_over_s * area.s_m;
         let band_m = band_over_s * area.s_m;
         let width_m = 2.0 * b_m + band_m;
         prop_assume!(width_m > 0.0);
@@ -71,7 +71,10 @@ proptest! {
         prop_assert!(p.ships_per_m <= hex + edge_allowance + tol,
             "{} > {} + {}", p.ships_per_m, hex, edge_allowance);
         prop_assert!(p.ships_per_m >= hex - tol, "{} < {}", p.ships_per_m, hex);
-        let t = theory(lpp_m, width_m, Some(b_m));
+        // The capacity's, for a clearance a run accepts: at least the
+        // hull's half breadth.
+        let b_m = least_bank_clearance_m(lpp_m) + b_m;
+        let t = theory(lpp_m, 2.0 * b_m + band_m, Some(b_m));
         prop_assert!(t.strip.ships_per_h >= t.lanes.ships_per_h * (1.0 - 1e-12));
         prop_assert!(t.strip.ships_per_h <= t.strip.upper_bound_ships_per_h * (1.0 + 1e-12));
     }

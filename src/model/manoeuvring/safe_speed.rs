@@ -293,8 +293,13 @@ mod tests {
         let gap_m = p.moved_safe_gap_m(0.01);
         assert!((gap_m - 2.068341).abs() < 1e-6, "{gap_m}");
         let at = Pursuit { gap_m, ..p }.moved_safe_mps();
-        // (plus √(2 a R) of the few units in the last place of the reserve)
-        assert!((at - 0.5 * 0.02 * 4.539519214194201).abs() < 1e-7, "{at}");
+        assert!(at >= 0.01, "{at}");
+        // a dt/2, plus √(2 a R) of the reserve R left: at most the 16 units
+        // in the last place the gap may be stepped up by, of u_l dt/2.
+        let ulps_m = 16.0 * f64::EPSILON * (0.5 * 1.553767991683988 * 4.539519214194201);
+        let most = (2.0 * 0.02 * ulps_m).sqrt();
+        let over = at - 0.5 * 0.02 * 4.539519214194201;
+        assert!((0.0..=most).contains(&over), "{over} beyond {most}");
     }
 
     #[test]

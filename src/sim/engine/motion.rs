@@ -278,7 +278,8 @@ pub struct Move {
 /// Inlined into the move loop, with the shifts and the merge step called:
 /// the loop then keeps its values in registers across the straight query,
 /// which a call would make it save and reload (5 % of a step's
-/// instructions). Inlined with the shifts, as tried before, it was slower.
+/// instructions). The shifts stay out of line: inlined too, the loop is
+/// slower (`docs/performance.md`, "Inlining more").
 #[inline(always)]
 pub fn choose_move(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
     let me = &ships[idx];
