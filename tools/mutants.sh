@@ -7,12 +7,12 @@
 #   AREA=observe tools/mutants.sh          # observe
 #   AREA=geometry tools/mutants.sh         # geometry
 #   AREA=report tools/mutants.sh           # report
-#   FILES="src/sim/engine/motion.rs" tools/mutants.sh
+#   FILES="src/sim/engine/kinematic.rs" tools/mutants.sh
 #   AREA=observe tools/mutants.sh --list   # the mutants, without testing them
 #   AREA=report tools/mutants.sh --shard 0/4 --sharding round-robin
 #
 # Each area runs in three passes, the later ones only on what the earlier
-# left alive (`--iterate`), so that most mutants cost one short build:
+# left alive (by name), so that most mutants cost one short build:
 #   1. the unit tests (`cargo test --lib`): one build of the library in
 #      test mode, and a few seconds of tests;
 #   2. the unit and integration tests (`--tests`), on what pass 1 left;
@@ -51,7 +51,7 @@ excludes=(-e src/model/wind/tables.rs)
 exclude_re=()
 case "$AREA" in
   core)
-    files="src/model/**/*.rs src/blocking/*.rs src/sim/engine/motion.rs src/sim/engine/entry.rs"
+    files="src/model/**/*.rs src/blocking/*.rs src/sim/engine/kinematic.rs src/sim/engine/steered.rs src/sim/engine/entry.rs"
     ;;
   measure)
     files="src/sim/measure/*.rs"

@@ -112,23 +112,6 @@ impl PlacedArea {
     /// assert_eq!(leader.max_follower_bow_x_m(120.0, 110.0), f64::INFINITY);
     /// ```
     pub fn max_follower_bow_x_m(&self, y_m: f64, own_s_m: f64) -> f64 {
-        let eta_m = y_m - self.y_m;
-        // Beyond both semi-axes across, neither limit applies (the test
-        // below, |η|/s < 1, is false exactly when |η| ≥ s): no division.
-        if eta_m.abs() >= self.s_m && eta_m.abs() >= own_s_m {
-            return f64::INFINITY;
-        }
-        self.edge_or_level_bound_m(eta_m, own_s_m)
-    }
-
-    /// [`PlacedArea::max_follower_bow_x_m`], bit for bit, without its
-    /// screening test: the division is made for every ship. Nearly every
-    /// ship ahead of a follower in the forward query is within `s` across,
-    /// and there the test costs more than the division it would skip (in
-    /// the step's instruction counts); in the entry search, where many are
-    /// not, the screened form is the cheaper one.
-    #[inline(always)]
-    pub fn max_follower_bow_x_unscreened_m(&self, y_m: f64, own_s_m: f64) -> f64 {
         self.edge_or_level_bound_m(y_m - self.y_m, own_s_m)
     }
 
@@ -325,7 +308,7 @@ mod tests {
 
     proptest::proptest! {
         #[test]
-        fn both_forms_of_the_follower_bound_are_the_bound_case_by_case(
+        fn the_follower_bound_is_the_bound_case_by_case(
             x_m in -1e4f64..1e4,
             y_m in -1e3f64..1e3,
             r_m in 1f64..2e3,
@@ -344,10 +327,8 @@ mod tests {
             let across_m = side * fraction * if of_own { own_s_m } else { s_m };
             let follower_y_m = y_m + across_m;
             let expected = bound_case_by_case(&a, follower_y_m, own_s_m).to_bits();
-            let screened = a.max_follower_bow_x_m(follower_y_m, own_s_m);
-            let unscreened = a.max_follower_bow_x_unscreened_m(follower_y_m, own_s_m);
-            proptest::prop_assert_eq!(screened.to_bits(), expected);
-            proptest::prop_assert_eq!(unscreened.to_bits(), expected);
+            let bound = a.max_follower_bow_x_m(follower_y_m, own_s_m);
+            proptest::prop_assert_eq!(bound.to_bits(), expected);
         }
     }
 

@@ -147,7 +147,7 @@ pub fn run_files(
 ) -> Result<Vec<NamedFile>, Box<dyn std::error::Error + Send + Sync>> {
     let (x0_m, x1_m) = snapshot_window_m(scenario);
     let spec = &scenario.measure;
-    let (series_svg, series_png) = crate::report::plots::time_series(
+    let (series_svg, series_png) = crate::report::traffic_plots::time_series(
         &out.timeseries,
         (spec.window_start_s / 3600.0, spec.window_end_s / 3600.0),
     )?;

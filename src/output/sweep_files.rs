@@ -11,9 +11,9 @@ use serde::Serialize;
 use crate::output::kind::OutputKind;
 use crate::output::store::{NamedFile, with_manifest};
 use crate::report::plots::{
-    Point, Series, StatePoint, capacity_vs_bend_radius, capacity_vs_width, fundamental_diagram,
-    packing_vs_width, waits_vs_utilisation,
+    Point, Series, capacity_vs_bend_radius, capacity_vs_width, packing_vs_width,
 };
+use crate::report::traffic_plots::{StatePoint, fundamental_diagram, waits_vs_utilisation};
 use crate::sweep::Sweep;
 use crate::sweep::grid::{Axis, replicate_seed};
 use crate::sweep::record::{self, RunRecord, header};

@@ -12,5 +12,6 @@ pub mod replay_html;
 pub mod run_summary;
 pub mod snapshot_svg;
 pub mod sweep_table;
+pub mod traffic_plots;
 pub mod wind_plot;
 pub mod wind_table;

@@ -1,7 +1,8 @@
-//! Sweep plots, as SVG and PNG (plotters): capacity against width with CI
-//! bands and the theories overlaid, and the packing number against `W/s`
-//! with its references. The PNG text uses the embedded DejaVu Sans, so no
-//! system font is needed.
+//! Sweep plots, as SVG and PNG (plotters): capacity against width and
+//! against bend radius with CI bands and the theories overlaid, and the
+//! packing number against `W/s` with its references; and the drawing
+//! helpers that [`super::traffic_plots`] shares. The PNG text uses the
+//! embedded DejaVu Sans, so no system font is needed.
 
 use std::error::Error;
 use std::sync::OnceLock;
@@ -17,13 +18,12 @@ use crate::model::traffic::packing::{
 use crate::model::traffic::strip::strip_packing;
 use crate::model::traffic::theory::{CapacityCase, CapacityTheory};
 use crate::scenario::Scenario;
-use crate::sim::measure::series::IntervalRow;
 
 /// Picture size, px.
-const SIZE_PX: (u32, u32) = (1400, 1000);
+pub(super) const SIZE_PX: (u32, u32) = (1400, 1000);
 
 /// The series colours, in order.
-const COLOURS: [RGBColor; 8] = [
+pub(super) const COLOURS: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
     RGBColor(44, 160, 44),
@@ -34,7 +34,7 @@ const COLOURS: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-type PlotResult<T> = Result<T, Box<dyn Error + Send + Sync>>;
+pub(super) type PlotResult<T> = Result<T, Box<dyn Error + Send + Sync>>;
 
 /// One measured point: x, mean, CI low, CI high.
 pub type Point = (f64, f64, f64, f64);
@@ -56,7 +56,7 @@ pub struct Series {
 }
 
 /// Draws one measured curve in its colour and style, with its legend entry.
-fn draw_curve<DB: DrawingBackend, X, Y>(
+pub(super) fn draw_curve<DB: DrawingBackend, X, Y>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
     s: &Series,
 ) -> PlotResult<()>
@@ -99,7 +99,7 @@ pub(crate) fn register_font() {
     });
 }
 
-fn svg_and_png(
+pub(super) fn svg_and_png(
     draw: &dyn Fn(DrawingArea<SVGBackend, Shift>) -> PlotResult<()>,
     draw_png: &dyn Fn(DrawingArea<BitMapBackend, Shift>) -> PlotResult<()>,
 ) -> PlotResult<(Vec<u8>, Vec<u8>)> {
@@ -112,7 +112,7 @@ fn svg_and_png(
     Ok((svg.into_bytes(), std::fs::read(&png_path)?))
 }
 
-fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(super) fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     values
         .filter(|v| v.is_finite() && *v > 0.0)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
@@ -120,7 +120,7 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
         })
 }
 
-fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+pub(super) fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..=n)
         .map(|k| lo * (hi / lo).powf(k as f64 / n as f64))
         .collect()
@@ -333,7 +333,7 @@ pub const MIXED_LENGTHS_NOTE: &str = "Mixed lengths: ρ·r·s is Σ rᵢsᵢ per
      are for one size and do not bound it (see packing_reference_rs in summary.csv)";
 
 /// Draws the legend in the upper left and writes the picture out.
-fn finish<'a, DB: DrawingBackend + 'a, X, Y>(
+pub(super) fn finish<'a, DB: DrawingBackend + 'a, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     root: &DrawingArea<DB, Shift>,
 ) -> PlotResult<()>
@@ -348,7 +348,7 @@ where
 }
 
 /// Draws the legend at `position`, on a white box.
-fn legend<'a, DB: DrawingBackend + 'a, X, Y>(
+pub(super) fn legend<'a, DB: DrawingBackend + 'a, X, Y>(
     chart: &mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     position: SeriesLabelPosition,
 ) -> PlotResult<()>
@@ -425,7 +425,7 @@ where
 
 /// Draws one measured curve with a bar over each point's 95 % interval
 /// (where it is finite).
-fn draw_curve_with_intervals<DB: DrawingBackend, X, Y>(
+pub(super) fn draw_curve_with_intervals<DB: DrawingBackend, X, Y>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
     s: &Series,
 ) -> PlotResult<()>
@@ -452,224 +452,5 @@ pub fn capacity_vs_bend_radius(
 ) -> PlotResult<(Vec<u8>, Vec<u8>)> {
     svg_and_png(&|root| bend_chart(root, series, strip), &|root| {
         bend_chart(root, series, strip)
-    })
-}
-
-/// The quantities of a time-series panel: label and value of a row.
-type Quantity = (&'static str, fn(&IntervalRow) -> Option<f64>);
-
-/// The panels of the time-series plot, top to bottom.
-const SERIES_PANELS: [Quantity; 4] = [
-    ("flow at the gate, ships/h", |r| Some(r.flow_ships_per_h)),
-    ("density in the region, per km²", |r| {
-        Some(r.density_per_km2)
-    }),
-    ("space-mean speed, kn", |r| r.space_mean_speed_kn),
-    ("ships waiting at the entrance", |r| r.queue_mean),
-];
-
-fn series_chart<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    rows: &[IntervalRow],
-    window_h: (f64, f64),
-) -> PlotResult<()>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE)?;
-    let root = root.titled(
-        "Time series (measurement window shaded)",
-        ("sans-serif", 24),
-    )?;
-    let t_hi = rows
-        .iter()
-        .map(|r| r.t_end_s / 3600.0)
-        .fold(0.0, f64::max)
-        .max(1e-9);
-    let directions: Vec<&str> = rows.iter().fold(Vec::new(), |mut v, r| {
-        if !v.contains(&r.direction.as_str()) {
-            v.push(r.direction.as_str());
-        }
-        v
-    });
-    for (panel, (label, value)) in root
-        .split_evenly((SERIES_PANELS.len(), 1))
-        .iter()
-        .zip(SERIES_PANELS)
-    {
-        let y_hi = rows.iter().filter_map(value).fold(0.0, f64::max);
-        let y_hi = if y_hi > 0.0 { y_hi * 1.1 } else { 1.0 };
-        let mut chart = ChartBuilder::on(panel)
-            .margin(8)
-            .x_label_area_size(30)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0.0..t_hi, 0.0..y_hi)?;
-        chart
-            .configure_mesh()
-            .x_desc("time, h")
-            .y_desc(label)
-            .label_style(("sans-serif", 13))
-            .draw()?;
-        // The measurement window, shaded.
-        chart.draw_series(std::iter::once(Rectangle::new(
-            [(window_h.0, 0.0), (window_h.1, y_hi)],
-            RGBColor(230, 230, 230).filled(),
-        )))?;
-        for (i, d) in directions.iter().enumerate() {
-            let colour = COLOURS[i % COLOURS.len()];
-            // Each interval as a step: its value from start to end.
-            let points: Vec<(f64, f64)> = rows
-                .iter()
-                .filter(|r| r.direction == *d)
-                .filter_map(|r| {
-                    value(r).map(|v| [(r.t_start_s / 3600.0, v), (r.t_end_s / 3600.0, v)])
-                })
-                .flatten()
-                .collect();
-            let line = chart.draw_series(LineSeries::new(points, colour.stroke_width(2)))?;
-            if directions.len() > 1 {
-                line.label(*d).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
-                });
-            }
-        }
-        if directions.len() > 1 {
-            legend(&mut chart, SeriesLabelPosition::UpperRight)?;
-        }
-    }
-    root.present()?;
-    Ok(())
-}
-
-/// The time series of a run as (SVG, PNG) bytes: flow, density, speed and
-/// queue against time, one line per direction, the window `window_h`
-/// (hours) shaded.
-pub fn time_series(rows: &[IntervalRow], window_h: (f64, f64)) -> PlotResult<(Vec<u8>, Vec<u8>)> {
-    svg_and_png(&|root| series_chart(root, rows, window_h), &|root| {
-        series_chart(root, rows, window_h)
-    })
-}
-
-fn waits_chart<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    series: &[Series],
-    theory: &[(f64, f64)],
-) -> PlotResult<()>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE)?;
-    let finite = |v: f64| v.is_finite();
-    let x_hi = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.0))
-        .chain(theory.iter().map(|p| p.0))
-        .filter(|v| finite(*v))
-        .fold(0.0, f64::max)
-        .max(0.1);
-    let y_hi = series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|p| p.3))
-        .filter(|v| finite(*v))
-        .fold(0.0, f64::max)
-        .max(1.0);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(
-            "Waits at the entrance against utilisation",
-            ("sans-serif", 24),
-        )
-        .margin(20)
-        .x_label_area_size(50)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..x_hi * 1.05, 0.0..y_hi * 1.1)?;
-    chart
-        .configure_mesh()
-        .x_desc("demand ÷ lanes capacity, ρ = λ r / (k V)")
-        .y_desc("wait, s (mean over replicates, 95 % CI)")
-        .label_style(("sans-serif", 14))
-        .draw()?;
-    let line = BLACK.stroke_width(1);
-    let curve: Vec<(f64, f64)> = theory
-        .iter()
-        .copied()
-        .filter(|p| finite(p.1) && p.1 <= y_hi * 1.1)
-        .collect();
-    chart
-        .draw_series(DashedLineSeries::new(curve, 6, 4, line))?
-        .label("M/D/k mean wait (Cosmetatos; exact M/D/1)")
-        .legend(move |(x, y)| DashedPathElement::new(vec![(x, y), (x + 24, y)], 6, 3, line));
-    for s in series {
-        draw_curve_with_intervals(&mut chart, s)?;
-    }
-    finish(&mut chart, &root)
-}
-
-/// Waits against utilisation as (SVG, PNG) bytes: each series' points
-/// `(ρ, mean, CI low, CI high)`, and the M/D/k curve `theory` `(ρ, wait)`.
-pub fn waits_vs_utilisation(
-    series: &[Series],
-    theory: &[(f64, f64)],
-) -> PlotResult<(Vec<u8>, Vec<u8>)> {
-    svg_and_png(&|root| waits_chart(root, series, theory), &|root| {
-        waits_chart(root, series, theory)
-    })
-}
-
-/// One interval's averages: density per km², flow ships/h, speed kn.
-pub type StatePoint = (f64, f64, f64);
-
-fn fundamental_chart<DB: DrawingBackend>(
-    root: DrawingArea<DB, Shift>,
-    points: &[StatePoint],
-) -> PlotResult<()>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE)?;
-    let root = root.titled(
-        "Fundamental diagram (one point per interval of every run's window)",
-        ("sans-serif", 24),
-    )?;
-    let ok: Vec<StatePoint> = points
-        .iter()
-        .copied()
-        .filter(|p| p.0.is_finite() && p.1.is_finite() && p.2.is_finite())
-        .collect();
-    let hi = |f: fn(&StatePoint) -> f64| ok.iter().map(f).fold(0.0, f64::max).max(1e-9) * 1.1;
-    let (k_hi, q_hi, v_hi) = (hi(|p| p.0), hi(|p| p.1), hi(|p| p.2));
-    let panels = root.split_evenly((1, 2));
-    for (panel, (label, y_hi, y)) in panels.iter().zip([
-        (
-            "flow, ships/h",
-            q_hi,
-            (|p: &StatePoint| p.1) as fn(&StatePoint) -> f64,
-        ),
-        ("space-mean speed, kn", v_hi, |p: &StatePoint| p.2),
-    ]) {
-        let mut chart = ChartBuilder::on(panel)
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(65)
-            .build_cartesian_2d(0.0..k_hi, 0.0..y_hi)?;
-        chart
-            .configure_mesh()
-            .x_desc("density in the region, per km²")
-            .y_desc(label)
-            .label_style(("sans-serif", 14))
-            .draw()?;
-        chart.draw_series(
-            ok.iter()
-                .map(|p| Circle::new((p.0, y(p)), 3, COLOURS[0].filled())),
-        )?;
-    }
-    root.present()?;
-    Ok(())
-}
-
-/// The fundamental diagram as (SVG, PNG) bytes: flow and speed against
-/// density, one point per interval of every run's window.
-pub fn fundamental_diagram(points: &[StatePoint]) -> PlotResult<(Vec<u8>, Vec<u8>)> {
-    svg_and_png(&|root| fundamental_chart(root, points), &|root| {
-        fundamental_chart(root, points)
     })
 }

@@ -89,13 +89,11 @@ impl Grid {
         }
     }
 
-    // The last cell is taken in `f64`, before the conversion: one
-    // instruction (`minsd`), where a minimum after it took three. `as u32`
-    // saturates negative values to 0, so no `max(0.0)` is needed. The
-    // counts of columns and of rows fit in a `u32` (the domain's longest
-    // fairway is 10⁶ one-metre cells, its widest 3·10⁵ rows), and the
-    // conversion is shorter than through `usize`. A position that is NaN,
-    // which no ship has, would fall in the last cell.
+    // A position past the last cell is clamped to it in `f64`, before the
+    // conversion; `as u32` saturates negative values to 0, the first cell.
+    // The counts of columns and of rows fit in a `u32` (the domain's
+    // longest fairway is 10⁶ one-metre cells, its widest 3·10⁵ rows). A
+    // position that is NaN, which no ship has, would fall in the last cell.
     fn column(&self, x_m: f64) -> usize {
         at_most(x_m * self.inv_cell_x, self.last_column) as u32 as usize
     }
@@ -132,10 +130,9 @@ impl Grid {
         for &c in &cell_of {
             starts[c as usize + 2] += 1;
         }
-        // The running total in a register: summing in place would chain each
-        // cell's load on the store before it. Counted one cell up, the sums
-        // put the start of cell `c` at `starts[c + 1]`: the cursor that
-        // fills it, which ends at its end, the start of the next.
+        // A running total of the counts. Counted one cell up, the sums put
+        // the start of cell `c` at `starts[c + 1]`: the cursor that fills
+        // it, which ends at its end, the start of the next.
         let mut total = 0;
         for start in starts.iter_mut() {
             total += *start;
@@ -183,10 +180,7 @@ impl Grid {
     }
 
     /// The ships [`Grid::for_each_near`] visits, as the runs of `items`
-    /// they are stored in: one per column of cells. Inlined into each
-    /// query, so that the run loop and the query's own work are compiled
-    /// as one (a call per query cost about 6 % of a step's
-    /// instructions).
+    /// they are stored in: one per column of cells.
     #[inline(always)]
     pub fn for_each_run_near(
         &self,
@@ -205,7 +199,7 @@ impl Grid {
     }
 }
 
-/// `value`, or `limit` where `value` is not below it (a single `minsd`).
+/// `value`, or `limit` where `value` is not below it.
 #[inline(always)]
 fn at_most(value: f64, limit: f64) -> f64 {
     if value < limit { value } else { limit }
@@ -216,8 +210,7 @@ impl Grid {
     /// cells lie in the same or the next column and at most
     /// [`ROWS_PER_AREA`] rows apart, each pair once: with cells of an area
     /// along and that fraction of one across, every pair that could
-    /// intrude is among them. The audits' counts; the sum is kept in a
-    /// register, not stored through a captured reference after each ship.
+    /// intrude is among them. The audits' counts.
     ///
     /// Each ship is paired with the ships after it in its column up to
     /// `ROWS_PER_AREA` rows above it, and with those of the next column up

@@ -10,7 +10,8 @@
 //! that has moved kept this one's bow out of its area.
 
 use super::grid::Grid;
-use super::motion::{MotionParams, Move, SteeredMove};
+use super::kinematic::{MotionParams, Move};
+use super::steered::SteeredMove;
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
