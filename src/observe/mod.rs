@@ -12,6 +12,7 @@ pub mod analysis;
 pub mod density;
 pub mod estimate;
 pub mod fit;
+pub mod hole;
 pub mod resample;
 pub mod source;
 pub mod synthetic;

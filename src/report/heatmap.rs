@@ -89,13 +89,6 @@ pub fn heatmap(
         ellipse_lpp,
         title,
     )?;
-    let dir = tempfile::tempdir()?;
-    let png = dir.path().join("heatmap.png");
-    draw(
-        BitMapBackend::new(&png, (800, 900)).into_drawing_area(),
-        cells,
-        ellipse_lpp,
-        title,
-    )?;
-    Ok((svg.into_bytes(), std::fs::read(&png)?))
+    let png = super::plots::png_of((800, 900), &|root| draw(root, cells, ellipse_lpp, title))?;
+    Ok((svg.into_bytes(), png))
 }

@@ -106,10 +106,27 @@ pub(super) fn svg_and_png(
     register_font();
     let mut svg = String::new();
     draw(SVGBackend::with_string(&mut svg, SIZE_PX).into_drawing_area())?;
-    let dir = tempfile::tempdir()?;
-    let png_path = dir.path().join("plot.png");
-    draw_png(BitMapBackend::new(&png_path, SIZE_PX).into_drawing_area())?;
-    Ok((svg.into_bytes(), std::fs::read(&png_path)?))
+    Ok((svg.into_bytes(), png_of(SIZE_PX, draw_png)?))
+}
+
+/// The picture `draw` makes on a bitmap of `size_px`, as PNG bytes (8-bit
+/// RGB, fast compression, adaptive filtering).
+pub(crate) fn png_of(
+    size_px: (u32, u32),
+    draw: &dyn Fn(DrawingArea<BitMapBackend, Shift>) -> PlotResult<()>,
+) -> PlotResult<Vec<u8>> {
+    let (w, h) = size_px;
+    let mut rgb = vec![0u8; w as usize * h as usize * 3];
+    draw(BitMapBackend::with_buffer(&mut rgb, size_px).into_drawing_area())?;
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, w, h);
+    encoder.set_color(png::ColorType::Rgb);
+    encoder.set_depth(png::BitDepth::Eight);
+    encoder.set_compression(png::Compression::Fast);
+    encoder.set_filter(png::FilterType::Sub);
+    encoder.set_adaptive_filter(png::AdaptiveFilterType::Adaptive);
+    encoder.write_header()?.write_image_data(&rgb)?;
+    Ok(bytes)
 }
 
 pub(super) fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {

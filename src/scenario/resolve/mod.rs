@@ -192,3 +192,6 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
 /// is not given, m/s: without one, a ship outside the narrow band could
 /// never merge into it.
 pub const DEFAULT_MERGE_LATERAL_SPEED_MPS: f64 = 0.5;
+
+#[cfg(test)]
+mod tests;

@@ -141,3 +141,83 @@ pub(super) fn run_finished(
     let down = outs.pop().expect("two directions");
     both_directions(scenario, [(&directions[0].1, down), (&directions[1].1, up)])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::resolve::parse;
+
+    /// A 2 km by 500 m saturated fairway of 25 m ships, 1 h at 6 s steps
+    /// (600 steps) from empty, with `traffic` as its `[traffic]` table.
+    fn scenario(traffic: &str) -> Scenario {
+        let text = format!(
+            r#"name = "driver"
+seed = 7
+
+[fairway]
+width_m = 500.0
+length_m = 2000.0
+
+[traffic]
+{traffic}
+
+[fleet]
+length = {{ kind = "fixed", lpp_m = 25.0 }}
+
+[time]
+dt_s = 6.0
+warmup_h = 0.0
+measure_h = 1.0
+"#
+        );
+        parse("driver.toml", &text).unwrap()
+    }
+
+    #[test]
+    fn progress_is_reported_every_256_steps_and_at_the_end() {
+        let mut calls = Vec::new();
+        let out = run(&scenario(""), &mut |done, total| calls.push((done, total)));
+        assert_eq!(calls, vec![(256, 600), (512, 600), (600, 600)]);
+        assert_eq!(out.summary.steps, 600);
+    }
+
+    #[test]
+    fn replay_frames_fall_at_the_first_step_end_after_each_multiple() {
+        // Every 50 s at 6 s steps: the multiples 0, 50, 100, 150, 200, 250,
+        // 300 s are first reached at the step ends 6, 54, 102, 150, 204,
+        // 252, 300 s; 3 600 s is a multiple and a step end, the 73rd.
+        let s = scenario("");
+        let (out, frames) = run_with_replay(&s, Some(50.0), &mut |_, _| {});
+        let times: Vec<f64> = frames.iter().map(|f| f.t_s).collect();
+        assert_eq!(times[..7], [6.0, 54.0, 102.0, 150.0, 204.0, 252.0, 300.0]);
+        assert_eq!((times.len(), times.last().copied()), (73, Some(3600.0)));
+        // The last frame holds the ships present at the end.
+        let last: Vec<u64> = frames[72].ships.iter().map(|r| r.id).collect();
+        let present: Vec<u64> = out.final_ships.iter().map(|s| s.id).collect();
+        assert_eq!(last, present);
+        assert!(!present.is_empty());
+    }
+
+    #[test]
+    fn each_direction_of_a_two_way_run_is_its_own_one_way_run() {
+        // The two directions share the clock and nothing else: each one's
+        // crossings are those of its one-way scenario run alone.
+        let s = scenario("directions = \"two-way\"");
+        let (out, frames) = run_with_replay(&s, Some(600.0), &mut |_, _| {});
+        assert_eq!(out.directions.len(), 2);
+        for (d, (direction, alone)) in s.directions().iter().enumerate() {
+            let by_itself = run(alone, &mut |_, _| {});
+            let mine = &out.directions[d];
+            assert_eq!(mine.direction, *direction);
+            assert_eq!(mine.crossings, by_itself.crossings, "{direction:?}");
+            assert!(!mine.crossings.is_empty());
+            // Every frame holds that direction's ships under its number.
+            let counted = frames[frames.len() - 1]
+                .ships
+                .iter()
+                .filter(|r| r.direction as usize == d)
+                .count();
+            assert_eq!(counted, by_itself.final_ships.len(), "{direction:?}");
+        }
+    }
+}
