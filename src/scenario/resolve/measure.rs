@@ -28,7 +28,7 @@ pub(super) fn time(file: &ScenarioFile, ctx: &Ctx) -> Result<TimeSpec, ScenarioE
         dt_s: ctx.within(&t.dt_s, "time.dt_s", domain::DT_S)?,
         warmup_h: ctx.within(&t.warmup_h, "time.warmup_h", domain::WARMUP_H)?,
         measure_h: ctx.within(&t.measure_h, "time.measure_h", domain::MEASURE_H)?,
-        initial: t.initial.unwrap_or(super::InitialState::Empty),
+        initial: t.initial.unwrap_or(crate::scenario::InitialState::Empty),
     };
     let steps = (spec.warmup_h + spec.measure_h) * SECONDS_PER_HOUR / spec.dt_s;
     if steps > MAX_STEPS {

@@ -1,5 +1,6 @@
 use super::*;
-use crate::scenario::{MeasureSpec, ScheduledArrival};
+use crate::model::manoeuvring::manoeuvre::default_indices;
+use crate::scenario::{MeasureSpec, Scenario, ScenarioError, ScheduledArrival};
 
 /// A 5 km by 250 m fairway of 25 m ships, 1 h warm-up and a 2 h window,
 /// with `extra` appended (later tables and keys).
