@@ -189,3 +189,36 @@ fn a_schedule_is_read_row_by_row_with_its_line_in_errors() {
     let e = demand::schedule("a.csv", b"arrival_s,lpp_m\n0,30\n", &fleet).unwrap_err();
     assert!(e.starts_with("a.csv:2: `lpp_m`: 30 m lies outside"), "{e}");
 }
+
+#[test]
+fn a_gate_and_a_region_inside_the_fairway_are_taken() {
+    // The region may end at the fairway's end (x1 ≤ L); the gate lies
+    // strictly inside it.
+    let s = resolved("\n[measure]\ngate_x_m = 1000.0\nregion_x_m = [0.0, 5000.0]\n");
+    assert_eq!(s.measure.gate_x_m, 1000.0);
+    assert_eq!(
+        (s.measure.region_x0_m, s.measure.region_x1_m),
+        (0.0, 5000.0)
+    );
+}
+
+#[test]
+fn an_interval_that_makes_too_many_rows_is_refused() {
+    // 1 h + 30 h = 111 600 s at 1 s: 111 600 intervals, more than 10⁵;
+    // at 2 s, 55 800 are taken.
+    let long = |interval: &str| {
+        scenario_text(&format!("\n[measure]\ninterval_s = {interval}\n"))
+            .replace("measure_h = 2.0", "measure_h = 30.0")
+    };
+    let e = parse("unit.toml", &long("1.0")).unwrap_err();
+    assert_eq!(e.key, "measure.interval_s");
+    assert!(
+        e.message.starts_with("gives 111600 intervals"),
+        "{}",
+        e.message
+    );
+    assert_eq!(
+        parse("unit.toml", &long("2.0")).unwrap().measure.interval_s,
+        2.0
+    );
+}
