@@ -1,18 +1,18 @@
 //! Validation and resolution: [`ScenarioFile`] → [`Scenario`]. Every check
 //! names the file, line, column and key; nothing runs on error.
 
+mod assemble;
 mod checks;
 mod demand;
 mod fairway;
 mod fleet;
 mod measure;
-mod scenario;
 
+use assemble::Ctx;
+pub use assemble::{DEFAULT_MERGE_LATERAL_SPEED_MPS, parse, parse_with};
 pub use checks::STRAIGHT_ENTRANCE_IN_R;
 pub use fairway::{DEFAULT_LENGTH_IN_R, bottleneck_width_m, theory_width_m};
 pub use measure::{DEFAULT_INTERVAL_S, DEFAULT_RELATIVE_SAMPLE_S, MAX_GATES, MAX_STEPS};
-use scenario::Ctx;
-pub use scenario::{DEFAULT_MERGE_LATERAL_SPEED_MPS, parse, parse_with};
 
 #[cfg(test)]
 mod tests;

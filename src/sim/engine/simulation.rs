@@ -304,9 +304,7 @@ impl Simulation {
         let ships: &mut [Ship] = &mut self.ships;
         for idx in 0..ships.len() {
             let x0_m = ships[idx].x_m;
-            // The new bow position, kept in locals for the grid and the gates:
-            // reading it back from the ship just written would stall (the two
-            // stores cannot forward to one wider load).
+            // The new bow position, for the grid and the gates.
             let (x1_m, y1_m) = if steered {
                 let m = steered::next_move(ships, &self.grid, &self.motion, idx, &around);
                 self.counters.hard_stops += u64::from(m.hard_stop);
