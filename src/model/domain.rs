@@ -155,6 +155,12 @@ pub const INTERVAL_S: Bounds = Bounds::closed(1.0, 1_000_000.0, "s");
 pub const STALL_AFTER_S: Bounds = Bounds::closed(10.0, 1_000_000.0, "s");
 /// Most intervals of a run's time series.
 pub const MAX_INTERVALS: f64 = 100_000.0;
+/// Length of a section of the time series per section.
+pub const SECTION_M: Bounds = Bounds::closed(1.0, 1_000_000.0, "m");
+/// Most sections of the time series per section.
+pub const MAX_SECTIONS: f64 = 1_000.0;
+/// Most cells (sections × intervals) of the time series per section.
+pub const MAX_SECTION_CELLS: f64 = 2_000_000.0;
 /// Poisson demand.
 pub const DEMAND_SHIPS_PER_H: Bounds = Bounds::above(0.0, 10_000.0, "ships/h");
 /// A piece of a rate profile (0: no arrivals then).

@@ -1,5 +1,6 @@
 //! The files of a run's output folder (`docs/simulator.md` §5–6): `summary.json`,
 //! `gates.csv`, `ships.csv`, `timeseries.csv` (and its plot),
+//! `timeseries_sections.csv` (and its maps, `sections.svg` and `.png`),
 //! `relative_positions.csv`, `manifest.json`, `snapshot.svg`, and with
 //! `--replay` (or a later `fairway replay`) `replay.html`.
 
@@ -21,8 +22,11 @@ pub const FILES: &[&str] = &[
     "ship_gates.csv",
     "timeseries.csv",
     "timeseries_gates.csv",
+    "timeseries_sections.csv",
     "timeseries.svg",
     "timeseries.png",
+    "sections.svg",
+    "sections.png",
     "relative_positions.csv",
     "manifest.json",
     "snapshot.svg",
@@ -151,6 +155,11 @@ pub fn run_files(
         &out.timeseries,
         (spec.window_start_s / 3600.0, spec.window_end_s / 3600.0),
     )?;
+    let (sections_svg, sections_png) = crate::report::traffic_plots::section_maps(
+        &out.timeseries_sections,
+        (spec.window_start_s / 3600.0, spec.window_end_s / 3600.0),
+        out.summary.bottleneck.as_ref().map(|b| b.chainage_m),
+    )?;
     let mut files = vec![
         ("summary.json", serde_json::to_vec_pretty(&out.summary)?),
         ("gates.csv", gates_csv(out)?),
@@ -158,8 +167,14 @@ pub fn run_files(
         ("ship_gates.csv", csv_bytes(&out.gate_crossings)?),
         ("timeseries.csv", csv_bytes(&out.timeseries)?),
         ("timeseries_gates.csv", csv_bytes(&out.timeseries_gates)?),
+        (
+            "timeseries_sections.csv",
+            csv_bytes(&out.timeseries_sections)?,
+        ),
         ("timeseries.svg", series_svg),
         ("timeseries.png", series_png),
+        ("sections.svg", sections_svg),
+        ("sections.png", sections_png),
         (
             "relative_positions.csv",
             csv_bytes(&out.relative_positions)?,

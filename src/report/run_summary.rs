@@ -199,6 +199,16 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
                 b.chainage_m, b.width_m, b.strip_ships_per_h, s.flow_ships_per_h
             );
         }
+        let bottlenecks = std::iter::once(("", &s.bottleneck)).chain(
+            s.directions
+                .iter()
+                .map(|d| (d.direction, &d.summary.bottleneck)),
+        );
+        for (direction, b) in bottlenecks {
+            if let Some(b) = b {
+                bottleneck_flow_line(&mut text, direction, b);
+            }
+        }
     }
     let two_way = !s.directions.is_empty();
     for g in s.gates.iter().skip(if two_way { 0 } else { 1 }) {
@@ -262,14 +272,43 @@ fn packing_text(own_rs: f64, reference_rs: f64) -> String {
     }
 }
 
-/// The waits and queue of a run under Poisson demand, beside the M/D/k
-/// wait (`docs/models.md` §4).
-fn level_of_service_lines(text: &mut String, direction: &str, los: &LevelOfService) {
-    let label = if direction.is_empty() {
+/// The flows at a bottleneck's line: the most it carried and its
+/// discharge out of a standing queue, beside its strip capacity.
+fn bottleneck_flow_line(text: &mut String, direction: &str, b: &crate::sim::run::Bottleneck) {
+    let label = direction_label(direction);
+    let Some(max) = b.max_flow_ships_per_h else {
+        return;
+    };
+    let _ = write!(
+        text,
+        "  at the bottleneck{label}: most in one interval {max:.1} ships/h ({:.3} of strip)",
+        max / b.strip_ships_per_h
+    );
+    let _ = match (b.discharge_ships_per_h, b.capacity_drop) {
+        (Some(q), Some(drop)) => writeln!(
+            text,
+            "; out of a standing queue {q:.1} ({:.3} of strip, {} intervals): a capacity drop of {:.1} %",
+            q / b.strip_ships_per_h,
+            b.queue_intervals,
+            100.0 * drop
+        ),
+        _ => writeln!(text, "; no queue stood upstream in the window"),
+    };
+}
+
+/// ` (down)` for a direction's line of a two-way run, nothing for the run's.
+fn direction_label(direction: &str) -> String {
+    if direction.is_empty() {
         String::new()
     } else {
         format!(" ({direction})")
-    };
+    }
+}
+
+/// The waits and queue of a run under Poisson demand, beside the M/D/k
+/// wait (`docs/models.md` §4.1).
+fn level_of_service_lines(text: &mut String, direction: &str, los: &LevelOfService) {
+    let label = direction_label(direction);
     let _ = writeln!(
         text,
         "\n  waits at the entrance{label}: {} ships arrived in the window, {} entered, {} still waiting",

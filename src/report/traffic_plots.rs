@@ -1,6 +1,7 @@
 //! Plots of traffic states, as SVG and PNG (plotters): a run's time series
-//! (flow, density, speed and queue per interval), a sweep's waits against
-//! utilisation with the M/D/k curve, and its fundamental diagram.
+//! (flow, density, speed and queue per interval) and its maps of them
+//! over chainage and time, a sweep's waits against utilisation with the
+//! M/D/k curve, and its fundamental diagram.
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -9,18 +10,23 @@ use plotters::prelude::*;
 use super::plots::{
     COLOURS, PlotResult, Series, draw_curve_with_intervals, finish, legend, svg_and_png,
 };
+use crate::sim::measure::sections::SectionIntervalRow;
 use crate::sim::measure::series::IntervalRow;
 
 /// The quantities of a time-series panel: label and value of a row.
 type Quantity = (&'static str, fn(&IntervalRow) -> Option<f64>);
 
-/// The panels of the time-series plot, top to bottom.
-const SERIES_PANELS: [Quantity; 4] = [
+/// The panels of the time-series plot, top to bottom; the last only under
+/// a demand whose entrance queue means something.
+const SERIES_PANELS: [Quantity; 5] = [
     ("flow at the gate, ships/h", |r| Some(r.flow_ships_per_h)),
     ("density in the region, per km²", |r| {
         Some(r.density_per_km2)
     }),
     ("space-mean speed, kn", |r| r.space_mean_speed_kn),
+    ("ships queued in the fairway", |r| {
+        Some(r.queued_in_fairway_mean)
+    }),
     ("ships waiting at the entrance", |r| r.queue_mean),
 ];
 
@@ -48,11 +54,9 @@ where
         }
         v
     });
-    for (panel, (label, value)) in root
-        .split_evenly((SERIES_PANELS.len(), 1))
-        .iter()
-        .zip(SERIES_PANELS)
-    {
+    let with_entrance = rows.iter().any(|r| r.queue_mean.is_some());
+    let panels = &SERIES_PANELS[..SERIES_PANELS.len() - usize::from(!with_entrance)];
+    for (panel, &(label, value)) in root.split_evenly((panels.len(), 1)).iter().zip(panels) {
         let y_hi = rows.iter().filter_map(value).fold(0.0, f64::max);
         let y_hi = if y_hi > 0.0 { y_hi * 1.1 } else { 1.0 };
         let mut chart = ChartBuilder::on(panel)
@@ -97,8 +101,9 @@ where
     Ok(())
 }
 
-/// The time series of a run as (SVG, PNG) bytes: flow, density, speed and
-/// queue against time, one line per direction, the window `window_h`
+/// The time series of a run as (SVG, PNG) bytes: flow, density, speed,
+/// the ships queued in the fairway and (under random demand) at the
+/// entrance against time, one line per direction, the window `window_h`
 /// (hours) shaded.
 pub fn time_series(rows: &[IntervalRow], window_h: (f64, f64)) -> PlotResult<(Vec<u8>, Vec<u8>)> {
     svg_and_png(&|root| series_chart(root, rows, window_h), &|root| {
@@ -228,4 +233,142 @@ pub fn fundamental_diagram(points: &[StatePoint]) -> PlotResult<(Vec<u8>, Vec<u8
     svg_and_png(&|root| fundamental_chart(root, points), &|root| {
         fundamental_chart(root, points)
     })
+}
+
+/// The quantities of a section map: label, value of a row, and the colour
+/// of its highest value (the lowest is white).
+type MapQuantity = (
+    &'static str,
+    fn(&SectionIntervalRow) -> Option<f64>,
+    RGBColor,
+);
+
+/// The panels of the section maps, left to right.
+const MAP_PANELS: [MapQuantity; 4] = [
+    (
+        "flow, ships/h",
+        |r| Some(r.flow_ships_per_h),
+        RGBColor(31, 119, 180),
+    ),
+    (
+        "density, per km²",
+        |r| Some(r.density_per_km2),
+        RGBColor(148, 103, 189),
+    ),
+    (
+        "space-mean speed, kn",
+        |r| r.space_mean_speed_kn,
+        RGBColor(44, 160, 44),
+    ),
+    (
+        "ships queued",
+        |r| Some(r.queued_mean),
+        RGBColor(214, 39, 40),
+    ),
+];
+
+/// `f` of the way from white to `to`.
+fn shade(f: f64, to: RGBColor) -> RGBColor {
+    let f = f.clamp(0.0, 1.0);
+    let mix = |c: u8| (255.0 - f * (255.0 - f64::from(c))).round() as u8;
+    RGBColor(mix(to.0), mix(to.1), mix(to.2))
+}
+
+fn section_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    rows: &[SectionIntervalRow],
+    window_h: (f64, f64),
+    bottleneck_m: Option<f64>,
+) -> PlotResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let root = root.titled(
+        "Along the fairway over time, per section (window between the dashed lines)",
+        ("sans-serif", 24),
+    )?;
+    let t_hi = rows.iter().map(|r| r.t_end_s / 3600.0).fold(1e-9, f64::max);
+    let x_hi = rows.iter().map(|r| r.to_m / 1000.0).fold(1e-9, f64::max);
+    let directions: Vec<&str> = rows.iter().fold(Vec::new(), |mut v, r| {
+        if !v.contains(&r.direction.as_str()) {
+            v.push(r.direction.as_str());
+        }
+        v
+    });
+    let grid = root.split_evenly((directions.len().max(1), MAP_PANELS.len()));
+    for (d, direction) in directions.iter().enumerate() {
+        let mine: Vec<&SectionIntervalRow> =
+            rows.iter().filter(|r| r.direction == *direction).collect();
+        for (q, (label, value, colour)) in MAP_PANELS.iter().enumerate() {
+            let hi = mine
+                .iter()
+                .filter_map(|r| value(r))
+                .fold(0.0, f64::max)
+                .max(1e-9);
+            let caption = if directions.len() > 1 {
+                format!("{label} ({direction}), white 0 to {hi:.1}")
+            } else {
+                format!("{label}, white 0 to {hi:.1}")
+            };
+            let panel = &grid[d * MAP_PANELS.len() + q];
+            let mut chart = ChartBuilder::on(panel)
+                .caption(caption, ("sans-serif", 15))
+                .margin(8)
+                .x_label_area_size(35)
+                .y_label_area_size(50)
+                .build_cartesian_2d(0.0..t_hi, 0.0..x_hi)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_desc("time, h")
+                .y_desc("chainage, km")
+                .label_style(("sans-serif", 12))
+                .draw()?;
+            chart.draw_series(mine.iter().filter_map(|r| {
+                value(r).map(|v| {
+                    Rectangle::new(
+                        [
+                            (r.t_start_s / 3600.0, r.from_m / 1000.0),
+                            (r.t_end_s / 3600.0, r.to_m / 1000.0),
+                        ],
+                        shade(v / hi, *colour).filled(),
+                    )
+                })
+            }))?;
+            let line = BLACK.stroke_width(1);
+            for t_h in [window_h.0, window_h.1] {
+                chart.draw_series(DashedLineSeries::new([(t_h, 0.0), (t_h, x_hi)], 6, 4, line))?;
+            }
+            if let Some(b_m) = bottleneck_m {
+                chart
+                    .draw_series(LineSeries::new(
+                        [(0.0, b_m / 1000.0), (t_hi, b_m / 1000.0)],
+                        BLACK.stroke_width(2),
+                    ))?
+                    .label("bottleneck")
+                    .legend(|(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(2))
+                    });
+                legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+            }
+        }
+    }
+    root.present()?;
+    Ok(())
+}
+
+/// The section maps of a run as (SVG, PNG) bytes: flow, density, speed
+/// and ships queued in every section and interval, chainage against
+/// time, one row of maps per direction; the window `window_h` (hours)
+/// marked, and the bottleneck's chainage `bottleneck_m` where there is one.
+pub fn section_maps(
+    rows: &[SectionIntervalRow],
+    window_h: (f64, f64),
+    bottleneck_m: Option<f64>,
+) -> PlotResult<(Vec<u8>, Vec<u8>)> {
+    svg_and_png(
+        &|root| section_chart(root, rows, window_h, bottleneck_m),
+        &|root| section_chart(root, rows, window_h, bottleneck_m),
+    )
 }

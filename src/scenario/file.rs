@@ -307,6 +307,9 @@ pub struct MeasureFile {
     /// A ship that advances less than a hundredth of its desired speed for
     /// this long has stopped (a stall), s; default 300.
     pub stall_after_s: Option<Spanned<f64>>,
+    /// Length of the sections of the time series per section, m; default
+    /// a twentieth of the fairway.
+    pub section_m: Option<Spanned<f64>>,
 }
 
 /// `gate_chainage_m`: one gate or several.

@@ -279,6 +279,29 @@ impl Scenario {
             .collect()
     }
 
+    /// The bottleneck of a fairway that narrows or bends: of its
+    /// `sections`, the one of least strip capacity (the first of equals),
+    /// and the chainage where it is narrowest, one of its ends. `None` on a
+    /// straight fairway of one width.
+    pub fn bottleneck<'a>(
+        &self,
+        sections: &'a [SectionTheory],
+    ) -> Option<(f64, &'a SectionTheory)> {
+        if self.waterway.is_uniform_straight() {
+            return None;
+        }
+        let s = sections
+            .iter()
+            .min_by(|a, b| a.strip_ships_per_h.total_cmp(&b.strip_ships_per_h))?;
+        let width = self.waterway.width();
+        let chainage_m = if width.at_m(s.end_m) < width.at_m(s.start_m) {
+            s.end_m
+        } else {
+            s.start_m
+        };
+        Some((chainage_m, s))
+    }
+
     /// The width of the water ships enter at, m: the fairway's width at
     /// the entrance, or one direction's half of it.
     pub fn entrance_width_m(&self) -> f64 {

@@ -147,6 +147,10 @@ pub struct MeasureSpec {
     /// A ship present that advances less than a hundredth of its desired
     /// speed over this long has stopped (a stall), s.
     pub stall_after_s: f64,
+    /// Length of the sections of the time series per section
+    /// (`timeseries_sections.csv`), m: from the entrance, the last cut at
+    /// the end.
+    pub section_m: f64,
 }
 
 impl MeasureSpec {

@@ -22,6 +22,7 @@ mod rejected_input;
 mod replay_browser;
 mod scenario_reference;
 mod scenario_resolve;
+mod sections_and_bottleneck;
 mod stalls;
 mod strip_properties;
 mod sweep_shards;

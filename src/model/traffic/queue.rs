@@ -1,4 +1,4 @@
-//! The entrance as a queue (`docs/models.md` §4): ships arrive at random
+//! The entrance as a queue (`docs/models.md` §4.1): ships arrive at random
 //! and the fairway serves them in lanes, each lane taking one ship every
 //! `r / V` (its blocking area's length at the lane speed). Poisson arrivals
 //! and a constant service time make one lane an M/D/1 queue, with the exact

@@ -22,6 +22,10 @@ pub const DEFAULT_INTERVAL_S: f64 = 300.0;
 /// several of its areas.
 pub const DEFAULT_STALL_AFTER_S: f64 = 300.0;
 
+/// Default number of sections of the time series per section: the
+/// fairway in twenty.
+pub const DEFAULT_SECTIONS: f64 = 20.0;
+
 pub(super) fn time(file: &ScenarioFile, ctx: &Ctx) -> Result<TimeSpec, ScenarioError> {
     let t = &file.time;
     let spec = TimeSpec {
@@ -165,8 +169,44 @@ pub(super) fn measure(
             .map(|v| ctx.within(v, "measure.stall_after_s", domain::STALL_AFTER_S))
             .transpose()?
             .unwrap_or(DEFAULT_STALL_AFTER_S),
+        section_m: length_m / DEFAULT_SECTIONS,
+    };
+    let spec = MeasureSpec {
+        section_m: section_m(m.section_m.as_ref(), &spec, length_m, time, ctx)?,
+        ..spec
     };
     Ok((spec, gates_m))
+}
+
+/// `measure.section_m`: at most [`domain::MAX_SECTIONS`] sections, and
+/// at most [`domain::MAX_SECTION_CELLS`] cells over the run's intervals.
+fn section_m(
+    given: Option<&toml::Spanned<f64>>,
+    spec: &MeasureSpec,
+    length_m: f64,
+    time: &TimeSpec,
+    ctx: &Ctx,
+) -> Result<f64, ScenarioError> {
+    let Some(v) = given else {
+        return Ok(spec.section_m);
+    };
+    let section_m = ctx.within(v, "measure.section_m", domain::SECTION_M)?;
+    let sections = (length_m / section_m).ceil();
+    let run_s = (time.warmup_h + time.measure_h) * SECONDS_PER_HOUR;
+    let cells = sections * (run_s / spec.interval_s).ceil();
+    if sections > domain::MAX_SECTIONS || cells > domain::MAX_SECTION_CELLS {
+        return Err(ctx.err(
+            v.span(),
+            "measure.section_m",
+            format!(
+                "gives {sections:.0} sections of the {length_m:.0} m fairway and {cells:.0} cells \
+                 over the run's intervals, more than {} sections or {} cells; use longer sections",
+                domain::MAX_SECTIONS,
+                domain::MAX_SECTION_CELLS
+            ),
+        ));
+    }
+    Ok(section_m)
 }
 
 /// Most gates a run may have.

@@ -43,7 +43,8 @@ fn line_of(text: &str, start: &str) -> usize {
 #[test]
 fn measurement_defaults_sit_at_the_fairway_s_fractions() {
     // Gate at L/2, region over the middle half [L/4, 3L/4], window from
-    // the end of the warm-up (1 h = 3 600 s) for 2 h (to 10 800 s).
+    // the end of the warm-up (1 h = 3 600 s) for 2 h (to 10 800 s);
+    // sections of the time series a twentieth of the fairway.
     let s = resolved("");
     assert_eq!(
         s.measure,
@@ -56,6 +57,7 @@ fn measurement_defaults_sit_at_the_fairway_s_fractions() {
             relative_sample_s: 60.0,
             interval_s: 300.0,
             stall_after_s: 300.0,
+            section_m: 250.0,
         }
     );
     assert!(s.gates_m.is_empty());
@@ -220,5 +222,27 @@ fn an_interval_that_makes_too_many_rows_is_refused() {
     assert_eq!(
         parse("unit.toml", &long("2.0")).unwrap().measure.interval_s,
         2.0
+    );
+}
+
+#[test]
+fn sections_of_the_time_series_are_bounded_in_number_and_cells() {
+    // 5 m sections of the 5 km fairway: 1 000, the most allowed; 4.99 m
+    // gives 1 003. Over 3 h at 300 s intervals (36), 1 000 sections are
+    // 36 000 cells; at 1 s intervals 10 800 × 1 000 = 1.08e7, too many.
+    assert_eq!(
+        resolved("\n[measure]\nsection_m = 5.0\n").measure.section_m,
+        5.0
+    );
+    let extra = "\n[measure]\nsection_m = 4.99\n";
+    let e = refused(extra);
+    assert_eq!(e.key, "measure.section_m");
+    assert_eq!(e.line, line_of(&scenario_text(extra), "section_m"));
+    assert!(e.message.contains("1003 sections"), "{}", e.message);
+    let e = refused("\n[measure]\ninterval_s = 1.0\nsection_m = 5.0\n");
+    assert!(e.message.contains("10800000 cells"), "{}", e.message);
+    assert_eq!(
+        refused("\n[measure]\nsection_m = 0.5\n").key,
+        "measure.section_m"
     );
 }

@@ -19,6 +19,7 @@ use crate::scenario::{Dynamics, EntryPolicy, InitialState, Scenario};
 use crate::sim::measure::gate::{Crossing, crossing_time_s};
 use crate::sim::measure::region::RegionSums;
 use crate::sim::measure::relative::{self, RelativePosition};
+use crate::sim::measure::sections::{QUEUED_SPEED_FRACTION, SectionSums, Sections};
 use crate::sim::measure::series::{IntervalSums, interval_of};
 use crate::sim::measure::ships::{QueueSamples, Records, ShipCrossing, ShipRecord};
 use crate::sim::measure::stalls::StallWatch;
@@ -83,6 +84,21 @@ pub struct Simulation {
     queue_samples: QueueSamples,
     series: Vec<IntervalSums>,
     stalls: StallWatch,
+    sections: Sections,
+    /// The sections' sums, interval by interval (`sections.count` each).
+    section_cells: Vec<SectionSums>,
+    /// The line across the bottleneck, m, on a fairway that has one.
+    bottleneck_m: Option<f64>,
+    /// Its crossing times, s.
+    bottleneck_times_s: Vec<f64>,
+}
+
+/// Interval `k`'s cells of `cells`, `count` a row, the rows up to it made.
+fn interval_cells(cells: &mut Vec<SectionSums>, count: usize, k: usize) -> &mut [SectionSums] {
+    if cells.len() < (k + 1) * count {
+        cells.resize((k + 1) * count, SectionSums::default());
+    }
+    &mut cells[k * count..(k + 1) * count]
 }
 
 fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
@@ -184,6 +200,12 @@ impl Simulation {
             records: Records::default(),
             queue_samples: QueueSamples::default(),
             series: Vec::new(),
+            sections: Sections::new(scenario.measure.section_m, scenario.fairway.length_m),
+            section_cells: Vec::new(),
+            bottleneck_m: scenario
+                .bottleneck(&scenario.section_theories())
+                .map(|(chainage_m, _)| chainage_m),
+            bottleneck_times_s: Vec::new(),
         };
         if scenario.time.initial == InitialState::Lattice {
             sim.warm_start();
@@ -251,6 +273,24 @@ impl Simulation {
         &self.series
     }
 
+    /// The sections of the time series per section.
+    pub fn sections(&self) -> &Sections {
+        &self.sections
+    }
+
+    /// What each section has gathered in each interval so far, interval by
+    /// interval (`sections().count` each).
+    pub fn section_cells(&self) -> &[SectionSums] {
+        &self.section_cells
+    }
+
+    /// The line across the bottleneck and the times bows crossed it, on a
+    /// fairway that has one.
+    pub fn bottleneck_crossings(&self) -> Option<(f64, &[f64])> {
+        self.bottleneck_m
+            .map(|x_m| (x_m, self.bottleneck_times_s.as_slice()))
+    }
+
     /// The entrance queue sampled at the step ends of the window so far.
     pub fn queue_samples(&self) -> &QueueSamples {
         &self.queue_samples
@@ -299,6 +339,9 @@ impl Simulation {
         // that enter are settled after.
         let spec = self.scenario.measure;
         let mut sample = RegionSums::default();
+        let sections = self.sections;
+        let k = interval_of(t0_s + dt_s, spec.interval_s);
+        let cells = interval_cells(&mut self.section_cells, sections.count, k);
         // The ships present as one slice, borrowed once: through the list's
         // `deref` at each use, the slice would be made again for every ship.
         let ships: &mut [Ship] = &mut self.ships;
@@ -326,9 +369,12 @@ impl Simulation {
                 (x1_m, chosen.y_m)
             };
             self.grid.update(idx, x1_m, y1_m);
+            let ship = &ships[idx];
+            let queued = ship.speed_mps < QUEUED_SPEED_FRACTION * ship.desired_speed_mps;
+            sections.add_path(cells, x0_m, x1_m, dt_s, queued);
             // Ships past the end leave before the step's sample.
             if spec.in_region(x1_m) && x1_m < length_m {
-                sample.add_ship(&ships[idx]);
+                sample.add_ship(ship);
             }
             in_order &= ahead_x1_m >= x1_m;
             ahead_x1_m = x1_m;
@@ -340,6 +386,12 @@ impl Simulation {
             }
             if let Some(t_s) = crossing_time_s(x0_m, x1_m, length_m, t0_s, dt_s) {
                 self.records.exit(ships[idx].id, t_s);
+            }
+            if let Some(t_s) = self
+                .bottleneck_m
+                .and_then(|b_m| crossing_time_s(x0_m, x1_m, b_m, t0_s, dt_s))
+            {
+                self.bottleneck_times_s.push(t_s);
             }
             if let Some(t_s) = crossing_time_s(x0_m, x1_m, gate_x_m, t0_s, dt_s) {
                 let ship = &ships[idx];
@@ -447,6 +499,12 @@ impl Simulation {
             if spec.in_region(ship.x_m) {
                 self.interval_mut(t1_s).region.add_ship(&ship);
             }
+            // Its path from the entrance, at its speed of entry.
+            let k = interval_of(t1_s, spec.interval_s);
+            let cells = interval_cells(&mut self.section_cells, self.sections.count, k);
+            let queued = ship.speed_mps < QUEUED_SPEED_FRACTION * ship.desired_speed_mps;
+            self.sections
+                .add_path(cells, 0.0, ship.x_m, t1_s - entered_s, queued);
             let at = self.ships.partition_point(|s| s.x_m >= ship.x_m);
             self.ships.insert(at, ship);
             near.push(NearShip {

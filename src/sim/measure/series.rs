@@ -57,17 +57,24 @@ pub struct IntervalRow {
     pub queue_mean: Option<f64>,
     /// Ships waiting at the interval's last step end.
     pub queue_end: Option<u64>,
+    /// Mean number of ships queued in the fairway, below
+    /// [`super::sections::QUEUED_SPEED_FRACTION`] of their desired speed
+    /// (where the queue stands under saturated demand; where along the
+    /// fairway is in `timeseries_sections.csv`).
+    pub queued_in_fairway_mean: f64,
 }
 
 /// The rows of a run: `sums` per interval, the first gate's crossing
-/// times `crossings_s`, the region's `area_m2`, intervals of `interval_s`
-/// up to `run_end_s`, the window `[start, end]`, and whether the queue
+/// times `crossings_s`, the ships `queued_in_fairway` on average in each
+/// interval, the region's `area_m2`, intervals of `interval_s` up to
+/// `run_end_s`, the window `[start, end]`, and whether the entrance queue
 /// means anything (`with_queue`: not under saturated demand).
 #[allow(clippy::too_many_arguments)]
 pub fn interval_rows(
     direction: &str,
     sums: &[IntervalSums],
     crossings_s: impl Iterator<Item = f64>,
+    queued_in_fairway: &[f64],
     area_m2: f64,
     interval_s: f64,
     run_end_s: f64,
@@ -101,6 +108,7 @@ pub fn interval_rows(
                     .then_some(region.space_mean_speed_kn),
                 queue_mean: with_queue.then(|| s.queue.mean()),
                 queue_end: with_queue.then_some(s.queue_end),
+                queued_in_fairway_mean: queued_in_fairway.get(k).copied().unwrap_or(0.0),
             }
         })
         .collect()
@@ -190,6 +198,7 @@ mod tests {
             "down",
             &sums,
             crossings.into_iter(),
+            &[0.0, 2.5],
             1e6,
             100.0,
             250.0,
@@ -214,6 +223,13 @@ mod tests {
         assert_eq!(
             rows.iter().map(|r| r.in_window).collect::<Vec<_>>(),
             [false, true, true]
+        );
+        // The queue in the fairway as given, 0 where none was gathered.
+        assert_eq!(
+            rows.iter()
+                .map(|r| r.queued_in_fairway_mean)
+                .collect::<Vec<_>>(),
+            [0.0, 2.5, 0.0]
         );
     }
 }

@@ -207,7 +207,7 @@ pub fn nearest_rank(sorted: &[f64], q: f64) -> f64 {
     sorted[((q * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len()) - 1]
 }
 
-/// The M/D/k queue of `docs/models.md` §4 for a run's demand and lanes.
+/// The M/D/k queue of `docs/models.md` §4.1 for a run's demand and lanes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct QueueTheory {
     /// Servers: the lanes of the reference case (§1.10).

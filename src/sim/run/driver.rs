@@ -9,6 +9,7 @@ use crate::scenario::{Direction, Scenario};
 use crate::sim::engine::Simulation;
 use crate::sim::measure::gate::Crossing;
 use crate::sim::measure::relative::RelativePosition;
+use crate::sim::measure::sections::SectionIntervalRow;
 use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
 use crate::sim::measure::ships::{GateCrossing, ShipRecord};
 use crate::sim::replay::{ReplayFrame, ReplayShip};
@@ -40,6 +41,9 @@ pub struct RunOutput {
     /// Every gate's crossings by interval, gate by gate (two-way: both
     /// directions', down first).
     pub timeseries_gates: Vec<GateIntervalRow>,
+    /// Every section's flow, density, speed and queue by interval (two-way:
+    /// both directions', down first, in the fairway's chainage).
+    pub timeseries_sections: Vec<SectionIntervalRow>,
     /// Every ship's crossing of every gate, in time order (two-way: both
     /// directions', merged in time).
     pub gate_crossings: Vec<GateCrossing>,

@@ -6,8 +6,10 @@ use crate::model::traffic::theory::bank_overhang_warning;
 use crate::model::units::{M2_PER_KM2, SECONDS_PER_HOUR};
 use crate::scenario::{DemandModel, Direction, MeasureSpec, Scenario};
 use crate::sim::engine::Simulation;
+use crate::sim::measure::bottleneck::discharge;
 use crate::sim::measure::gate::gate_flow;
 use crate::sim::measure::region::kv_ships_per_h;
+use crate::sim::measure::sections::{queued_in, section_rows};
 use crate::sim::measure::series::{GateIntervalRow, gate_interval_rows, interval_rows};
 use crate::sim::measure::ships::{GateCrossing, LevelOfService, QueueTheory};
 use crate::sim::measure::stalls::Stall;
@@ -18,7 +20,7 @@ use super::summary::{
 };
 
 /// The waits and queue of `sim`'s window under random demand, beside the
-/// M/D/k queue of its lanes (`docs/models.md` §4) when the rate is
+/// M/D/k queue of its lanes (`docs/models.md` §4.1) when the rate is
 /// constant.
 pub(super) fn level_of_service(sim: &Simulation) -> Option<LevelOfService> {
     let scenario = sim.scenario();
@@ -197,9 +199,50 @@ pub(super) fn gate_summaries(
         .collect()
 }
 
+/// The bottleneck of `sim`'s fairway among its `sections`, with the flows
+/// at the line across it: the most it carried, and its discharge out of a
+/// queue standing upstream.
+pub(super) fn bottleneck(
+    sim: &Simulation,
+    sections: &[crate::scenario::SectionTheory],
+    run_end_s: f64,
+) -> Option<Bottleneck> {
+    let scenario = sim.scenario();
+    let (chainage_m, section) = scenario.bottleneck(sections)?;
+    let (_, times_s) = sim.bottleneck_crossings()?;
+    let cuts = sim.sections();
+    // The ships queued in the sections that reach upstream of the line.
+    let upstream = ((chainage_m / cuts.section_m).ceil() as usize).min(cuts.count);
+    let queued_upstream = queued_in(
+        sim.section_cells(),
+        cuts.count,
+        0..upstream,
+        scenario.measure.interval_s,
+        run_end_s,
+    );
+    let spec = scenario.measure;
+    let flows = discharge(
+        times_s,
+        &queued_upstream,
+        spec.interval_s,
+        run_end_s,
+        (spec.window_start_s, spec.window_end_s),
+    );
+    Some(Bottleneck {
+        chainage_m,
+        width_m: section.usable_width_m,
+        strip_ships_per_h: section.strip_ships_per_h,
+        max_flow_ships_per_h: flows.max_flow_ships_per_h,
+        discharge_ships_per_h: flows.discharge_ships_per_h,
+        capacity_drop: flows.capacity_drop,
+        queue_intervals: flows.queue_intervals,
+    })
+}
+
 /// The run of one simulation.
 pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> RunOutput {
     let scenario = sim.scenario();
+    let run_end_s = steps as f64 * scenario.time.dt_s;
     let theory = scenario.theory.clone();
     let spec = scenario.measure;
     let gate = gate_flow(sim.crossings(), spec.window_start_s, spec.window_end_s);
@@ -293,22 +336,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         packing_over_strip: region.packing_rs / alongside.strip_packing_rs,
         wind: wind_summary(scenario, flow),
         fairway_length_m: scenario.fairway.length_m,
-        bottleneck: sections
-            .iter()
-            .filter(|_| !scenario.waterway.is_uniform_straight())
-            .min_by(|a, b| a.strip_ships_per_h.total_cmp(&b.strip_ships_per_h))
-            .map(|s| Bottleneck {
-                // Where the section is narrowest: one of its ends.
-                chainage_m: if scenario.waterway.width().at_m(s.end_m)
-                    < scenario.waterway.width().at_m(s.start_m)
-                {
-                    s.end_m
-                } else {
-                    s.start_m
-                },
-                width_m: s.usable_width_m,
-                strip_ships_per_h: s.strip_ships_per_h,
-            }),
+        bottleneck: bottleneck(sim, &sections, run_end_s),
         steering_in_bends: BendSteering::of(scenario, &counters),
         gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings),
         sections,
@@ -334,13 +362,30 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
             direction.label(),
             sim.series(),
             sim.crossings().iter().map(|c| c.t_s),
+            &queued_in(
+                sim.section_cells(),
+                sim.sections().count,
+                0..sim.sections().count,
+                spec.interval_s,
+                run_end_s,
+            ),
             region_area_m2,
             spec.interval_s,
             steps as f64 * scenario.time.dt_s,
             (spec.window_start_s, spec.window_end_s),
             !scenario.demand.is_saturated(),
         ),
-        timeseries_gates: gates_by_interval(sim, direction, steps as f64 * scenario.time.dt_s),
+        timeseries_gates: gates_by_interval(sim, direction, run_end_s),
+        timeseries_sections: section_rows(
+            direction.label(),
+            sim.sections(),
+            sim.section_cells(),
+            spec.interval_s,
+            run_end_s,
+            (spec.window_start_s, spec.window_end_s),
+            &|x0_m, x1_m| scenario.waterway.area_m2(x0_m, x1_m),
+            direction == Direction::Up,
+        ),
         gate_crossings: in_time_order(
             sim.gate_crossings()
                 .iter()

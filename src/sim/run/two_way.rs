@@ -106,9 +106,15 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
         steps: d.steps,
         ship_updates: d.ship_updates + u.ship_updates,
         fairway_length_m: d.fairway_length_m,
+        // The two directions' bottleneck lines lie apart: each one's flows
+        // there are in its own summary.
         bottleneck: d.bottleneck.map(|b| Bottleneck {
             width_m: 2.0 * b.width_m,
             strip_ships_per_h: 2.0 * b.strip_ships_per_h,
+            max_flow_ships_per_h: None,
+            discharge_ships_per_h: None,
+            capacity_drop: None,
+            queue_intervals: 0,
             ..b
         }),
         steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
@@ -144,6 +150,7 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
         timeseries: [down.timeseries, up.timeseries].concat(),
         gate_crossings: in_time_order([down.gate_crossings, up.gate_crossings].concat()),
         timeseries_gates: [down.timeseries_gates, up.timeseries_gates].concat(),
+        timeseries_sections: [down.timeseries_sections, up.timeseries_sections].concat(),
         directions: vec![
             DirectionOutput {
                 direction: Direction::Down,
