@@ -7,7 +7,7 @@ use super::common::fairway;
 
 const GRIDLOCK: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/tests/fixtures/gridlock-bend.toml"
+    "/tests/fixtures/gridlock-taper.toml"
 );
 
 fn summary(dir: &std::path::Path) -> serde_json::Value {
@@ -28,7 +28,7 @@ fn gridlock(
 }
 
 #[test]
-fn a_locked_bend_exits_3_naming_where_ships_stopped() {
+fn a_locked_taper_exits_3_naming_where_ships_stopped() {
     let root = tempfile::tempdir().unwrap();
     let (out, s) = gridlock(&root.path().join("out"), &[]);
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -40,7 +40,7 @@ fn a_locked_bend_exits_3_naming_where_ships_stopped() {
         .find(|l| l.contains("stall: "))
         .unwrap_or_else(|| panic!("{stdout}"));
     assert!(
-        warning.contains("21 ships stopped") && warning.contains("in the window"),
+        warning.contains("93 ships stopped") && warning.contains("in the window"),
         "{warning}"
     );
     assert_eq!(s["stalled"], true);
@@ -51,13 +51,13 @@ fn a_locked_bend_exits_3_naming_where_ships_stopped() {
     let stalls = s["stalls"].as_array().unwrap();
     assert_eq!(stalls.len(), 1, "{stalls:?}");
     let stall = &stalls[0];
-    // The bend's arc runs from chainage 7 732 m to 8 256 m; the ships stop
-    // in it, and stay stopped to the end of the run (12 600 s).
+    // The taper runs from chainage 2 000 m to 2 500 m; the ships stop at
+    // it, and stay stopped to the end of the run (7 560 s).
     let chainage_m = stall["chainage_m"].as_f64().unwrap();
-    assert!((7732.0..=8256.0).contains(&chainage_m), "{stall}");
-    assert_eq!(stall["to_s"].as_f64().unwrap(), 12_600.0);
+    assert!((2000.0..=2500.0).contains(&chainage_m), "{stall}");
+    assert_eq!(stall["to_s"].as_f64().unwrap(), 7_560.0);
     let from_s = stall["from_s"].as_f64().unwrap();
-    assert!(from_s < 12_600.0 - 300.0, "{stall}");
+    assert!(from_s < 7_560.0 - 300.0, "{stall}");
     // Every ship present at the end is stopped in the lock.
     assert_eq!(stall["ships"], s["ships_present"], "{stall}");
     assert_eq!(stall["direction"], "down");
@@ -107,9 +107,9 @@ fn a_queue_discharging_through_a_narrowing_is_no_stall() {
 #[test]
 fn a_sweep_marks_its_stalled_runs() {
     let root = tempfile::tempdir().unwrap();
-    let scenario = root.path().join("bends.toml");
+    let scenario = root.path().join("taper.toml");
     let text = std::fs::read_to_string(GRIDLOCK).unwrap()
-        + "\n[sweep]\nreplicates = 1\n\n[sweep.axes]\n\"fairway.bend_radius_m\" = [1000.0, 20000.0]\n";
+        + "\n[sweep]\nreplicates = 1\n\n[sweep.axes]\n\"behaviour.lateral_speed_mps\" = [0.0, 0.5]\n";
     std::fs::write(&scenario, text).unwrap();
     let out_dir = root.path().join("out");
     let out = fairway(&[
@@ -129,40 +129,37 @@ fn a_sweep_marks_its_stalled_runs() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     let header = stdout.lines().find(|l| l.contains("flow/h")).unwrap();
     assert!(header.trim_end().ends_with("stalled"), "{stdout}");
-    let row = |radius: &str| {
+    let row = |lateral: &str| {
         stdout
             .lines()
-            .find(|l| l.trim_start().starts_with(radius))
+            .find(|l| l.trim_start().starts_with(lateral))
             .unwrap_or_else(|| panic!("{stdout}"))
             .split_whitespace()
             .last()
             .unwrap()
             .to_string()
     };
-    assert_eq!(
-        (row("1000.0"), row("20000.0")),
-        ("1/1".into(), "0/1".into())
-    );
+    assert_eq!((row("0.0"), row("0.5")), ("1/1".into(), "0/1".into()));
     let mut runs = csv::Reader::from_path(out_dir.join("runs.csv")).unwrap();
     let header = runs.headers().unwrap().clone();
-    let radius = header
+    let lateral = header
         .iter()
-        .position(|h| h == "fairway.bend_radius_m")
+        .position(|h| h == "behaviour.lateral_speed_mps")
         .unwrap();
     let stalled = header.iter().position(|h| h == "stalled").unwrap();
     let mut seen: Vec<(String, String)> = runs
         .records()
         .map(|r| {
             let r = r.unwrap();
-            (r[radius].to_string(), r[stalled].to_string())
+            (r[lateral].to_string(), r[stalled].to_string())
         })
         .collect();
     seen.sort();
     assert_eq!(
         seen,
         [
-            ("1000.0".to_string(), "true".to_string()),
-            ("20000.0".to_string(), "false".to_string())
+            ("0.0".to_string(), "true".to_string()),
+            ("0.5".to_string(), "false".to_string())
         ]
     );
     let mut summary = csv::Reader::from_path(out_dir.join("summary.csv")).unwrap();

@@ -181,14 +181,14 @@ fn opposing_hulls_keep_passing_distance_in_bend_and_narrowing() {
         if step % 10 != 0 {
             continue;
         }
-        // Within each direction: no bow in another's area in the plane, and
-        // every bow its clearance from the banks.
+        // Within each direction: no bow in another's area (along the track,
+        // the kinematic rule), and every bow its clearance from the banks.
         for ((_, scenario), sim) in parts.iter().zip(&sims) {
             let w = &scenario.waterway;
             let areas: Vec<PlaneArea> = sim
                 .ships()
                 .iter()
-                .map(|s| PlaneArea::at(w, s.x_m, s.y_m, s.r_m, s.s_m))
+                .map(|s| PlaneArea::by_rule(w, s, scenario.dynamics))
                 .collect();
             for (i, s) in sim.ships().iter().enumerate() {
                 let (p, _) = w.plane(s.x_m, s.y_m);

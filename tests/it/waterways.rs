@@ -41,8 +41,10 @@ lateral_speed_mps = 0.5
 }
 
 /// Runs `steps` steps and checks, at every step, that every bow keeps its
-/// clearance from the parry banks and no bow is inside another's area in
-/// the plane (by the analytic turned test, exhaustively over pairs).
+/// clearance from the parry banks and no bow is inside another's area,
+/// exhaustively over pairs: under the Nomoto dynamics in the plane (by the
+/// analytic turned test), for kinematic ships along the track (each area
+/// laid along the centreline behind its bow, `docs/simulator.md` §7.2).
 fn run_checked(scenario: &Scenario, steps: u32) -> Simulation {
     let waterway = &scenario.waterway;
     let banks = Banks::new(waterway.centreline(), waterway.width());
@@ -52,7 +54,7 @@ fn run_checked(scenario: &Scenario, steps: u32) -> Simulation {
         let ships = sim.ships();
         let areas: Vec<PlaneArea> = ships
             .iter()
-            .map(|s| PlaneArea::of_ship(waterway, s))
+            .map(|s| PlaneArea::by_rule(waterway, s, scenario.dynamics))
             .collect();
         for (i, s) in ships.iter().enumerate() {
             let (p, _) = waterway.plane(s.x_m, s.y_m);
@@ -179,8 +181,8 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(6))]
 
-    /// Random bends: zero intrusions in the plane, no bow nearer a bank
-    /// than its clearance, every ship accounted for.
+    /// Random bends: zero intrusions along the track, no bow nearer a bank
+    /// (in the plane) than its clearance, every ship accounted for.
     #[test]
     fn bends_keep_the_rule_and_the_banks(
         radius_m in 800.0f64..3000.0,
@@ -594,4 +596,38 @@ fn a_bend_radius_sweep_plots_capacity_against_r_over_r() {
             .all(|r| r[h] == "0")
     );
     assert!(rows.iter().any(|r| r[d] == "nomoto" && r[h] != "0"));
+}
+
+/// 100 m kinematic ships in the tightest bend of `bend-study-100m.toml`
+/// (30° on R = 1 000 m, 800 m wide): with areas along the track no
+/// arrangement locks (the plane's rigid areas did, 18.5 ships/h and then
+/// none), and the bend carries what the same fairway carries at R =
+/// 20 000 m, seed by seed, but for the sagitta's width (1.25 m a bank).
+#[test]
+fn a_tight_bend_never_locks_and_carries_the_gentle_bend_s_flow() {
+    let text = std::fs::read_to_string("tests/fixtures/tight-bend.toml").unwrap();
+    for seed in [1u64, 2, 3] {
+        let flows: Vec<f64> = [1000.0, 20000.0]
+            .iter()
+            .map(|radius_m| {
+                let sets = [
+                    format!("seed={seed}"),
+                    format!("fairway.bend_radius_m={radius_m}"),
+                ];
+                let text = fairway::scenario::overrides::apply(&text, &sets).unwrap();
+                let s = parse("tight-bend.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+                let out = fairway::sim::run::run(&s, &mut |_, _| {});
+                let summary = &out.summary;
+                assert!(
+                    summary.stalls.is_empty(),
+                    "R {radius_m}: {:?}",
+                    summary.stalls
+                );
+                assert_eq!((summary.intrusions, summary.clearance_violations), (0, 0));
+                summary.flow_ships_per_h
+            })
+            .collect();
+        assert!(flows[0] >= 0.9 * flows[1], "seed {seed}: {flows:?}");
+        assert!(flows[1] > 35.0, "seed {seed}: {flows:?}");
+    }
 }

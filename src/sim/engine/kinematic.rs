@@ -10,7 +10,6 @@
 use std::sync::Arc;
 
 use super::grid::{Grid, GridItem};
-use super::plane;
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
@@ -61,26 +60,15 @@ pub const MERGE_LEAD_IN_R: f64 = 2.0;
 
 /// Ship `idx`'s kinematic move this step (`docs/simulator.md` §3): its band
 /// and merge `y` brought up to date where the waterway narrows or bends,
-/// then [`choose_move`], checked in the plane where an arc is within reach
-/// ([`plane::back_off`]).
+/// then [`choose_move`]. A kinematic ship sails along the track, and so
+/// does its area: in a bend too, the rule is the curvilinear one
+/// (`docs/simulator.md` §7.2).
 #[inline(always)]
 pub fn next_move(ships: &mut [Ship], grid: &Grid, p: &MotionParams, idx: usize) -> Move {
     if let Some(path) = &p.path {
         refresh_band(&mut ships[idx], path, p);
     }
-    let chosen = choose_move(ships, grid, p, idx);
-    // Only near an arc does the plane differ from the engine's
-    // coordinates: on one straight leg the curvilinear rule is it.
-    let x_m = ships[idx].x_m;
-    let reach_m = p.max_r_m * p.reach_factor + 2.0 * p.max_speed_mps * p.dt_s;
-    match p
-        .path
-        .as_deref()
-        .filter(|w| w.centreline().bends_within(x_m - reach_m, x_m + reach_m))
-    {
-        Some(path) => plane::back_off(ships, grid, p, path, idx, chosen),
-        None => chosen,
-    }
+    choose_move(ships, grid, p, idx)
 }
 
 /// The band `ship` may move in over its hull now, and, with lateral moves

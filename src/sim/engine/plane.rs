@@ -1,21 +1,24 @@
 //! The blocking rule in the plane, on a fairway that bends
 //! (`docs/simulator.md` §7.2).
 //!
-//! In a bend the engine's curvilinear test is no longer the rule: each
-//! ship's area is a half ellipse behind its bow in the plane, turned to the
-//! tangent of the centreline there. A move chosen in curvilinear
-//! coordinates is therefore checked here, both ways against every
-//! neighbour, and cut back until it keeps the rule; standing still always
-//! does, because the rule held at the start of the step and each ship ahead
-//! that has moved kept this one's bow out of its area.
+//! A kinematic ship sails along the track, and its area lies along the
+//! track behind its bow: the engine's curvilinear test is its rule in a
+//! bend too. A Nomoto ship has a heading of its own, and its area is a half
+//! ellipse behind its bow in the plane, turned to the tangent of the
+//! centreline there and its heading off it. Its move, planned in
+//! curvilinear coordinates, is therefore checked here, both ways against
+//! every neighbour, and cut back until it keeps the rule; standing still
+//! always does, because the rule held at the start of the step and each
+//! ship ahead that has moved kept this one's bow out of its area.
 
 use super::grid::Grid;
-use super::kinematic::{MotionParams, Move};
+use super::kinematic::MotionParams;
 use super::steered::SteeredMove;
 use crate::blocking::rule::PlacedArea;
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 use crate::model::frame::Heading;
+use crate::scenario::Dynamics;
 
 /// Relative margin inside the ellipse below which the plane test counts a
 /// bow as inside. Ships that touch (abreast exactly `s` apart, as entry
@@ -74,6 +77,21 @@ impl PlaneArea {
         xi <= 0.0 && (xi / a.r_m).powi(2) + (eta / a.s_m).powi(2) < 1.0 - PLANE_ROUNDING
     }
 
+    /// Ship `ship`'s area by the rule of its `dynamics`
+    /// (`docs/simulator.md` §7.2): a kinematic ship's along the track, in
+    /// the engine's chainage and offset; a Nomoto ship's in the plane
+    /// ([`Self::of_ship`]). Areas compare only within one frame: those of
+    /// ships of one dynamics.
+    pub fn by_rule(waterway: &Waterway, ship: &Ship, dynamics: Dynamics) -> Self {
+        match dynamics {
+            Dynamics::Kinematic => Self {
+                area: ship.area(),
+                heading: Heading::ALONG_X,
+            },
+            Dynamics::Nomoto => Self::of_ship(waterway, ship),
+        }
+    }
+
     /// Ship `ship`'s area, turned to the tangent and its own heading.
     pub fn of_ship(waterway: &Waterway, ship: &Ship) -> Self {
         Self::turned(
@@ -128,42 +146,6 @@ pub fn plane_clear(
         },
     );
     clear
-}
-
-/// The chosen move if it keeps the plane rule; otherwise the largest of
-/// its halvings that does, at the chosen and then at the old `y`; at
-/// worst, no move.
-pub fn back_off(
-    ships: &[Ship],
-    grid: &Grid,
-    p: &MotionParams,
-    waterway: &Waterway,
-    idx: usize,
-    chosen: Move,
-) -> Move {
-    let me = &ships[idx];
-    let heading_rad = me.steering.heading_rad;
-    let ys = [chosen.y_m, me.y_m];
-    let ok = |advance_m: f64, k: usize| {
-        plane_clear(
-            ships,
-            grid,
-            p,
-            waterway,
-            idx,
-            me.x_m + advance_m,
-            ys[k],
-            heading_rad,
-        )
-    };
-    if ok(chosen.advance_m, 0) {
-        return chosen;
-    }
-    let (advance_m, k) = largest_clear(chosen.advance_m, ok).unwrap_or((0.0, 1));
-    Move {
-        advance_m,
-        y_m: ys[k],
-    }
 }
 
 /// A Nomoto ship's move `chosen` if it keeps the plane rule; otherwise the
@@ -226,22 +208,6 @@ pub fn steered_back_off(
     };
     let slowest_mps = me.speed_mps - me.steering.decel_mps2 * p.dt_s;
     (moved, moved.speed_mps < slowest_mps)
-}
-
-/// The largest of the halvings of `advance_m` (the first
-/// [`BACK_OFF_HALVINGS`]) that `ok` accepts, first at place 0 (the chosen
-/// one) and then at place 1 (the old one), with that place; `None` if none.
-fn largest_clear(advance_m: f64, ok: impl Fn(f64, usize) -> bool) -> Option<(f64, usize)> {
-    for k in 0..2 {
-        let mut a = advance_m;
-        for _ in 0..BACK_OFF_HALVINGS {
-            a *= 0.5;
-            if ok(a, k) {
-                return Some((a, k));
-            }
-        }
-    }
-    None
 }
 
 /// Ordered pairs with a bow inside another's area, in the plane: the audit

@@ -517,7 +517,7 @@ impl Simulation {
 
     fn audit(&mut self) {
         match self.motion.path.as_deref() {
-            Some(path) if path.has_bends() => {
+            Some(path) if path.has_bends() && self.scenario.dynamics == Dynamics::Nomoto => {
                 self.counters.intrusions +=
                     plane::count_plane_intrusions(&self.grid, &self.ships, path);
             }
