@@ -257,10 +257,12 @@ impl Waterway {
         let here = self.band_y_m(x_m, x_m, clearance_m);
         let merge_y_m = if near.0 > near.1 {
             Some(0.5 * (near.0 + near.1))
-        } else if near.1 - near.0 < here.1 - here.0 - 1e-9 {
-            // The band narrows ahead: make for the nearest of the rows `s`
-            // apart (or more, spread evenly) that it holds, so that ships
-            // from across the wide part form the narrow part's rows.
+        } else if near.1 - near.0 < here.1 - here.0 - 1e-9 && (y_m < near.0 || y_m > near.1) {
+            // The band narrows ahead and this ship is outside it: make for
+            // the nearest of the rows `s` apart (or more, spread evenly)
+            // that it holds, so that ships from across the wide part form
+            // the narrow part's rows. A ship inside it already sails where
+            // it leads.
             let rows = ((near.1 - near.0) / row_spacing_m).floor() + 1.0;
             let pitch_m = if rows > 1.0 {
                 (near.1 - near.0) / (rows - 1.0)

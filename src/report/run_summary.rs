@@ -281,7 +281,7 @@ fn bottleneck_flow_line(text: &mut String, direction: &str, b: &crate::sim::run:
     };
     let _ = write!(
         text,
-        "  at the bottleneck{label}: most in one interval {max:.1} ships/h ({:.3} of strip)",
+        "  at the bottleneck{label}: most over 15 min {max:.1} ships/h ({:.3} of strip)",
         max / b.strip_ships_per_h
     );
     let _ = match (b.discharge_ships_per_h, b.capacity_drop) {

@@ -248,6 +248,9 @@ pub struct EntryFile {
     pub policy: Option<EntryPolicy>,
     /// Lane spacing for `lanes`, m; default `s` of the reference ship.
     pub lane_spacing_m: Option<Spanned<f64>>,
+    /// `"through"` (default) or `"entrance"`: where across the entrance
+    /// ships may enter.
+    pub band: Option<super::EntryBand>,
 }
 
 /// `[behaviour]`.

@@ -241,6 +241,21 @@ pub struct EntrySpec {
     pub policy: EntryPolicy,
     /// Lane spacing for `lanes`, m; `None`: `s` of the reference ship.
     pub lane_spacing_m: Option<f64>,
+    /// Where across the entrance ships may enter.
+    pub band: EntryBand,
+}
+
+/// Where across the entrance ships may enter (`docs/simulator.md` §7.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EntryBand {
+    /// Only where the water leads through the whole fairway: a ship's band
+    /// at its narrowest section (ships plan for the narrowest section
+    /// ahead).
+    Through,
+    /// Anywhere across the entrance: a ship outside a narrowing ahead
+    /// merges on its way (at the lateral speed; with none it stops there).
+    Entrance,
 }
 
 /// Time stepping.

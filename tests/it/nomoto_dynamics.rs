@@ -285,15 +285,14 @@ fn nomoto_refuses_a_bend_its_autopilot_takes_hard_over() {
     );
     // On an inner bank of 1300 m it steers with rudder to spare.
     assert!(resolve::parse("bend.toml", &bend_text(100.0, 1600.0, "nomoto")).is_ok());
-    // A fairway that narrows is still refused under the Nomoto dynamics.
+    // A fairway that narrows is sailed under the Nomoto dynamics too.
     let narrowing = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
     let text = fairway::scenario::overrides::apply(
         &narrowing,
         &["behaviour.dynamics=\"nomoto\"".to_string()],
     )
     .unwrap();
-    let e = resolve::parse("narrowing.toml", &text).unwrap_err();
-    assert!(e.to_string().contains("narrows"), "{e}");
+    assert!(resolve::parse("narrowing.toml", &text).is_ok());
 }
 
 #[test]

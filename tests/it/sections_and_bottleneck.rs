@@ -130,10 +130,19 @@ fn a_section_s_flow_is_the_gate_s_count_but_for_the_ships_inside_at_either_end()
 #[test]
 fn the_discharge_is_the_bottleneck_line_s_flow_while_a_queue_stands_upstream() {
     // A gate on the bottleneck line (3 500 m, where the taper ends) counts
-    // what the line counts; from the rows of the CSV files, the intervals
-    // with a queue standing upstream and their flow give the summary's
-    // discharge, and the most in one whole interval its maximum.
-    let s = narrowing(&["measure.gate_chainage_m=[6000.0, 3500.0]"]);
+    // what the line counts. Ships enter anywhere across the entrance and
+    // merge, under Poisson demand below the merge's capacity, so a queue
+    // stands upstream in some intervals and not in others. From the rows
+    // of the CSV files, the intervals with a queue standing upstream (in
+    // the sections before the line plus at the entrance) and their flow
+    // give the summary's discharge, and the most over 15 minutes of whole
+    // intervals its maximum.
+    let s = narrowing(&[
+        "measure.gate_chainage_m=[6000.0, 3500.0]",
+        "entry.band=\"entrance\"",
+        "demand.kind=\"poisson\"",
+        "demand.ships_per_h=100.0",
+    ]);
     let out = run(&s, &mut |_, _| {});
     let b = out
         .summary
@@ -146,44 +155,84 @@ fn the_discharge_is_the_bottleneck_line_s_flow_while_a_queue_stands_upstream() {
         .iter()
         .filter(|r| r.gate_m == 3500.0)
         .collect();
-    let max = line
+    let whole: Vec<u64> = line
         .iter()
         .filter(|r| r.t_end_s - r.t_start_s == spec.interval_s)
-        .map(|r| r.flow_ships_per_h)
+        .map(|r| r.crossings)
+        .collect();
+    assert_eq!(spec.interval_s, 300.0);
+    let max = whole
+        .windows(3)
+        .map(|w| w.iter().sum::<u64>() as f64 * 3600.0 / 900.0)
         .fold(0.0, f64::max);
     assert_eq!(b.max_flow_ships_per_h, Some(max));
-    let (mut crossed, mut queued_s, mut intervals) = (0u64, 0.0, 0u64);
-    for r in line.iter().filter(|r| r.t_start_s >= spec.window_start_s) {
-        let queued: f64 = out
+    let (mut crossed, mut queued_s, mut intervals, mut without) = (0u64, 0.0, 0u64, 0u64);
+    for (r, series) in line.iter().zip(&out.timeseries) {
+        if r.t_start_s < spec.window_start_s {
+            continue;
+        }
+        let in_fairway: f64 = out
             .timeseries_sections
             .iter()
             .filter(|c| c.t_start_s == r.t_start_s && c.from_m < 3500.0)
             .map(|c| c.queued_mean)
             .sum();
-        if queued >= 1.0 {
+        if in_fairway + series.queue_mean.unwrap() >= 1.0 {
             crossed += r.crossings;
             queued_s += r.t_end_s - r.t_start_s;
             intervals += 1;
+        } else {
+            without += 1;
         }
     }
-    assert!(intervals > 0, "the saturated narrowing queues upstream");
+    assert!(
+        intervals > 0 && without > 0,
+        "{intervals} with a queue, {without} without"
+    );
     assert_eq!(b.queue_intervals, intervals);
     let discharge = crossed as f64 * 3600.0 / queued_s;
     let got = b.discharge_ships_per_h.unwrap();
     assert!((got - discharge).abs() < 1e-9, "{got} against {discharge}");
     assert!((b.capacity_drop.unwrap() - (1.0 - discharge / max)).abs() < 1e-12);
     // The queue stands upstream of the bottleneck, not past it.
-    let past: f64 = out
-        .timeseries_sections
-        .iter()
-        .filter(|c| c.in_window && c.from_m >= 3500.0)
-        .map(|c| c.queued_mean)
-        .sum();
-    let before: f64 = out
-        .timeseries_sections
-        .iter()
-        .filter(|c| c.in_window && c.to_m <= 3500.0)
-        .map(|c| c.queued_mean)
-        .sum();
-    assert!(past < 0.01 * before, "{past} queued past, {before} before");
+    let queued = |past: bool| -> f64 {
+        out.timeseries_sections
+            .iter()
+            .filter(|c| c.in_window && (c.from_m >= 3500.0) == past)
+            .map(|c| c.queued_mean)
+            .sum()
+    };
+    assert!(
+        queued(true) < 0.01 * queued(false),
+        "{} past, {} before",
+        queued(true),
+        queued(false)
+    );
+}
+
+#[test]
+fn under_saturated_demand_the_queue_at_the_entrance_stands_in_every_interval() {
+    // Ships enter where the water leads through (the default): no queue in
+    // the fairway, but the entrance always has one, so the discharge is the
+    // line's flow over the whole window, and the narrowing carries what the
+    // straight 250 m fairway carries (148.5 ships/h, 0.965 of strip).
+    let s = narrowing(&["measure.gate_chainage_m=[6000.0, 3500.0]"]);
+    let out = run(&s, &mut |_, _| {});
+    let b = out.summary.bottleneck.unwrap();
+    let spec = s.measure;
+    assert_eq!(b.queue_intervals as f64, spec.window_s() / spec.interval_s);
+    let line = &out.summary.gates[1];
+    assert_eq!(line.chainage_m, 3500.0);
+    assert!((b.discharge_ships_per_h.unwrap() - line.flow_ships_per_h).abs() < 1e-9);
+    assert!(
+        out.timeseries
+            .iter()
+            .all(|r| r.queued_in_fairway_mean == 0.0)
+    );
+    let strip = s.theory.strip.ships_per_h;
+    assert!(
+        out.summary.flow_ships_per_h >= 0.9 * strip,
+        "{} < 0.9 × {strip}",
+        out.summary.flow_ships_per_h
+    );
 }

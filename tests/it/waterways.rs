@@ -257,30 +257,36 @@ proptest! {
 
 /// The shipped narrowing: nothing crosses a bank or enters an area, and the
 /// flow past it stays below the narrow section's packing bound (Oler's, at
-/// 250 m) and above half its strip packing. The merge model is cautious:
-/// measured 90.5 ships/h against a strip capacity of 153.9 (a ratio of
-/// 0.59); a ratio above 1 at the bound would be a broken rule.
+/// 250 m) and above half its strip packing, whether ships enter where the
+/// water leads through (148.5 ships/h against a strip capacity of 153.9)
+/// or anywhere across the entrance and merge (77.0: the merge model is
+/// cautious); a ratio above 1 at the bound would be a broken rule.
 #[test]
 fn the_flow_past_a_narrowing_stays_below_the_narrow_bound() {
     let text = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
-    let s = parse("scenarios/narrowing.toml", &text).unwrap();
-    assert_eq!(s.fairway.width_m, 250.0, "the theory is the bottleneck's");
-    let out = fairway::sim::run::run(&s, &mut |_, _| {});
-    let summary = &out.summary;
-    assert_eq!(summary.intrusions, 0);
-    assert_eq!(summary.clearance_violations, 0);
-    let strip = s.theory.strip.ships_per_h;
-    let oler = s.theory.strip.upper_bound_ships_per_h;
-    assert!(
-        summary.flow_ships_per_h <= oler,
-        "{} > {oler}",
-        summary.flow_ships_per_h
-    );
-    assert!(
-        summary.flow_ships_per_h >= 0.5 * strip,
-        "{} < half of {strip}",
-        summary.flow_ships_per_h
-    );
+    for band in ["through", "entrance"] {
+        let sets = [format!("entry.band=\"{band}\"")];
+        let text = fairway::scenario::overrides::apply(&text, &sets).unwrap();
+        let s = parse("scenarios/narrowing.toml", &text).unwrap();
+        assert_eq!(s.fairway.width_m, 250.0, "the theory is the bottleneck's");
+        let out = fairway::sim::run::run(&s, &mut |_, _| {});
+        let summary = &out.summary;
+        assert_eq!(summary.intrusions, 0);
+        assert_eq!(summary.clearance_violations, 0);
+        assert!(summary.stalls.is_empty(), "{band}: {:?}", summary.stalls);
+        let strip = s.theory.strip.ships_per_h;
+        let oler = s.theory.strip.upper_bound_ships_per_h;
+        assert!(
+            summary.flow_ships_per_h <= oler,
+            "{band}: {} > {oler}",
+            summary.flow_ships_per_h
+        );
+        assert!(
+            summary.flow_ships_per_h >= 0.5 * strip,
+            "{band}: {} < half of {strip}",
+            summary.flow_ships_per_h
+        );
+    }
 }
 
 /// Every bad path names its key and says what is wrong.
@@ -362,8 +368,18 @@ fn bad_paths_name_the_key_and_the_fault() {
     }
     // What the engine does not do yet on such a fairway is refused.
     let narrowing = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    let nomoto_merging = fairway::scenario::overrides::apply(
+        &narrowing,
+        &[
+            "behaviour.dynamics=\"nomoto\"".to_string(),
+            "entry.band=\"entrance\"".to_string(),
+        ],
+    )
+    .unwrap();
+    let e = parse("narrowing.toml", &nomoto_merging).unwrap_err();
+    assert_eq!(e.key, "entry.band", "{e}");
+    assert!(e.message.contains("no merging"), "{e}");
     for (set, key) in [
-        ("behaviour.dynamics=\"nomoto\"", "behaviour.dynamics"),
         ("time.initial=\"lattice\"", "time.initial"),
         ("entry.policy=\"lattice\"", "entry.policy"),
     ] {
@@ -630,4 +646,80 @@ fn a_tight_bend_never_locks_and_carries_the_gentle_bend_s_flow() {
         assert!(flows[0] >= 0.9 * flows[1], "seed {seed}: {flows:?}");
         assert!(flows[1] > 35.0, "seed {seed}: {flows:?}");
     }
+}
+
+/// `text` with `sets` applied, parsed.
+fn with_sets(text: &str, sets: &[String]) -> Scenario {
+    let text = fairway::scenario::overrides::apply(text, sets).unwrap();
+    parse("set.toml", &text).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// The narrowing (1 km to 250 m over the 3 km from 3 to 6 km, gate
+/// 2 km past the taper) and the shipped one, each against the straight
+/// 250 m fairway of the Keihin canal under the same Poisson arrivals: at
+/// 0.8 of the narrow section's strip capacity the mean delay (wait at the
+/// entrance plus delay in the fairway against a free transit) is within
+/// 25 % of the straight fairway's; at 1.2 of it the bottleneck discharges
+/// at least 0.85 of it.
+#[test]
+fn under_random_demand_a_narrowing_delays_like_its_narrow_section() {
+    let long_taper = std::fs::read_to_string("scenarios/capacity-drop.toml")
+        .unwrap()
+        .replace("kind = \"profile\"\nrates = [[0.0, 92.3], [1.0, 184.7]]", "kind = \"saturated\"");
+    let short_taper = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    let straight = std::fs::read_to_string("scenarios/keihin-canal.toml").unwrap();
+    let delay = |text: &str, seed: u64, ships_per_h: f64| {
+        let s = with_sets(
+            text,
+            &[
+                format!("seed={seed}"),
+                "demand.kind=\"poisson\"".into(),
+                format!("demand.ships_per_h={ships_per_h}"),
+                "time.warmup_h=1.0".into(),
+                "time.measure_h=4.0".into(),
+            ],
+        );
+        let strip = s.theory.strip.ships_per_h;
+        let out = fairway::sim::run::run(&s, &mut |_, _| {});
+        let los = out.summary.level_of_service.unwrap();
+        assert_eq!(out.summary.intrusions, 0);
+        (los.wait_mean_s + los.delay_mean_s, strip, out.summary)
+    };
+    for seed in [11u64, 12] {
+        for narrowing in [&long_taper, &short_taper] {
+            let (_, strip, _) = delay(narrowing, seed, 10.0);
+            let (got, _, _) = delay(narrowing, seed, 0.8 * strip);
+            let (want, _, _) = delay(&straight, seed, 0.8 * strip);
+            assert!(
+                (got - want).abs() <= 0.25 * want,
+                "seed {seed}: {got:.1} s against {want:.1} s straight"
+            );
+            let (_, _, summary) = delay(narrowing, seed, 1.2 * strip);
+            let discharge = summary.bottleneck.unwrap().discharge_ships_per_h.unwrap();
+            assert!(discharge >= 0.85 * strip, "seed {seed}: {discharge} of {strip}");
+        }
+    }
+}
+
+/// `narrowing.toml` in a 15 m/s wind from 60° flows at least 0.85 of its
+/// calm flow (before ships planned for the narrowing only 13 entered, and
+/// none passed), and the Nomoto dynamics sail it without an intrusion or a
+/// stall.
+#[test]
+fn a_narrowing_flows_in_a_strong_wind_and_under_the_nomoto_dynamics() {
+    let text = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
+    let flow = |sets: &[String]| {
+        let out = fairway::sim::run::run(&with_sets(&text, sets), &mut |_, _| {});
+        let s = out.summary;
+        assert_eq!((s.intrusions, s.clearance_violations), (0, 0), "{sets:?}");
+        assert!(s.stalls.is_empty(), "{sets:?}: {:?}", s.stalls);
+        s.flow_ships_per_h
+    };
+    let calm = flow(&[]);
+    let windy = flow(&["wind.speed_mps=15.0".into(), "wind.from_deg=60.0".into()]);
+    assert!(windy >= 0.85 * calm, "{windy} in the wind, {calm} calm");
+    let nomoto = flow(&["behaviour.dynamics=\"nomoto\"".into()]);
+    // Finite braking costs what it costs on a straight fairway (127.5
+    // ships/h on the Keihin canal against 148.5 kinematic).
+    assert!(nomoto >= 0.8 * calm, "{nomoto} under Nomoto, {calm} kinematic");
 }

@@ -15,7 +15,9 @@ use toml::Spanned;
 use crate::model::domain::{self, Bounds};
 use crate::model::manoeuvring::manoeuvre::default_indices;
 use crate::scenario::file::ScenarioFile;
-use crate::scenario::{Dynamics, EntryPolicy, EntrySpec, ReferenceShip, Scenario, ScenarioError};
+use crate::scenario::{
+    Dynamics, EntryBand, EntryPolicy, EntrySpec, ReferenceShip, Scenario, ScenarioError,
+};
 
 /// Where errors are reported: the source's name and text.
 pub(super) struct Ctx<'a> {
@@ -111,6 +113,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
             .as_ref()
             .map(|v| ctx.within(v, "entry.lane_spacing_m", domain::LANE_SPACING_M))
             .transpose()?,
+        band: file.entry.band.unwrap_or(EntryBand::Through),
     };
     let lateral_speed_mps = file
         .behaviour

@@ -7,7 +7,9 @@ use crate::model::domain;
 use crate::model::traffic::blocking::BlockingArea;
 use crate::model::units::SECONDS_PER_HOUR;
 use crate::scenario::file::ScenarioFile;
-use crate::scenario::{DemandModel, Dynamics, EntryPolicy, InitialState, Scenario, ScenarioError};
+use crate::scenario::{
+    DemandModel, Dynamics, EntryBand, EntryPolicy, InitialState, Scenario, ScenarioError,
+};
 
 use super::Ctx;
 use super::fairway::{theory_width_m, width_span};
@@ -128,10 +130,10 @@ pub(super) fn check_size(
 /// curvilinear rule, exact only on a straight leg.
 pub const STRAIGHT_ENTRANCE_IN_R: f64 = 2.0;
 
-/// What the engine does not do on a fairway that narrows or bends: the
-/// Nomoto dynamics on a fairway that narrows (they have no merging), bends
-/// the fleet cannot steer, and the strip lattice (laid out for one width);
-/// and every ship must fit the narrowest band.
+/// What the engine does not do on a fairway that narrows or bends: bends
+/// the fleet cannot steer, Nomoto ships that would have to merge, and the
+/// strip lattice (laid out for one width); and every ship must fit the
+/// narrowest band.
 pub(super) fn check_path(
     scenario: &Scenario,
     file: &ScenarioFile,
@@ -151,12 +153,13 @@ pub(super) fn check_path(
             .unwrap_or(0..0)
     };
     if scenario.dynamics == Dynamics::Nomoto {
-        if !waterway.width().is_constant() {
+        if !waterway.width().is_constant() && scenario.entry.band == EntryBand::Entrance {
             return Err(ctx.err(
                 path_span(),
-                "behaviour.dynamics",
-                "the Nomoto dynamics run on fairways of one width (straight or bending); use \
-                 \"kinematic\" on a fairway that narrows",
+                "entry.band",
+                "the Nomoto dynamics have no merging: on a fairway that narrows their ships \
+                 enter where the water leads through (entry.band = \"through\"), or use \
+                 \"kinematic\"",
             ));
         }
         check_steerable(scenario, file, ctx)?;

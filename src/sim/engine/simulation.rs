@@ -15,7 +15,7 @@ use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
 use crate::model::units::{kn_to_mps, mps_to_kn};
-use crate::scenario::{Dynamics, EntryPolicy, InitialState, Scenario};
+use crate::scenario::{Dynamics, EntryBand, EntryPolicy, InitialState, Scenario};
 use crate::sim::measure::gate::{Crossing, crossing_time_s};
 use crate::sim::measure::region::RegionSums;
 use crate::sim::measure::relative::{self, RelativePosition};
@@ -447,9 +447,10 @@ impl Simulation {
                 &mut self.arrivals_rng,
                 &mut self.particulars_rng,
             );
-            let Some(&(available_s, head)) = self.queue.head() else {
+            let Some(&(available_s, queued)) = self.queue.head() else {
                 break;
             };
+            let head = self.bound_for_the_narrowest(queued);
             let Some(placed) = self.planner.try_enter(
                 &head,
                 &near,
@@ -513,6 +514,28 @@ impl Simulation {
             });
             self.counters.entered += 1;
         }
+    }
+
+    /// `ship` with its band at the entrance narrowed to the `y` from which
+    /// it can sail the whole fairway inside its band
+    /// (`docs/simulator.md` §7.4): where the entrance is wider than a
+    /// narrowing ahead, ships enter in the water that leads through it
+    /// (`entry.band = "through"`, the default).
+    fn bound_for_the_narrowest(&self, mut ship: Ship) -> Ship {
+        let Some(path) = self.motion.path.as_deref() else {
+            return ship;
+        };
+        if self.scenario.entry.band == EntryBand::Entrance {
+            return ship;
+        }
+        let (lo, hi) = path.band_y_m(0.0, path.length_m(), ship.bank_clearance_m);
+        let (lo, hi) = (lo.max(ship.y_min_m), hi.min(ship.y_max_m));
+        if lo <= hi {
+            ship.y_min_m = lo;
+            ship.y_max_m = hi;
+            ship.y_m = ship.y_m.clamp(lo, hi);
+        }
+        ship
     }
 
     fn audit(&mut self) {

@@ -201,7 +201,7 @@ pub(super) fn gate_summaries(
 
 /// The bottleneck of `sim`'s fairway among its `sections`, with the flows
 /// at the line across it: the most it carried, and its discharge out of a
-/// queue standing upstream.
+/// queue standing upstream, in the fairway or at the entrance.
 pub(super) fn bottleneck(
     sim: &Simulation,
     sections: &[crate::scenario::SectionTheory],
@@ -211,15 +211,29 @@ pub(super) fn bottleneck(
     let (chainage_m, section) = scenario.bottleneck(sections)?;
     let (_, times_s) = sim.bottleneck_crossings()?;
     let cuts = sim.sections();
-    // The ships queued in the sections that reach upstream of the line.
+    // The ships queued in the sections that reach upstream of the line,
+    // and those waiting at the entrance (always some under saturated
+    // demand).
     let upstream = ((chainage_m / cuts.section_m).ceil() as usize).min(cuts.count);
-    let queued_upstream = queued_in(
+    let saturated = scenario.demand.is_saturated();
+    let queued_upstream: Vec<f64> = queued_in(
         sim.section_cells(),
         cuts.count,
         0..upstream,
         scenario.measure.interval_s,
         run_end_s,
-    );
+    )
+    .into_iter()
+    .zip(sim.series())
+    .map(|(in_fairway, sums)| {
+        let at_entrance = if saturated {
+            f64::INFINITY
+        } else {
+            sums.queue.mean()
+        };
+        in_fairway + at_entrance
+    })
+    .collect();
     let spec = scenario.measure;
     let flows = discharge(
         times_s,
