@@ -665,7 +665,10 @@ fn with_sets(text: &str, sets: &[String]) -> Scenario {
 fn under_random_demand_a_narrowing_delays_like_its_narrow_section() {
     let long_taper = std::fs::read_to_string("scenarios/capacity-drop.toml")
         .unwrap()
-        .replace("kind = \"profile\"\nrates = [[0.0, 92.3], [1.0, 184.7]]", "kind = \"saturated\"");
+        .replace(
+            "kind = \"profile\"\nrates = [[0.0, 92.3], [1.0, 184.7]]",
+            "kind = \"saturated\"",
+        );
     let short_taper = std::fs::read_to_string("scenarios/narrowing.toml").unwrap();
     let straight = std::fs::read_to_string("scenarios/keihin-canal.toml").unwrap();
     let delay = |text: &str, seed: u64, ships_per_h: f64| {
@@ -696,7 +699,10 @@ fn under_random_demand_a_narrowing_delays_like_its_narrow_section() {
             );
             let (_, _, summary) = delay(narrowing, seed, 1.2 * strip);
             let discharge = summary.bottleneck.unwrap().discharge_ships_per_h.unwrap();
-            assert!(discharge >= 0.85 * strip, "seed {seed}: {discharge} of {strip}");
+            assert!(
+                discharge >= 0.85 * strip,
+                "seed {seed}: {discharge} of {strip}"
+            );
         }
     }
 }
@@ -721,5 +727,59 @@ fn a_narrowing_flows_in_a_strong_wind_and_under_the_nomoto_dynamics() {
     let nomoto = flow(&["behaviour.dynamics=\"nomoto\"".into()]);
     // Finite braking costs what it costs on a straight fairway (127.5
     // ships/h on the Keihin canal against 148.5 kinematic).
-    assert!(nomoto >= 0.8 * calm, "{nomoto} under Nomoto, {calm} kinematic");
+    assert!(
+        nomoto >= 0.8 * calm,
+        "{nomoto} under Nomoto, {calm} kinematic"
+    );
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(8))]
+
+    /// Random width profiles (a wide entrance narrowing over a random taper,
+    /// then widening again or not), kinematic ships entering where the
+    /// water leads through or anywhere across the entrance, and Nomoto
+    /// ships: zero intrusions, no bow nearer a bank than its clearance,
+    /// every ship accounted for, and ships past the narrowing.
+    #[test]
+    fn narrowings_keep_the_rule_and_the_banks(
+        seed in 0u64..1_000_000,
+        wide_m in 400.0f64..1200.0,
+        narrow_over_wide in 0.3f64..0.8,
+        taper_start_m in 500.0f64..2000.0,
+        taper_m in 100.0f64..2500.0,
+        widens_again in any::<bool>(),
+        lambda_max in 1.3f64..1.6,
+        dynamics in prop_oneof![Just("kinematic"), Just("nomoto")],
+        through in any::<bool>(),
+    ) {
+        let narrow_m = (narrow_over_wide * wide_m).max(250.0);
+        let end_m = taper_start_m + taper_m;
+        let last = if widens_again {
+            format!(", [{}, {narrow_m}], [{}, {wide_m}]", end_m + 1500.0, end_m + 2000.0)
+        } else {
+            String::new()
+        };
+        let fairway = format!(
+            "length_m = {}\nwidth_profile = [[0.0, {wide_m}], [{taper_start_m}, {wide_m}], [{end_m}, {narrow_m}]{last}]",
+            end_m + 3000.0
+        );
+        let band = if through || dynamics == "nomoto" { "through" } else { "entrance" };
+        let text = scenario_text(&fairway, "dt_s = 1.0\nwarmup_h = 0.4\nmeasure_h = 0.4")
+            .replace("seed = 7", &format!("seed = {seed}"))
+            .replace(
+                "length = { kind = \"fixed\", lpp_m = 25.0 }",
+                &format!("length = {{ kind = \"lambda_uniform\", lambda_min = 1.2, lambda_max = {lambda_max} }}"),
+            )
+            .replace("residual_sd = 0.0", "residual_sd = 0.05")
+            .replace(
+                "lateral_speed_mps = 0.5",
+                &format!("lateral_speed_mps = 0.5\ndynamics = \"{dynamics}\"\n[entry]\nband = \"{band}\""),
+            );
+        let s = parse("waterway.toml", &text).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        let sim = run_checked(&s, 2880);
+        let c = sim.counters();
+        let past = sim.records().iter().filter(|r| r.gate_s.is_finite()).count();
+        prop_assert!(c.entered > 10 && past > 0, "{c:?}, {past} past the gate");
+    }
 }
