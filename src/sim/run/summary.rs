@@ -230,13 +230,14 @@ pub struct Bottleneck {
     pub width_m: f64,
     /// Its strip packing capacity, ships/h.
     pub strip_ships_per_h: f64,
-    /// The most the line across it carried in one whole interval of the
-    /// time series (`measure.interval_s`), ships/h; null when the run is
-    /// shorter than one.
+    /// The most the line across it carried over 15 minutes of whole
+    /// intervals of the time series (`measure.interval_s`; one interval
+    /// when longer), ships/h; null when the run is shorter.
     pub max_flow_ships_per_h: Option<f64>,
     /// The mean flow across it in the window's intervals in which a queue
-    /// stood upstream (at least one ship queued on average), ships/h: the
-    /// discharge out of a standing queue; null when none stood.
+    /// stood upstream (at least one ship queued on average, in the fairway
+    /// or at the entrance), ships/h: the discharge out of a standing queue;
+    /// null when none stood.
     pub discharge_ships_per_h: Option<f64>,
     /// `1 − discharge / max flow`: the capacity drop.
     pub capacity_drop: Option<f64>,
