@@ -93,6 +93,19 @@ pub struct Simulation {
     bottleneck_times_s: Vec<f64>,
 }
 
+/// The chainage of `scenario`'s bottleneck line, m (`None` on a straight
+/// fairway of one width, whose section's theory is then not worked out
+/// again for nothing).
+fn bottleneck_m(scenario: &Scenario) -> Option<f64> {
+    if scenario.waterway.is_uniform_straight() {
+        return None;
+    }
+    let sections = scenario.section_theories();
+    scenario
+        .bottleneck(&sections)
+        .map(|(chainage_m, _)| chainage_m)
+}
+
 /// Interval `k`'s cells of `cells`, `count` a row, the rows up to it made.
 fn interval_cells(cells: &mut Vec<SectionSums>, count: usize, k: usize) -> &mut [SectionSums] {
     if cells.len() < (k + 1) * count {
@@ -202,9 +215,7 @@ impl Simulation {
             series: Vec::new(),
             sections: Sections::new(scenario.measure.section_m, scenario.fairway.length_m),
             section_cells: Vec::new(),
-            bottleneck_m: scenario
-                .bottleneck(&scenario.section_theories())
-                .map(|(chainage_m, _)| chainage_m),
+            bottleneck_m: bottleneck_m(scenario),
             bottleneck_times_s: Vec::new(),
         };
         if scenario.time.initial == InitialState::Lattice {
