@@ -32,7 +32,7 @@ pub struct SectionSums {
 
 /// The sections of a fairway of `length_m`: `count` of `section_m`, the
 /// last cut at the end.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sections {
     /// Length of a section, m.
     pub section_m: f64,
@@ -40,6 +40,8 @@ pub struct Sections {
     pub length_m: f64,
     /// Number of sections.
     pub count: usize,
+    /// `1 / section_m`, per m: the section of a chainage by one product.
+    per_section_m: f64,
 }
 
 impl Sections {
@@ -55,16 +57,21 @@ impl Sections {
             section_m,
             length_m,
             count: ((length_m / section_m).ceil() as usize).max(1),
+            per_section_m: 1.0 / section_m,
         }
     }
 
     /// The section holding chainage `x_m` (the last for `x_m` at or past
-    /// the end).
+    /// the end; a chainage within rounding of a boundary may fall on
+    /// either side, and [`Self::add_path`] shares by the sections' spans,
+    /// so nothing is lost).
+    #[inline(always)]
     pub fn of(&self, x_m: f64) -> usize {
-        ((x_m.max(0.0) / self.section_m) as usize).min(self.count - 1)
+        ((x_m.max(0.0) * self.per_section_m) as usize).min(self.count - 1)
     }
 
     /// Where section `k` starts and ends, m.
+    #[inline(always)]
     pub fn span_m(&self, k: usize) -> (f64, f64) {
         let from_m = k as f64 * self.section_m;
         (from_m, (from_m + self.section_m).min(self.length_m))
@@ -85,6 +92,7 @@ impl Sections {
     /// assert_eq!((cells[1].distance_m, cells[1].time_s), (20.0, 4.0));
     /// assert_eq!((cells[2].distance_m, cells[2].time_s), (30.0, 6.0));
     /// ```
+    #[inline(always)]
     pub fn add_path(
         &self,
         cells: &mut [SectionSums],
@@ -94,15 +102,17 @@ impl Sections {
         queued: bool,
     ) {
         let queued_share = if queued { 1.0 } else { 0.0 };
-        let k0 = self.of(x0_m);
         let k1 = self.of(x1_m);
-        if x1_m <= x0_m || (k0 == k1 && x1_m <= self.length_m) {
+        // Nearly always the whole path lies in the section of its end.
+        let (from_m, to_m) = self.span_m(k1);
+        if x1_m <= x0_m || (x0_m >= from_m && x1_m <= to_m) {
             let cell = &mut cells[k1];
             cell.time_s += dt_s;
             cell.distance_m += (x1_m - x0_m).max(0.0);
             cell.queued_s += queued_share * dt_s;
             return;
         }
+        let k0 = self.of(x0_m).min(k1);
         let per_m_s = dt_s / (x1_m - x0_m);
         for (k, cell) in cells.iter_mut().enumerate().take(k1 + 1).skip(k0) {
             let (from_m, to_m) = self.span_m(k);
