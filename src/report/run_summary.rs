@@ -199,12 +199,7 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
                 b.chainage_m, b.width_m, b.strip_ships_per_h, s.flow_ships_per_h
             );
         }
-        let bottlenecks = std::iter::once(("", &s.bottleneck)).chain(
-            s.directions
-                .iter()
-                .map(|d| (d.direction, &d.summary.bottleneck)),
-        );
-        for (direction, b) in bottlenecks {
+        for (direction, b) in per_direction(s, |s| &s.bottleneck) {
             if let Some(b) = b {
                 bottleneck_flow_line(&mut text, direction, b);
             }
@@ -227,12 +222,7 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
             g.flow_ships_per_h / g.theory_ships_per_h
         );
     }
-    let services = std::iter::once(("", &s.level_of_service)).chain(
-        s.directions
-            .iter()
-            .map(|d| (d.direction, &d.summary.level_of_service)),
-    );
-    for (direction, los) in services {
+    for (direction, los) in per_direction(s, |s| &s.level_of_service) {
         if let Some(los) = los {
             level_of_service_lines(&mut text, direction, los);
         }
@@ -294,6 +284,19 @@ fn bottleneck_flow_line(text: &mut String, direction: &str, b: &crate::sim::run:
         ),
         _ => writeln!(text, "; no queue stood upstream in the window"),
     };
+}
+
+/// `part` of the run's summary `s` (labelled `""`), then of each
+/// direction's on a two-way fairway (labelled with the direction).
+fn per_direction<'a, T: 'a>(
+    s: &'a crate::sim::run::RunSummary,
+    part: impl Fn(&'a crate::sim::run::RunSummary) -> &'a T + 'a,
+) -> impl Iterator<Item = (&'a str, &'a T)> + 'a {
+    std::iter::once(("", part(s))).chain(
+        s.directions
+            .iter()
+            .map(move |d| (d.direction, part(&d.summary))),
+    )
 }
 
 /// ` (down)` for a direction's line of a two-way run, nothing for the run's.
