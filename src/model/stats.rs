@@ -1,7 +1,8 @@
 //! Sample statistics, each written once: the mean and standard deviation
 //! of a sample (summed in the order given, so that results are
 //! reproducible), and Student's t quantiles for confidence intervals of
-//! sweep means and of regression slopes fitted to observed traffic.
+//! sweep means and of regression slopes fitted to observed traffic; and
+//! the standard normal distribution function.
 
 /// The mean of `values`, summed in order; NaN when there are none.
 ///
@@ -68,4 +69,36 @@ pub fn t975(df: u64) -> f64 {
             lo.1 + (hi.1 - lo.1) * (x - x1) / (x0 - x1)
         }
     }
+}
+
+/// The standard normal distribution function, by Abramowitz and Stegun
+/// 7.1.26 (absolute error below 1.5e-7).
+///
+/// ```
+/// use fairway::model::stats::normal_cdf;
+/// assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
+/// assert!((normal_cdf(1.959964) - 0.975).abs() < 1e-6);
+/// assert!((normal_cdf(-1.0) - 0.158655).abs() < 1e-6);
+/// ```
+pub fn normal_cdf(z: f64) -> f64 {
+    normal_cdf_and_pdf(z).0
+}
+
+/// `Φ(z)` ([`normal_cdf`]) and the density `φ(z)`, which share one
+/// exponential.
+pub fn normal_cdf_and_pdf(z: f64) -> (f64, f64) {
+    let x = z.abs() / std::f64::consts::SQRT_2;
+    let t = 1.0 / (1.0 + 0.327_591_1 * x);
+    let poly = t
+        * (0.254_829_592
+            + t * (-0.284_496_736
+                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
+    let gauss = (-x * x).exp();
+    let erfc = poly * gauss;
+    let cdf = if z >= 0.0 {
+        1.0 - 0.5 * erfc
+    } else {
+        0.5 * erfc
+    };
+    (cdf, gauss / (2.0 * std::f64::consts::PI).sqrt())
 }

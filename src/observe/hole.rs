@@ -4,6 +4,7 @@
 //! it, and the profile-likelihood interval of each semi-axis.
 
 use super::Pair;
+use crate::model::stats::normal_cdf_and_pdf;
 
 /// The window of the hole estimate reaches this many times the estimate of
 /// the round before astern and to each side; the hole is searched up to
@@ -17,38 +18,6 @@ const HOLE_GRID: usize = 9;
 /// Refinements of the grid, each about the best point of the one before
 /// (to ±2 steps: 4/9 of the span each time).
 const HOLE_REFINEMENTS: usize = 6;
-
-/// The standard normal distribution function, by Abramowitz and Stegun
-/// 7.1.26 (absolute error below 1.5e-7).
-///
-/// ```
-/// use fairway::observe::hole::normal_cdf;
-/// assert!((normal_cdf(0.0) - 0.5).abs() < 1e-7);
-/// assert!((normal_cdf(1.959964) - 0.975).abs() < 1e-6);
-/// assert!((normal_cdf(-1.0) - 0.158655).abs() < 1e-6);
-/// ```
-pub fn normal_cdf(z: f64) -> f64 {
-    normal_cdf_and_pdf(z).0
-}
-
-/// `Φ(z)` ([`normal_cdf`]) and the density `φ(z)`, which share one
-/// exponential.
-fn normal_cdf_and_pdf(z: f64) -> (f64, f64) {
-    let x = z.abs() / std::f64::consts::SQRT_2;
-    let t = 1.0 / (1.0 + 0.327_591_1 * x);
-    let poly = t
-        * (0.254_829_592
-            + t * (-0.284_496_736
-                + t * (1.421_413_741 + t * (-1.453_152_027 + t * 1.061_405_429))));
-    let gauss = (-x * x).exp();
-    let erfc = poly * gauss;
-    let cdf = if z >= 0.0 {
-        1.0 - 0.5 * erfc
-    } else {
-        0.5 * erfc
-    };
-    (cdf, gauss / (2.0 * std::f64::consts::PI).sqrt())
-}
 
 /// The parts of the follower density about a hole, in one window.
 #[derive(Debug, Clone, Copy, PartialEq)]

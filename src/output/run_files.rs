@@ -1,6 +1,7 @@
 //! The files of a run's output folder (`docs/simulator.md` §5–6): `summary.json`,
 //! `gates.csv`, `ships.csv`, `timeseries.csv` (and its plot),
 //! `timeseries_sections.csv` (and its maps, `sections.svg` and `.png`),
+//! `meetings.csv` (every meeting and overtaking),
 //! `relative_positions.csv`, `manifest.json`, `snapshot.svg`, and with
 //! `--replay` (or a later `fairway replay`) `replay.html`.
 
@@ -23,6 +24,7 @@ pub const FILES: &[&str] = &[
     "timeseries.csv",
     "timeseries_gates.csv",
     "timeseries_sections.csv",
+    "meetings.csv",
     "timeseries.svg",
     "timeseries.png",
     "sections.svg",
@@ -171,6 +173,7 @@ pub fn run_files(
             "timeseries_sections.csv",
             csv_bytes(&out.timeseries_sections)?,
         ),
+        ("meetings.csv", csv_bytes(&out.encounters)?),
         ("timeseries.svg", series_svg),
         ("timeseries.png", series_png),
         ("sections.svg", sections_svg),

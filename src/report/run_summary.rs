@@ -1,6 +1,7 @@
 //! The readable summary of a run that goes to the terminal: the measured
 //! flow, density and speed, each capacity next to its theory.
 
+use crate::sim::measure::encounters::EncounterSummary;
 use std::fmt::Write;
 
 use super::number::fixed;
@@ -227,6 +228,15 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
             level_of_service_lines(&mut text, direction, los);
         }
     }
+    if two_way {
+        encounter_line(&mut text, "meetings", &s.meetings, "M1");
+    }
+    encounter_line(
+        &mut text,
+        "overtakings",
+        &s.overtakings,
+        "M2, ships sailing freely",
+    );
     let _ = writeln!(
         text,
         "\n  ships entered {}, exited {}, present {}; intrusions {}, clearance violations {}",
@@ -250,6 +260,32 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         let _ = writeln!(text, "warning: {warning}");
     }
     text
+}
+
+/// The meetings or overtakings of the window beside their theory, with
+/// the closest passing and, for meetings, IWRAP's head-on candidates.
+fn encounter_line(text: &mut String, what: &str, e: &EncounterSummary, eq: &str) {
+    // A theory that rounds to 0.0/h has no ratio to show.
+    let ratio = if e.theory_per_h >= 0.05 {
+        format!(", measured ÷ {:.3}", e.per_h / e.theory_per_h)
+    } else {
+        String::new()
+    };
+    let passing = match (e.min_passing_m, e.passing_p05_m, e.passing_median_m) {
+        (Some(min), Some(p05), Some(median)) => format!(
+            "; hull to hull across at least {min:.1} m (5 % within {p05:.1} m, median {median:.1} m)"
+        ),
+        _ => String::new(),
+    };
+    let head_on = e
+        .head_on_candidates_per_h
+        .map(|h| format!("; IWRAP head-on candidates {h:.3}/h (eq. M3)"))
+        .unwrap_or_default();
+    let _ = writeln!(
+        text,
+        "  {what}: {} in the window and region, {:.1}/h; theory {:.1}/h (eq. {eq}){ratio}{passing}{head_on}",
+        e.count, e.per_h, e.theory_per_h
+    );
 }
 
 /// The packing number: `ρ·r·s` for ships of one size; for mixed lengths

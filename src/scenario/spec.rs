@@ -282,7 +282,7 @@ pub enum Directions {
 }
 
 /// A direction of travel along the centreline.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Direction {
     /// With increasing chainage.

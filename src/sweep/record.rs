@@ -194,6 +194,23 @@ pub struct RunMetrics {
     /// Whether ships stalled in the window (`docs/simulator.md` §5
     /// "Stalls"): the flow is then not a capacity.
     pub stalled: bool,
+    /// Meetings per hour in the window and region (`docs/simulator.md` §5,
+    /// "Meetings and overtakings"; 0 on a one-way fairway).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub meetings_per_h: f64,
+    /// Eq. M1's meetings per hour from the measured flows and speeds.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub meetings_theory_per_h: f64,
+    /// The smallest hull-to-hull distance across at a meeting, m (NaN:
+    /// no meeting).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub meetings_min_passing_m: f64,
+    /// Overtakings per hour in the window and region.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub overtakings_per_h: f64,
+    /// Eq. M2's overtakings per hour from the speeds at the gate.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub overtakings_theory_per_h: f64,
 }
 
 impl RunMetrics {
@@ -247,6 +264,20 @@ impl RunMetrics {
                 "queue_mean",
                 serde_json::json!(los.map_or(nan, |l| l.queue_mean)),
             ),
+            ("meetings_per_h", serde_json::json!(s.meetings.per_h)),
+            (
+                "meetings_theory_per_h",
+                serde_json::json!(s.meetings.theory_per_h),
+            ),
+            (
+                "meetings_min_passing_m",
+                serde_json::json!(s.meetings.min_passing_m.unwrap_or(nan)),
+            ),
+            ("overtakings_per_h", serde_json::json!(s.overtakings.per_h)),
+            (
+                "overtakings_theory_per_h",
+                serde_json::json!(s.overtakings.theory_per_h),
+            ),
         ] {
             columns.insert(name.to_string(), value);
         }
@@ -286,6 +317,10 @@ impl RunMetrics {
             ("ratio_to_lanes", self.ratio_to_lanes),
             ("packing_over_strip", self.packing_over_strip),
             ("dt_s", self.dt_s),
+            ("meetings_per_h", self.meetings_per_h),
+            ("meetings_theory_per_h", self.meetings_theory_per_h),
+            ("overtakings_per_h", self.overtakings_per_h),
+            ("overtakings_theory_per_h", self.overtakings_theory_per_h),
         ]
         .into_iter()
         .find(|(_, v)| !v.is_finite())
@@ -297,10 +332,11 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 47);
+    /// assert_eq!(columns.len(), 52);
     /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
     /// assert_eq!((columns[44], columns[45]), ("queue_mean", "packing_reference_rs"));
     /// assert_eq!(columns[46], "stalled");
+    /// assert_eq!((columns[47], columns[51]), ("meetings_per_h", "overtakings_theory_per_h"));
     /// ```
     pub fn columns() -> &'static [&'static str] {
         crate::columns::of::<Self>()

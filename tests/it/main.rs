@@ -14,6 +14,7 @@ mod entry_policies;
 mod flow_vs_theory;
 mod golden_keihin;
 mod layers;
+mod meetings;
 mod nomoto_dynamics;
 mod observe_ais;
 mod observe_closed_loop;

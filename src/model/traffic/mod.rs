@@ -9,6 +9,7 @@
 
 pub mod blocking;
 pub mod capacity;
+pub mod encounters;
 pub mod headway;
 pub mod lanes;
 pub mod loa;

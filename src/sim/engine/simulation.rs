@@ -15,7 +15,8 @@ use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
 use crate::model::units::{kn_to_mps, mps_to_kn};
-use crate::scenario::{Dynamics, EntryBand, EntryPolicy, InitialState, Scenario};
+use crate::scenario::{Direction, Dynamics, EntryBand, EntryPolicy, InitialState, Scenario};
+use crate::sim::measure::encounters::{self, Encounter, StepPath};
 use crate::sim::measure::gate::{Crossing, crossing_time_s};
 use crate::sim::measure::region::RegionSums;
 use crate::sim::measure::relative::{self, RelativePosition};
@@ -91,6 +92,10 @@ pub struct Simulation {
     bottleneck_m: Option<f64>,
     /// Its crossing times, s.
     bottleneck_times_s: Vec<f64>,
+    /// The moves of the last step, front to back at its start.
+    paths: Vec<StepPath>,
+    /// Every overtaking so far, in this simulation's own frame.
+    overtakings: Vec<Encounter>,
 }
 
 /// The chainage of `scenario`'s bottleneck line, m (`None` on a straight
@@ -217,6 +222,8 @@ impl Simulation {
             section_cells: Vec::new(),
             bottleneck_m: bottleneck_m(scenario),
             bottleneck_times_s: Vec::new(),
+            paths: Vec::new(),
+            overtakings: Vec::new(),
         };
         if scenario.time.initial == InitialState::Lattice {
             sim.warm_start();
@@ -295,6 +302,19 @@ impl Simulation {
         &self.section_cells
     }
 
+    /// The moves of the last step: every ship present at its start, front
+    /// to back then, in this simulation's own frame (ships that entered
+    /// in it are not among them).
+    pub fn last_paths(&self) -> &[StepPath] {
+        &self.paths
+    }
+
+    /// Every overtaking so far, in time order, in this simulation's own
+    /// frame (its direction labelled `down`).
+    pub fn overtakings(&self) -> &[Encounter] {
+        &self.overtakings
+    }
+
     /// The line across the bottleneck and the times bows crossed it, on a
     /// fairway that has one.
     pub fn bottleneck_crossings(&self) -> Option<(f64, &[f64])> {
@@ -356,6 +376,7 @@ impl Simulation {
         // The ships present as one slice, borrowed once: through the list's
         // `deref` at each use, the slice would be made again for every ship.
         let ships: &mut [Ship] = &mut self.ships;
+        self.paths.clear();
         for idx in 0..ships.len() {
             let x0_m = ships[idx].x_m;
             // The new bow position, for the grid and the gates.
@@ -381,6 +402,15 @@ impl Simulation {
             };
             self.grid.update(idx, x1_m, y1_m);
             let ship = &ships[idx];
+            self.paths.push(StepPath {
+                id: ship.id,
+                x0_m,
+                x1_m,
+                offset_m: self.scenario.waterway.offset_m(y1_m),
+                lpp_m: ship.lpp_m,
+                breadth_m: ship.breadth_m,
+                speed_mps: ship.speed_mps,
+            });
             let queued = ship.speed_mps < QUEUED_SPEED_FRACTION * ship.desired_speed_mps;
             sections.add_path(cells, x0_m, x1_m, dt_s, queued);
             // Ships past the end leave before the step's sample.
@@ -420,6 +450,12 @@ impl Simulation {
         self.counters.ship_updates += self.ships.len() as u64;
         self.interval_mut(t0_s + dt_s).region.add(&sample);
         if !in_order {
+            encounters::overtakings(
+                (t0_s, dt_s),
+                Direction::Down,
+                &self.paths,
+                &mut self.overtakings,
+            );
             sort_front_to_back(&mut self.ships);
         }
     }

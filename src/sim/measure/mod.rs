@@ -4,6 +4,7 @@
 //! time series per section and the flows at a bottleneck.
 
 pub mod bottleneck;
+pub mod encounters;
 pub mod gate;
 pub mod region;
 pub mod relative;

@@ -7,6 +7,7 @@ use crate::fleet::ship::Ship;
 use crate::model::traffic::theory::CapacityTheory;
 use crate::scenario::{Direction, Scenario};
 use crate::sim::engine::Simulation;
+use crate::sim::measure::encounters::{self, Encounter, StepPath};
 use crate::sim::measure::gate::Crossing;
 use crate::sim::measure::relative::RelativePosition;
 use crate::sim::measure::sections::SectionIntervalRow;
@@ -27,6 +28,9 @@ pub struct RunOutput {
     pub theory: CapacityTheory,
     /// Gate crossings, in time order.
     pub crossings: Vec<Crossing>,
+    /// Every meeting and overtaking of the run, in time order, in the
+    /// fairway's frame (`meetings.csv`).
+    pub encounters: Vec<Encounter>,
     /// Relative positions sampled in the window.
     pub relative_positions: Vec<RelativePosition>,
     /// Ships in the fairway at the end, front to back (on a two-way
@@ -86,9 +90,26 @@ pub fn run_with_replay(
     let steps = scenario.steps();
     let mut frames = Vec::new();
     let mut next_frame_s = 0.0;
+    let mut meetings = Vec::new();
+    let mut up_paths: Vec<StepPath> = Vec::new();
+    let length_m = scenario.fairway.length_m;
+    let dt_s = scenario.time.dt_s;
     for step in 0..steps {
         for sim in &mut sims {
             sim.step();
+        }
+        if let [down, up] = sims.as_slice() {
+            up_paths.clear();
+            up_paths.extend(up.last_paths().iter().map(|p| p.mirrored(length_m)));
+            let up_step_m = up_paths.iter().map(|p| p.x0_m - p.x1_m).fold(0.0, f64::max);
+            let t0_s = down.time_s() - dt_s;
+            encounters::meetings(
+                (t0_s, dt_s),
+                down.last_paths(),
+                &mut up_paths,
+                up_step_m,
+                &mut meetings,
+            );
         }
         if let Some(interval_s) = replay_interval_s {
             let t_s = sims[0].time_s();
@@ -117,7 +138,15 @@ pub fn run_with_replay(
         }
     }
     (
-        run_finished(scenario, &sims, &directions, steps, started, progress),
+        run_finished(
+            scenario,
+            &sims,
+            &directions,
+            meetings,
+            steps,
+            started,
+            progress,
+        ),
         frames,
     )
 }
@@ -127,6 +156,7 @@ pub(super) fn run_finished(
     scenario: &Scenario,
     sims: &[Simulation],
     directions: &[(Direction, Scenario)],
+    meetings: Vec<Encounter>,
     steps: u64,
     started: Instant,
     progress: &mut dyn FnMut(u64, u64),
@@ -143,7 +173,11 @@ pub(super) fn run_finished(
         .collect();
     let up = outs.pop().expect("two directions");
     let down = outs.pop().expect("two directions");
-    both_directions(scenario, [(&directions[0].1, down), (&directions[1].1, up)])
+    both_directions(
+        scenario,
+        [(&directions[0].1, down), (&directions[1].1, up)],
+        meetings,
+    )
 }
 
 #[cfg(test)]

@@ -1,13 +1,15 @@
 //! The output of one finished simulation: its gates, region, waits and
 //! warnings, beside the theory.
 
+use crate::geometry::waterway::Section;
 use crate::model::traffic::packing::HEX_PACKING_NUMBER;
 use crate::model::traffic::theory::bank_overhang_warning;
 use crate::model::units::{M2_PER_KM2, SECONDS_PER_HOUR};
 use crate::scenario::{DemandModel, Direction, MeasureSpec, Scenario};
 use crate::sim::engine::Simulation;
 use crate::sim::measure::bottleneck::discharge;
-use crate::sim::measure::gate::gate_flow;
+use crate::sim::measure::encounters::{Counted, StreamFlow, meeting_summary, overtaking_summary};
+use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::region::kv_ships_per_h;
 use crate::sim::measure::sections::{queued_in, section_rows};
 use crate::sim::measure::series::{GateIntervalRow, gate_interval_rows, interval_rows};
@@ -253,6 +255,37 @@ pub(super) fn bottleneck(
     })
 }
 
+/// The window and region of `scenario` over which encounters count, and
+/// its `sections`.
+pub(super) fn counted<'a>(scenario: &Scenario, sections: &'a [Section]) -> Counted<'a> {
+    let spec = scenario.measure;
+    Counted {
+        window_s: (spec.window_start_s, spec.window_end_s),
+        region_m: (spec.region_x0_m, spec.region_x1_m),
+        sections,
+    }
+}
+
+/// What the theory of encounters needs of a stream whose gate `crossings`
+/// gave `flow` (ships/h) over `window_s` at `space_mean_speed_kn`: those
+/// and the speeds at the gate in the window.
+pub(super) fn stream_flow(
+    crossings: &[Crossing],
+    window_s: (f64, f64),
+    flow: f64,
+    space_mean_speed_kn: f64,
+) -> StreamFlow {
+    StreamFlow {
+        flow_ships_per_h: flow,
+        space_mean_speed_kn,
+        gate_speeds_kn: crossings
+            .iter()
+            .filter(|c| (window_s.0..=window_s.1).contains(&c.t_s))
+            .map(|c| c.speed_kn)
+            .collect(),
+    }
+}
+
 /// The run of one simulation.
 pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s: f64) -> RunOutput {
     let scenario = sim.scenario();
@@ -265,6 +298,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
     let counters = *sim.counters();
     let alongside = TheoryAlongside::from(&theory);
     let sections = scenario.section_theories();
+    let waterway_sections = scenario.waterway.sections();
     let flow = gate.flow_ships_per_h;
     let saturated = counters.empty_queue_steps_in_window == 0;
     let kv_ships_per_h = kv_ships_per_h(
@@ -351,6 +385,17 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         wind: wind_summary(scenario, flow),
         fairway_length_m: scenario.fairway.length_m,
         bottleneck: bottleneck(sim, &sections, run_end_s),
+        meetings: meeting_summary(&[], counted(scenario, &waterway_sections), &[]),
+        overtakings: overtaking_summary(
+            sim.overtakings(),
+            counted(scenario, &waterway_sections),
+            &[stream_flow(
+                sim.crossings(),
+                (spec.window_start_s, spec.window_end_s),
+                flow,
+                region.space_mean_speed_kn,
+            )],
+        ),
         steering_in_bends: BendSteering::of(scenario, &counters),
         gates: gate_summaries(scenario, sim, &sections, flow, gate.crossings),
         sections,
@@ -369,6 +414,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         summary,
         theory,
         crossings: sim.crossings().to_vec(),
+        encounters: sim.overtakings().to_vec(),
         relative_positions: sim.relative_positions().to_vec(),
         final_ships: sim.ships().to_vec(),
         ships: sim.records().to_vec(),

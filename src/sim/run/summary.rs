@@ -2,6 +2,7 @@
 //! theory (`docs/simulator.md` §5); the fields are the JSON of
 //! `summary.json`.
 
+use crate::sim::measure::encounters::EncounterSummary;
 use crate::sim::measure::stalls::Stall;
 use serde::Serialize;
 
@@ -171,6 +172,13 @@ pub struct RunSummary {
     /// summary is written in every run, null or empty where it does not
     /// apply, so that a script that reads one run reads them all.
     pub bottleneck: Option<Bottleneck>,
+    /// Opposing bows abeam in the window and the density region
+    /// (`docs/simulator.md` §5, "Meetings and overtakings"), beside eq. M1 from the measured flows
+    /// and speeds; none, and none expected, on a one-way fairway.
+    pub meetings: EncounterSummary,
+    /// Bows passing bows of their own direction there, beside eq. M2 from
+    /// the speeds at the gate.
+    pub overtakings: EncounterSummary,
     /// The autopilot in the bends and the plane rule's cut-backs, under the
     /// Nomoto dynamics on a fairway that bends (null otherwise).
     pub steering_in_bends: Option<BendSteering>,

@@ -2,20 +2,48 @@
 //! gates and region, beside the theory of both halves.
 
 use crate::scenario::{Direction, Scenario, SectionTheory};
+use crate::sim::measure::encounters::{Encounter, meeting_summary, overtaking_summary};
 use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::region::kv_ships_per_h;
 
 use super::driver::{DirectionOutput, RunOutput};
-use super::finish::{in_time_order, region_area_m2};
+use super::finish::{counted, in_time_order, region_area_m2, stream_flow};
 use super::summary::{
     BendSteering, Bottleneck, DirectionSummary, GateSummary, RunSummary, WindSummary,
 };
 
 /// The run of a two-way fairway from its two directions' runs: totals at
 /// the fairway's own gates and region, beside the theory of both halves.
-pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 2]) -> RunOutput {
+pub(super) fn both_directions(
+    whole: &Scenario,
+    parts: [(&Scenario, RunOutput); 2],
+    meetings: Vec<Encounter>,
+) -> RunOutput {
     let [(down_scenario, down), (up_scenario, up)] = parts;
     let spec = whole.measure;
+    let l_m = whole.fairway.length_m;
+    // Each direction's overtakings in the fairway's frame, with the
+    // meetings, in time order.
+    let mut encounters = meetings;
+    encounters.extend(down.encounters.iter().copied());
+    encounters.extend(up.encounters.iter().map(|e| Encounter {
+        direction_a: Direction::Up,
+        direction_b: Direction::Up,
+        ..e.mirrored(l_m)
+    }));
+    encounters.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+    let window_s = (spec.window_start_s, spec.window_end_s);
+    let streams = [&down, &up].map(|o| {
+        stream_flow(
+            &o.crossings,
+            window_s,
+            o.summary.flow_ships_per_h,
+            o.summary.space_mean_speed_kn,
+        )
+    });
+    let sections = whole.waterway.sections();
+    let meetings = meeting_summary(&encounters, counted(whole, &sections), &streams);
+    let overtakings = overtaking_summary(&encounters, counted(whole, &sections), &streams);
     let mut merged: Vec<Crossing> = down
         .crossings
         .iter()
@@ -47,7 +75,6 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
         let label = direction.label();
         warnings.extend(s.warnings.iter().map(|w| format!("{label}: {w}")));
     }
-    let l_m = whole.fairway.length_m;
     let gates = d
         .gates
         .iter()
@@ -117,6 +144,8 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
             queue_intervals: 0,
             ..b
         }),
+        meetings,
+        overtakings,
         steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
         sections: d
             .sections
@@ -144,6 +173,7 @@ pub(super) fn both_directions(whole: &Scenario, parts: [(&Scenario, RunOutput); 
         summary,
         theory: whole.theory.clone(),
         crossings: merged,
+        encounters,
         relative_positions,
         final_ships: Vec::new(),
         ships: Vec::new(),
