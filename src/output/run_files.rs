@@ -1,7 +1,8 @@
 //! The files of a run's output folder (`docs/simulator.md` §5–6): `summary.json`,
 //! `gates.csv`, `ships.csv`, `timeseries.csv` (and its plot),
 //! `timeseries_sections.csv` (and its maps, `sections.svg` and `.png`),
-//! `meetings.csv` (every meeting and overtaking),
+//! `meetings.csv` (every meeting and overtaking, and where they were,
+//! `meetings.svg` and `.png`),
 //! `relative_positions.csv`, `manifest.json`, `snapshot.svg`, and with
 //! `--replay` (or a later `fairway replay`) `replay.html`.
 
@@ -25,6 +26,8 @@ pub const FILES: &[&str] = &[
     "timeseries_gates.csv",
     "timeseries_sections.csv",
     "meetings.csv",
+    "meetings.svg",
+    "meetings.png",
     "timeseries.svg",
     "timeseries.png",
     "sections.svg",
@@ -162,6 +165,11 @@ pub fn run_files(
         (spec.window_start_s / 3600.0, spec.window_end_s / 3600.0),
         out.summary.bottleneck.as_ref().map(|b| b.chainage_m),
     )?;
+    let (meetings_svg, meetings_png) = crate::report::traffic_plots::encounter_map(
+        &out.encounters,
+        scenario.fairway.length_m,
+        (spec.window_start_s, spec.window_end_s),
+    )?;
     let mut files = vec![
         ("summary.json", serde_json::to_vec_pretty(&out.summary)?),
         ("gates.csv", gates_csv(out)?),
@@ -174,6 +182,8 @@ pub fn run_files(
             csv_bytes(&out.timeseries_sections)?,
         ),
         ("meetings.csv", csv_bytes(&out.encounters)?),
+        ("meetings.svg", meetings_svg),
+        ("meetings.png", meetings_png),
         ("timeseries.svg", series_svg),
         ("timeseries.png", series_png),
         ("sections.svg", sections_svg),

@@ -1,7 +1,8 @@
 //! Plots of traffic states, as SVG and PNG (plotters): a run's time series
 //! (flow, density, speed and queue per interval) and its maps of them
 //! over chainage and time, a sweep's waits against utilisation with the
-//! M/D/k curve, and its fundamental diagram.
+//! M/D/k curve, its fundamental diagram, and where a run's ships met and
+//! overtook.
 
 use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
@@ -10,6 +11,7 @@ use plotters::prelude::*;
 use super::plots::{
     COLOURS, PlotResult, Series, draw_curve_with_intervals, finish, legend, svg_and_png,
 };
+use crate::sim::measure::encounters::{Encounter, EncounterKind};
 use crate::sim::measure::sections::SectionIntervalRow;
 use crate::sim::measure::series::IntervalRow;
 
@@ -370,5 +372,124 @@ pub fn section_maps(
     svg_and_png(
         &|root| section_chart(root, rows, window_h, bottleneck_m),
         &|root| section_chart(root, rows, window_h, bottleneck_m),
+    )
+}
+
+/// The bins of the encounter plot along a fairway of `length_m`.
+const ENCOUNTER_BINS: usize = 50;
+
+fn encounter_chart<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    events: &[Encounter],
+    length_m: f64,
+    window_s: (f64, f64),
+) -> PlotResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let root = root.titled(
+        "Where ships meet and overtake (in the window)",
+        ("sans-serif", 24),
+    )?;
+    let in_window: Vec<&Encounter> = events
+        .iter()
+        .filter(|e| (window_s.0..=window_s.1).contains(&e.t_s))
+        .collect();
+    let window_h = ((window_s.1 - window_s.0) / 3600.0).max(1e-9);
+    let bin_m = length_m / ENCOUNTER_BINS as f64;
+    let x_hi_km = length_m / 1000.0;
+    // Events per hour and km of each kind, bin by bin, as steps.
+    let rates: Vec<(&str, Vec<(f64, f64)>)> = [EncounterKind::Meeting, EncounterKind::Overtaking]
+        .into_iter()
+        .map(|kind| {
+            let mut counts = [0u64; ENCOUNTER_BINS];
+            for e in in_window.iter().filter(|e| e.kind == kind) {
+                let k = ((e.chainage_m / bin_m).floor().max(0.0) as usize).min(ENCOUNTER_BINS - 1);
+                counts[k] += 1;
+            }
+            let points = counts
+                .iter()
+                .enumerate()
+                .flat_map(|(k, &n)| {
+                    let v = n as f64 / window_h / (bin_m / 1000.0);
+                    let x0 = k as f64 * bin_m / 1000.0;
+                    [(x0, v), (x0 + bin_m / 1000.0, v)]
+                })
+                .collect();
+            let label = match kind {
+                EncounterKind::Meeting => "meetings",
+                EncounterKind::Overtaking => "overtakings",
+            };
+            (label, points)
+        })
+        .collect();
+    let panels = root.split_evenly((2, 1));
+    let y_hi = rates
+        .iter()
+        .flat_map(|(_, p)| p.iter().map(|q| q.1))
+        .fold(0.0, f64::max);
+    let y_hi = if y_hi > 0.0 { y_hi * 1.1 } else { 1.0 };
+    let mut chart = ChartBuilder::on(&panels[0])
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..x_hi_km, 0.0..y_hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("chainage, km")
+        .y_desc("per hour and km")
+        .label_style(("sans-serif", 13))
+        .draw()?;
+    for (i, (label, points)) in rates.into_iter().enumerate() {
+        let colour = COLOURS[i % COLOURS.len()];
+        chart
+            .draw_series(LineSeries::new(points, colour.stroke_width(2)))?
+            .label(label)
+            .legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
+            });
+    }
+    legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    // The hull-to-hull distance across at each meeting.
+    let passing: Vec<(f64, f64)> = in_window
+        .iter()
+        .filter(|e| e.kind == EncounterKind::Meeting)
+        .map(|e| (e.chainage_m / 1000.0, e.passing_m))
+        .collect();
+    let p_hi = passing.iter().map(|p| p.1).fold(0.0, f64::max);
+    let p_hi = if p_hi > 0.0 { p_hi * 1.1 } else { 1.0 };
+    let mut chart = ChartBuilder::on(&panels[1])
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..x_hi_km, 0.0..p_hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("chainage, km")
+        .y_desc("hull to hull at a meeting, m")
+        .label_style(("sans-serif", 13))
+        .draw()?;
+    chart.draw_series(
+        passing
+            .iter()
+            .map(|&p| Circle::new(p, 2, COLOURS[0].mix(0.4).filled())),
+    )?;
+    root.present()?;
+    Ok(())
+}
+
+/// Where a run's ships met and overtook, as (SVG, PNG) bytes: each kind's
+/// events per hour and km in fifty bins along the fairway (`length_m`)
+/// over the window `window_s`, and the hull-to-hull distance across at
+/// each meeting against its chainage.
+pub fn encounter_map(
+    events: &[Encounter],
+    length_m: f64,
+    window_s: (f64, f64),
+) -> PlotResult<(Vec<u8>, Vec<u8>)> {
+    svg_and_png(
+        &|root| encounter_chart(root, events, length_m, window_s),
+        &|root| encounter_chart(root, events, length_m, window_s),
     )
 }
