@@ -115,6 +115,12 @@ pub const BEND_RADIUS_M: Bounds = Bounds::above(0.0, 1_000_000.0, "m");
 pub const BEND_TURN_DEG: Bounds = Bounds::closed(-179.0, 179.0, "°");
 /// A two-way fairway's separation zone between its two halves.
 pub const SEPARATION_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
+/// The up direction's Poisson demand over the down direction's.
+pub const UP_DEMAND_RATIO: Bounds = Bounds::above(0.0, 100.0, "");
+/// A one-way section's green time.
+pub const GREEN_S: Bounds = Bounds::closed(10.0, 86_400.0, "s");
+/// The one-way sections of a fairway.
+pub const MAX_ONE_WAY_SECTIONS: usize = 8;
 /// A two-way fairway's least lateral distance between opposing hulls.
 pub const PASSING_DISTANCE_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
 /// Bow clearance from a bank.

@@ -1,7 +1,9 @@
 //! The readable summary of a run that goes to the terminal: the measured
 //! flow, density and speed, each capacity next to its theory.
 
+use crate::scenario::Controller;
 use crate::sim::measure::encounters::EncounterSummary;
+use crate::sim::run::OneWaySummary;
 use std::fmt::Write;
 
 use super::number::fixed;
@@ -237,6 +239,9 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
         &s.overtakings,
         "M2, ships sailing freely",
     );
+    for o in &s.one_way {
+        one_way_line(&mut text, o, s.saturated);
+    }
     let _ = writeln!(
         text,
         "\n  ships entered {}, exited {}, present {}; intrusions {}, clearance violations {}",
@@ -285,6 +290,53 @@ fn encounter_line(text: &mut String, what: &str, e: &EncounterSummary, eq: &str)
         text,
         "  {what}: {} in the window and region, {:.1}/h; theory {:.1}/h (eq. {eq}){ratio}{passing}{head_on}",
         e.count, e.per_h, e.theory_per_h
+    );
+}
+
+/// A one-way section's turns and flows beside eq. A1 (a capacity, so
+/// the ratio only under saturated demand) and A2.
+fn one_way_line(text: &mut String, o: &OneWaySummary, saturated: bool) {
+    let pair = |v: [Option<f64>; 2], digits: usize| {
+        v.map(|x| x.map_or("none".to_string(), |x| format!("{x:.digits$}")))
+            .join(" / ")
+    };
+    let controller = match o.controller {
+        Controller::Fixed { green_s } => format!("fixed, green {green_s:.0} s"),
+        Controller::Demand {
+            min_green_s,
+            max_green_s,
+        } => format!("demand, green {min_green_s:.0}–{max_green_s:.0} s"),
+    };
+    let flows = [o.flow_down_ships_per_h, o.flow_up_ships_per_h];
+    let ratios = [0, 1].map(|k| o.theory_ships_per_h[k].map(|t| flows[k] / t));
+    let ratio = if saturated {
+        format!(" (measured ÷ {})", pair(ratios, 3))
+    } else {
+        String::new()
+    };
+    let delay = o
+        .wait_mean_s
+        .map_or("none".to_string(), |d| format!("{d:.0} s"));
+    let webster = o
+        .theory_wait_webster_s
+        .map_or(String::new(), |w| format!(" (Webster, eq. A2: {w:.0} s)"));
+    let _ = writeln!(
+        text,
+        "  one-way {:.0}–{:.0} m ({controller}): down / up {:.1} / {:.1} ships/h; at most {} by \
+         eq. A1{ratio}; greens {} s, clearances {} s; mean delay {delay}{webster}; opposing \
+         ships in it at once: {}",
+        o.from_m,
+        o.to_m,
+        flows[0],
+        flows[1],
+        pair(o.theory_ships_per_h, 1),
+        pair(o.green_s, 0),
+        pair(o.clearance_s, 0),
+        if o.both_inside_steps == 0 {
+            "never".to_string()
+        } else {
+            format!("at {} step ends", o.both_inside_steps)
+        }
     );
 }
 

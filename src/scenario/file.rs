@@ -274,6 +274,43 @@ pub struct TrafficFile {
     /// Two-way: the least lateral distance between opposing hulls, m
     /// (default 0).
     pub passing_distance_m: Option<Spanned<f64>>,
+    /// Two-way under Poisson demand: the up direction's rate over the down
+    /// direction's (default 1).
+    pub up_demand_ratio: Option<Spanned<f64>>,
+    /// Two-way: `[[traffic.one_way]]`, the stretches where the directions
+    /// take turns.
+    pub one_way: Option<Spanned<Vec<OneWayFile>>>,
+}
+
+/// How a one-way section's turns are given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// A fixed green time per direction.
+    Fixed,
+    /// The longer queue served, within a least and a most green time.
+    Demand,
+}
+
+/// `[[traffic.one_way]]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OneWayFile {
+    /// Where the stretch starts, m of chainage.
+    pub from_m: Spanned<f64>,
+    /// Where it ends, m.
+    pub to_m: Spanned<f64>,
+    /// `"fixed"` or `"demand"`.
+    pub controller: Spanned<ControllerKind>,
+    /// `fixed`: green time per direction, s.
+    pub green_s: Option<Spanned<f64>>,
+    /// `demand`: least green time, s.
+    pub min_green_s: Option<Spanned<f64>>,
+    /// `demand`: most green time while the other direction waits, s.
+    pub max_green_s: Option<Spanned<f64>>,
+    /// The length from which ships may not meet in it, m (default: every
+    /// ship).
+    pub min_lpp_m: Option<Spanned<f64>>,
 }
 
 /// `[time]`.

@@ -26,7 +26,7 @@ pub use load::{
 pub use resolved::{ReferenceShip, Scenario, SectionTheory, UP_SEED_OFFSET};
 pub use side_files::SideFiles;
 pub use spec::{
-    DemandModel, Direction, Directions, Dynamics, EntryBand, EntryPolicy, EntrySpec, FairwaySpec,
-    FleetSpec, InitialState, MeasureSpec, ParticularsMode, PathSpec, RateProfile, Schedule,
-    ScheduledArrival, TimeSpec, TrafficSpec,
+    Controller, DemandModel, Direction, Directions, Dynamics, EntryBand, EntryPolicy, EntrySpec,
+    FairwaySpec, FleetSpec, InitialState, MeasureSpec, OneWaySection, ParticularsMode, PathSpec,
+    RateProfile, Schedule, ScheduledArrival, TimeSpec, TrafficSpec,
 };

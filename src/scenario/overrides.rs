@@ -26,14 +26,52 @@ fn value_item(text: &str) -> Item {
 fn set(doc: &mut DocumentMut, path: &[&str], item: Item) -> Result<(), String> {
     let (last, parents) = path.split_last().ok_or("the key is empty")?;
     let mut table: &mut dyn TableLike = doc.as_table_mut();
-    for key in parents {
+    let mut i = 0;
+    while i < parents.len() {
+        let key = parents[i];
         if table.get(key).is_none() {
             table.insert(key, Item::Table(Table::new()));
         }
-        table = table
-            .get_mut(key)
-            .and_then(Item::as_table_like_mut)
-            .ok_or_else(|| format!("`{key}` is not a table"))?;
+        let entry = table.get_mut(key).expect("inserted above");
+        if let Item::ArrayOfTables(list) = entry
+            && i + 1 == parents.len()
+        {
+            // The key names a whole entry: an inline table replaces it.
+            let index = last.parse::<usize>().map_err(|_| {
+                format!("`{key}` is a list of tables: name an entry by its index, as `{key}.0`")
+            })?;
+            let n = list.len();
+            let slot = list
+                .get_mut(index)
+                .ok_or_else(|| format!("`{key}` has {n} entries: no entry {index}"))?;
+            let Some(inline) = item.as_inline_table() else {
+                return Err(format!(
+                    "`{key}.{index}` is a table: give one as {{key = value, …}}"
+                ));
+            };
+            *slot = inline.clone().into_table();
+            return Ok(());
+        }
+        if let Item::ArrayOfTables(list) = entry {
+            // A list of tables (`[[traffic.one_way]]`): the next part of
+            // the key is the entry's index.
+            let index = parents
+                .get(i + 1)
+                .and_then(|k| k.parse::<usize>().ok())
+                .ok_or_else(|| {
+                    format!("`{key}` is a list of tables: name an entry by its index, as `{key}.0`")
+                })?;
+            let n = list.len();
+            table = list
+                .get_mut(index)
+                .ok_or_else(|| format!("`{key}` has {n} entries: no entry {index}"))?;
+            i += 2;
+        } else {
+            table = entry
+                .as_table_like_mut()
+                .ok_or_else(|| format!("`{key}` is not a table"))?;
+            i += 1;
+        }
     }
     table.insert(last, item);
     Ok(())
@@ -71,6 +109,25 @@ pub fn apply(text: &str, overrides: &[String]) -> Result<String, OverrideError> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_entry_of_a_list_of_tables_is_named_by_its_index() {
+        let text = "[[traffic.one_way]]\nfrom_m = 1.0\n[[traffic.one_way]]\nfrom_m = 2.0\n";
+        let edited = apply(text, &["traffic.one_way.1.from_m=5".into()]).unwrap();
+        let doc: DocumentMut = edited.parse().unwrap();
+        let list = doc["traffic"]["one_way"].as_array_of_tables().unwrap();
+        assert_eq!(list.get(0).unwrap()["from_m"].as_float(), Some(1.0));
+        assert_eq!(list.get(1).unwrap()["from_m"].as_integer(), Some(5));
+        let err = apply(text, &["traffic.one_way.2.from_m=5".into()]).unwrap_err();
+        assert!(err.message.contains("2 entries: no entry 2"), "{err}");
+        let edited = apply(text, &["traffic.one_way.0={from_m=7.0}".into()]).unwrap();
+        let doc: DocumentMut = edited.parse().unwrap();
+        let list = doc["traffic"]["one_way"].as_array_of_tables().unwrap();
+        assert_eq!(list.get(0).unwrap()["from_m"].as_float(), Some(7.0));
+        assert_eq!(list.len(), 2);
+        let err = apply(text, &["traffic.one_way.from_m=5".into()]).unwrap_err();
+        assert!(err.message.contains("by its index"), "{err}");
+    }
 
     #[test]
     fn sets_into_inline_tables_and_new_tables() {

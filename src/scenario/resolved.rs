@@ -49,6 +49,9 @@ pub struct Scenario {
     /// One direction or two.
     #[serde(skip_serializing_if = "TrafficSpec::is_one_way")]
     pub traffic: TrafficSpec,
+    /// On a two-way fairway, the stretches where the directions take turns.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub one_way: Vec<OneWaySection>,
     /// Ship dynamics.
     pub dynamics: Dynamics,
     /// A steady wind, if any.
@@ -318,6 +321,9 @@ impl Scenario {
         let mut out = self.clone();
         out.traffic = TrafficSpec::ONE_WAY;
         if direction == Direction::Up {
+            if let DemandModel::Poisson { ships_per_h } = &mut out.demand {
+                *ships_per_h *= self.traffic.up_demand_ratio;
+            }
             out.waterway = self.waterway.reversed();
             out.seed = self.seed.wrapping_add(UP_SEED_OFFSET);
             let m = &mut out.measure;

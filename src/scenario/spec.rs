@@ -310,6 +310,9 @@ pub struct TrafficSpec {
     pub separation_m: f64,
     /// Least lateral distance between opposing hulls, m.
     pub passing_distance_m: f64,
+    /// The up direction's Poisson demand over the down direction's (1:
+    /// the same).
+    pub up_demand_ratio: f64,
 }
 
 impl TrafficSpec {
@@ -318,6 +321,7 @@ impl TrafficSpec {
         directions: Directions::OneWay,
         separation_m: 0.0,
         passing_distance_m: 0.0,
+        up_demand_ratio: 1.0,
     };
 
     /// Whether all ships sail one way (the summary then has no directions).
@@ -330,6 +334,42 @@ impl TrafficSpec {
     pub fn divider_m(&self) -> f64 {
         0.5 * (self.separation_m + self.passing_distance_m)
     }
+}
+
+/// How a one-way section gives each direction its turn.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Controller {
+    /// Each direction `green_s` in turn, each turn followed by the
+    /// clearance of the section.
+    Fixed {
+        /// Green time per direction, s.
+        green_s: f64,
+    },
+    /// The longer queue served, each green at least `min_green_s` and at
+    /// most `max_green_s` while the other direction has ships waiting.
+    Demand {
+        /// Least green time, s.
+        min_green_s: f64,
+        /// Most green time while the other direction waits, s.
+        max_green_s: f64,
+    },
+}
+
+/// A stretch of a two-way fairway where opposing ships may not meet
+/// (`docs/simulator.md` §7.8): the directions take turns, each ship waiting
+/// at the stretch's near end while the other direction has it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct OneWaySection {
+    /// Where it starts, m of the fairway's chainage.
+    pub from_m: f64,
+    /// Where it ends, m.
+    pub to_m: f64,
+    /// Its controller.
+    pub controller: Controller,
+    /// The length from which ships may not meet in it, m (0: every ship);
+    /// smaller ships sail through at any time.
+    pub min_lpp_m: f64,
 }
 
 /// How ships move (`docs/simulator.md` §3).

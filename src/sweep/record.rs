@@ -211,6 +211,17 @@ pub struct RunMetrics {
     /// Eq. M2's overtakings per hour from the speeds at the gate.
     #[serde(serialize_with = "display", deserialize_with = "number")]
     pub overtakings_theory_per_h: f64,
+    /// The first one-way section's flow out of it, both directions, ships/h
+    /// (NaN without one).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub one_way_flow_ships_per_h: f64,
+    /// Eq. A1 for it, both directions, ships/h (NaN without one, or before
+    /// both directions had a green and a clearance).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub one_way_theory_ships_per_h: f64,
+    /// The mean delay of the ships that left it, s (NaN without one).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub one_way_wait_mean_s: f64,
 }
 
 impl RunMetrics {
@@ -278,6 +289,29 @@ impl RunMetrics {
                 "overtakings_theory_per_h",
                 serde_json::json!(s.overtakings.theory_per_h),
             ),
+            (
+                "one_way_flow_ships_per_h",
+                serde_json::json!(
+                    s.one_way
+                        .first()
+                        .map_or(nan, |o| o.flow_down_ships_per_h + o.flow_up_ships_per_h)
+                ),
+            ),
+            (
+                "one_way_theory_ships_per_h",
+                serde_json::json!(
+                    s.one_way
+                        .first()
+                        .map_or(nan, |o| match o.theory_ships_per_h {
+                            [Some(d), Some(u)] => d + u,
+                            _ => nan,
+                        })
+                ),
+            ),
+            (
+                "one_way_wait_mean_s",
+                serde_json::json!(s.one_way.first().and_then(|o| o.wait_mean_s).unwrap_or(nan)),
+            ),
         ] {
             columns.insert(name.to_string(), value);
         }
@@ -332,7 +366,7 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 52);
+    /// assert_eq!(columns.len(), 55);
     /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
     /// assert_eq!((columns[44], columns[45]), ("queue_mean", "packing_reference_rs"));
     /// assert_eq!(columns[46], "stalled");

@@ -18,6 +18,7 @@ mod meetings;
 mod nomoto_dynamics;
 mod observe_ais;
 mod observe_closed_loop;
+mod one_way;
 mod output_safety;
 mod rejected_input;
 mod replay_browser;

@@ -148,6 +148,12 @@ fn explore_key(key: &str, existing: Option<&Value>, place: Place, found: &mut Fo
         }
         _ => {
             found.entries.insert(key.to_string());
+            // A list of tables (`[[traffic.one_way]]`): its entries' keys,
+            // probed in a list of one.
+            let in_list = |value: Value| place(Value::Array(vec![value]));
+            if let Answer::Keys(_) = ask(&in_list(Value::Table(with_bogus(&Table::new())))) {
+                explore_table(key, &Table::new(), &in_list, found);
+            }
         }
     }
 }

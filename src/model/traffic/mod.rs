@@ -7,6 +7,7 @@
 //! Y. Fujii, "Ship traffic capacity of a fairway" (see `docs/models.md`,
 //! References).
 
+pub mod alternation;
 pub mod blocking;
 pub mod capacity;
 pub mod encounters;

@@ -153,6 +153,8 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
                 };
                 ctx.err(width_span(file), key, e.to_string())
             })?;
+    let traffic = fairway::traffic(file, ctx)?;
+    let length_m_for_one_way = fairway.length_m;
     let scenario = Scenario {
         name,
         seed: file.seed.get_ref().0,
@@ -166,7 +168,8 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         demand,
         entry,
         lateral_speed_mps,
-        traffic: fairway::traffic(file, ctx)?,
+        traffic,
+        one_way: fairway::one_way_sections(file, ctx, traffic.directions, length_m_for_one_way)?,
         dynamics,
         wind,
         time,
@@ -183,6 +186,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     checks::check_fit(&scenario, file, ctx)?;
     checks::check_path(&scenario, file, ctx)?;
     checks::check_two_way(&scenario, file, ctx)?;
+    checks::check_one_way(&scenario, file, ctx)?;
     Ok(scenario)
 }
 

@@ -459,3 +459,54 @@ pub(super) fn check_fit(
     }
     Ok(())
 }
+
+/// One-way sections: the kinematic dynamics (a ship must be able to stop
+/// at the near end when the other direction gets the section), and room
+/// at both ends of the fairway for ships to wait in: two of the fleet's
+/// largest areas between each end and the section.
+pub(super) fn check_one_way(
+    scenario: &Scenario,
+    file: &ScenarioFile,
+    ctx: &Ctx,
+) -> Result<(), ScenarioError> {
+    let Some(list) = &file.traffic.one_way else {
+        return Ok(());
+    };
+    if scenario.dynamics == Dynamics::Nomoto {
+        return Err(ctx.err(
+            list.span(),
+            "traffic.one_way",
+            "one-way sections run under the kinematic dynamics only for now: ships under the \
+             Nomoto dynamics do not yet brake for a section held by the other direction; use \
+             behaviour.dynamics = \"kinematic\"",
+        ));
+    }
+    let (max_r_m, _, _) = scenario.factory().extremes();
+    let room_m = 2.0 * max_r_m;
+    let length_m = scenario.fairway.length_m;
+    for (section, w) in scenario.one_way.iter().zip(list.get_ref()) {
+        if section.from_m < room_m {
+            return Err(ctx.err(
+                w.from_m.span(),
+                "traffic.one_way.from_m",
+                format!(
+                    "leaves {} m before the section for down ships to wait in; they need at \
+                     least {room_m:.1} m (two of the fleet's largest areas, r = {max_r_m:.1} m)",
+                    section.from_m
+                ),
+            ));
+        }
+        if length_m - section.to_m < room_m {
+            return Err(ctx.err(
+                w.to_m.span(),
+                "traffic.one_way.to_m",
+                format!(
+                    "leaves {} m after the section for up ships to wait in; they need at least \
+                     {room_m:.1} m (two of the fleet's largest areas, r = {max_r_m:.1} m)",
+                    length_m - section.to_m
+                ),
+            ));
+        }
+    }
+    Ok(())
+}

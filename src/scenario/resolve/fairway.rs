@@ -11,8 +11,11 @@ use crate::geometry::width::WidthProfile;
 use crate::model::domain;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::units::lambda_from_lpp;
-use crate::scenario::file::ScenarioFile;
-use crate::scenario::{Directions, FairwaySpec, FleetSpec, PathSpec, ScenarioError, TrafficSpec};
+use crate::scenario::file::{ControllerKind, ScenarioFile};
+use crate::scenario::{
+    Controller, Directions, FairwaySpec, FleetSpec, OneWaySection, PathSpec, ScenarioError,
+    TrafficSpec,
+};
 
 use super::Ctx;
 
@@ -270,6 +273,26 @@ pub(super) fn traffic(file: &ScenarioFile, ctx: &Ctx) -> Result<TrafficSpec, Sce
             "traffic.passing_distance_m",
             domain::PASSING_DISTANCE_M,
         )?,
+        up_demand_ratio: match &t.up_demand_ratio {
+            None => 1.0,
+            Some(v) => {
+                if !matches!(
+                    file.demand.as_ref().map(Spanned::get_ref),
+                    Some(crate::scenario::file::DemandFile::Poisson { .. })
+                ) {
+                    return Err(ctx.err(
+                        v.span(),
+                        "traffic.up_demand_ratio",
+                        "applies to Poisson demand only (demand.kind = \"poisson\")",
+                    ));
+                }
+                distance(
+                    &t.up_demand_ratio,
+                    "traffic.up_demand_ratio",
+                    domain::UP_DEMAND_RATIO,
+                )?
+            }
+        },
     })
 }
 
@@ -311,4 +334,116 @@ pub(super) fn check_bends(
         ));
     }
     Ok(())
+}
+
+/// `[[traffic.one_way]]`: two-way only; each stretch inside the fairway
+/// (`length_m`), in order, apart from the others, with the keys of its
+/// controller and no other's.
+pub(super) fn one_way_sections(
+    file: &ScenarioFile,
+    ctx: &Ctx,
+    directions: Directions,
+    length_m: f64,
+) -> Result<Vec<OneWaySection>, ScenarioError> {
+    let Some(list) = &file.traffic.one_way else {
+        return Ok(Vec::new());
+    };
+    let key = "traffic.one_way";
+    if directions == Directions::OneWay {
+        return Err(ctx.err(
+            list.span(),
+            key,
+            "one-way sections are for two-way traffic; set traffic.directions = \"two-way\"",
+        ));
+    }
+    if list.get_ref().len() > domain::MAX_ONE_WAY_SECTIONS {
+        return Err(ctx.err(
+            list.span(),
+            key,
+            format!("at most {} one-way sections", domain::MAX_ONE_WAY_SECTIONS),
+        ));
+    }
+    let mut sections: Vec<OneWaySection> = Vec::new();
+    for w in list.get_ref() {
+        let from_m = ctx.within(
+            &w.from_m,
+            "traffic.one_way.from_m",
+            domain::FAIRWAY_LENGTH_M,
+        )?;
+        let to_m = ctx.within(&w.to_m, "traffic.one_way.to_m", domain::FAIRWAY_LENGTH_M)?;
+        if to_m <= from_m || to_m > length_m {
+            return Err(ctx.err(
+                w.to_m.span(),
+                "traffic.one_way.to_m",
+                format!("must lie after from_m = {from_m} m and within the fairway's {length_m} m"),
+            ));
+        }
+        if let Some(before) = sections.last().filter(|b| b.to_m >= from_m) {
+            return Err(ctx.err(
+                w.from_m.span(),
+                "traffic.one_way.from_m",
+                format!(
+                    "the one-way sections must be in order and apart: this one starts at {from_m} m, \
+                     the one before ends at {} m",
+                    before.to_m
+                ),
+            ));
+        }
+        let green = |v: &Option<Spanned<f64>>,
+                     name: &str,
+                     needed: bool|
+         -> Result<Option<f64>, ScenarioError> {
+            let full = format!("traffic.one_way.{name}");
+            match v {
+                Some(v) if !needed => Err(ctx.err(
+                    v.span(),
+                    &full,
+                    format!("not a key of the {:?} controller", w.controller.get_ref())
+                        .to_lowercase(),
+                )),
+                Some(v) => ctx.within(v, &full, domain::GREEN_S).map(Some),
+                None if needed => Err(ctx.err(
+                    w.controller.span(),
+                    &full,
+                    format!("the {:?} controller needs {name}", w.controller.get_ref())
+                        .to_lowercase(),
+                )),
+                None => Ok(None),
+            }
+        };
+        let fixed = *w.controller.get_ref() == ControllerKind::Fixed;
+        let green_s = green(&w.green_s, "green_s", fixed)?;
+        let min_green_s = green(&w.min_green_s, "min_green_s", !fixed)?;
+        let max_green_s = green(&w.max_green_s, "max_green_s", !fixed)?;
+        let controller = match (green_s, min_green_s, max_green_s) {
+            (Some(green_s), _, _) => Controller::Fixed { green_s },
+            (_, Some(min_green_s), Some(max_green_s)) => {
+                if max_green_s < min_green_s {
+                    return Err(ctx.err(
+                        w.max_green_s.as_ref().map_or(0..0, Spanned::span),
+                        "traffic.one_way.max_green_s",
+                        format!("must be at least min_green_s = {min_green_s} s"),
+                    ));
+                }
+                Controller::Demand {
+                    min_green_s,
+                    max_green_s,
+                }
+            }
+            _ => unreachable!("each controller's keys were required above"),
+        };
+        let min_lpp_m = w
+            .min_lpp_m
+            .as_ref()
+            .map(|v| ctx.within(v, "traffic.one_way.min_lpp_m", domain::LPP_M))
+            .transpose()?
+            .unwrap_or(0.0);
+        sections.push(OneWaySection {
+            from_m,
+            to_m,
+            controller,
+            min_lpp_m,
+        });
+    }
+    Ok(sections)
 }

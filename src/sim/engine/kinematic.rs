@@ -38,6 +38,19 @@ pub struct MotionParams {
     /// and offset: 1 on straight fairways, `R / (R − W/2)` (and a little)
     /// in a bend of radius `R`, where the inner side is shorter.
     pub reach_factor: f64,
+    /// The lines ships may not pass now: the near ends of one-way sections
+    /// the other direction has (empty on most fairways).
+    pub holds: Vec<Hold>,
+}
+
+/// A line across the fairway that bows behind it may not pass, for ships
+/// of at least a length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hold {
+    /// Its chainage, m.
+    pub line_m: f64,
+    /// Ships shorter than this, m, are not held.
+    pub min_lpp_m: f64,
 }
 
 impl MotionParams {
@@ -121,7 +134,19 @@ pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize
         let reach_m = me.desired_speed_mps * p.dt_s;
         bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, reach_m));
     }
-    bound
+    held_at(&ships[idx], &p.holds, bound)
+}
+
+/// `bound_m` for `me`, no further than the first line of `holds` its bow
+/// has not passed.
+#[inline(always)]
+fn held_at(me: &Ship, holds: &[Hold], mut bound_m: f64) -> f64 {
+    for h in holds {
+        if me.x_m <= h.line_m && me.lpp_m >= h.min_lpp_m && h.line_m < bound_m {
+            bound_m = h.line_m;
+        }
+    }
+    bound_m
 }
 
 /// The bound at `y_m` from the areas of the ships ahead, and from the

@@ -261,6 +261,7 @@ mod tests {
             max_speed_mps: 5.0,
             path: None,
             reach_factor: 1.25,
+            holds: Vec::new(),
         }
     }
 

@@ -7,7 +7,7 @@ use self::warm_start::lattice_rows;
 use super::demand::Queue;
 use super::entry::{EntryPlanner, LatticeSlots, NearShip};
 use super::grid::Grid;
-use super::kinematic::{MotionParams, sort_front_to_back};
+use super::kinematic::{Hold, MotionParams, sort_front_to_back};
 use super::ship_list::ShipList;
 use super::steered::{Around, safe_entry_speed_mps};
 use super::{audit, kinematic, plane, steered};
@@ -96,6 +96,8 @@ pub struct Simulation {
     paths: Vec<StepPath>,
     /// Every overtaking so far, in this simulation's own frame.
     overtakings: Vec<Encounter>,
+    /// The end of the last step at which a one-way section held ships.
+    last_held_s: Option<f64>,
 }
 
 /// The chainage of `scenario`'s bottleneck line, m (`None` on a straight
@@ -171,6 +173,7 @@ impl Simulation {
             max_speed_mps,
             path: (!waterway.is_uniform_straight()).then(|| std::sync::Arc::new(waterway.clone())),
             reach_factor,
+            holds: Vec::new(),
         };
         let grid = if waterway.is_uniform_straight() {
             Grid::new(
@@ -224,6 +227,7 @@ impl Simulation {
             bottleneck_times_s: Vec::new(),
             paths: Vec::new(),
             overtakings: Vec::new(),
+            last_held_s: None,
         };
         if scenario.time.initial == InitialState::Lattice {
             sim.warm_start();
@@ -300,6 +304,13 @@ impl Simulation {
     /// interval (`sections().count` each).
     pub fn section_cells(&self) -> &[SectionSums] {
         &self.section_cells
+    }
+
+    /// Holds the ships behind each line of `holds` there from the next step
+    /// on (and lets every other ship go).
+    pub fn set_holds(&mut self, holds: &[Hold]) {
+        self.motion.holds.clear();
+        self.motion.holds.extend_from_slice(holds);
     }
 
     /// The moves of the last step: every ship present at its start, front
@@ -410,6 +421,8 @@ impl Simulation {
                 lpp_m: ship.lpp_m,
                 breadth_m: ship.breadth_m,
                 speed_mps: ship.speed_mps,
+                loa_m: ship.loa_m,
+                desired_speed_mps: ship.desired_speed_mps,
             });
             let queued = ship.speed_mps < QUEUED_SPEED_FRACTION * ship.desired_speed_mps;
             sections.add_path(cells, x0_m, x1_m, dt_s, queued);
@@ -616,7 +629,17 @@ impl Simulation {
     }
 
     fn measure(&mut self, t1_s: f64) {
-        let last_crossing_s = self.crossings.last().map(|c| c.t_s);
+        // Ships held at a one-way section wait their turn: the flow has
+        // stopped there by rule, not by a lock, and a stall is looked for
+        // only a stall's time after the last hold, as after the last
+        // crossing.
+        if !self.motion.holds.is_empty() {
+            self.last_held_s = Some(t1_s);
+        }
+        let last_crossing_s = match (self.crossings.last().map(|c| c.t_s), self.last_held_s) {
+            (Some(c_s), Some(h_s)) => Some(c_s.max(h_s)),
+            (c, h) => c.or(h),
+        };
         self.stalls.observe(t1_s, &self.ships, last_crossing_s);
         let spec = self.scenario.measure;
         let waiting = self.queue.len();

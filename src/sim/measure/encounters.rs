@@ -32,6 +32,10 @@ pub struct StepPath {
     pub breadth_m: f64,
     /// Speed over the step, m/s.
     pub speed_mps: f64,
+    /// LOA, m.
+    pub loa_m: f64,
+    /// Desired speed, m/s.
+    pub desired_speed_mps: f64,
 }
 
 impl StepPath {

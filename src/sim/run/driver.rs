@@ -15,6 +15,7 @@ use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
 use crate::sim::measure::ships::{GateCrossing, ShipRecord};
 use crate::sim::replay::{ReplayFrame, ReplayShip};
 
+use super::alternation::Alternation;
 use super::finish::finish;
 use super::summary::RunSummary;
 use super::two_way::both_directions;
@@ -94,15 +95,31 @@ pub fn run_with_replay(
     let mut up_paths: Vec<StepPath> = Vec::new();
     let length_m = scenario.fairway.length_m;
     let dt_s = scenario.time.dt_s;
+    let mut sections: Vec<Alternation> = scenario
+        .one_way
+        .iter()
+        .map(|s| Alternation::new(*s, length_m))
+        .collect();
+    let mut holds = Vec::new();
     for step in 0..steps {
+        if !sections.is_empty() {
+            for (side, sim) in sims.iter_mut().enumerate() {
+                holds.clear();
+                holds.extend(sections.iter().filter_map(|a| a.hold(side)));
+                sim.set_holds(&holds);
+            }
+        }
         for sim in &mut sims {
             sim.step();
         }
         if let [down, up] = sims.as_slice() {
+            let t0_s = down.time_s() - dt_s;
+            for a in &mut sections {
+                a.observe((t0_s, dt_s), [down.last_paths(), up.last_paths()]);
+            }
             up_paths.clear();
             up_paths.extend(up.last_paths().iter().map(|p| p.mirrored(length_m)));
             let up_step_m = up_paths.iter().map(|p| p.x0_m - p.x1_m).fold(0.0, f64::max);
-            let t0_s = down.time_s() - dt_s;
             encounters::meetings(
                 (t0_s, dt_s),
                 down.last_paths(),
@@ -142,7 +159,7 @@ pub fn run_with_replay(
             scenario,
             &sims,
             &directions,
-            meetings,
+            (meetings, &sections),
             steps,
             started,
             progress,
@@ -156,7 +173,7 @@ pub(super) fn run_finished(
     scenario: &Scenario,
     sims: &[Simulation],
     directions: &[(Direction, Scenario)],
-    meetings: Vec<Encounter>,
+    (meetings, sections): (Vec<Encounter>, &[Alternation]),
     steps: u64,
     started: Instant,
     progress: &mut dyn FnMut(u64, u64),
@@ -173,10 +190,15 @@ pub(super) fn run_finished(
         .collect();
     let up = outs.pop().expect("two directions");
     let down = outs.pop().expect("two directions");
+    let saturated_per_h = [0, 1].map(|k| directions[k].1.theory.strip.ships_per_h);
+    let one_way = sections
+        .iter()
+        .map(|a| a.summary(scenario, saturated_per_h))
+        .collect();
     both_directions(
         scenario,
         [(&directions[0].1, down), (&directions[1].1, up)],
-        meetings,
+        (meetings, one_way),
     )
 }
 

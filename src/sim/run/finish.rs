@@ -386,6 +386,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         fairway_length_m: scenario.fairway.length_m,
         bottleneck: bottleneck(sim, &sections, run_end_s),
         meetings: meeting_summary(&[], counted(scenario, &waterway_sections), &[]),
+        one_way: Vec::new(),
         overtakings: overtaking_summary(
             sim.overtakings(),
             counted(scenario, &waterway_sections),

@@ -1,11 +1,13 @@
 //! One simulation run, start to finish, and its summary (`docs/simulator.md` §5):
 //! every measured capacity is reported next to its theory.
 
+mod alternation;
 mod driver;
 mod finish;
 mod summary;
 mod two_way;
 
+pub use alternation::OneWaySummary;
 pub use driver::{DirectionOutput, RunOutput, run, run_with_replay};
 pub use summary::{
     BendSteering, Bottleneck, DirectionSummary, GateSummary, RunSummary, TheoryAlongside,

@@ -179,6 +179,9 @@ pub struct RunSummary {
     /// Bows passing bows of their own direction there, beside eq. M2 from
     /// the speeds at the gate.
     pub overtakings: EncounterSummary,
+    /// Each one-way section's turns, flows and delays (`docs/simulator.md`
+    /// §7.8), beside eq. A1 and A2; empty without one.
+    pub one_way: Vec<super::alternation::OneWaySummary>,
     /// The autopilot in the bends and the plane rule's cut-backs, under the
     /// Nomoto dynamics on a fairway that bends (null otherwise).
     pub steering_in_bends: Option<BendSteering>,

@@ -6,6 +6,7 @@ use crate::sim::measure::encounters::{Encounter, meeting_summary, overtaking_sum
 use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::region::kv_ships_per_h;
 
+use super::alternation::OneWaySummary;
 use super::driver::{DirectionOutput, RunOutput};
 use super::finish::{counted, in_time_order, region_area_m2, stream_flow};
 use super::summary::{
@@ -17,7 +18,7 @@ use super::summary::{
 pub(super) fn both_directions(
     whole: &Scenario,
     parts: [(&Scenario, RunOutput); 2],
-    meetings: Vec<Encounter>,
+    (meetings, one_way): (Vec<Encounter>, Vec<OneWaySummary>),
 ) -> RunOutput {
     let [(down_scenario, down), (up_scenario, up)] = parts;
     let spec = whole.measure;
@@ -146,6 +147,7 @@ pub(super) fn both_directions(
         }),
         meetings,
         overtakings,
+        one_way,
         steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
         sections: d
             .sections

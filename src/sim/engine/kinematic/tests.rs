@@ -41,6 +41,7 @@ pub(crate) fn params(lateral_speed_mps: f64) -> MotionParams {
         max_speed_mps: 5.0,
         path: None,
         reach_factor: 1.0,
+        holds: Vec::new(),
     }
 }
 

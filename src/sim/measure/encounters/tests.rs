@@ -9,6 +9,8 @@ fn path(id: u64, x0_m: f64, x1_m: f64, offset_m: f64) -> StepPath {
         lpp_m: 100.0,
         breadth_m: 16.0,
         speed_mps: (x1_m - x0_m).abs() / 10.0,
+        loa_m: 105.0,
+        desired_speed_mps: 5.0,
     }
 }
 

@@ -1,0 +1,297 @@
+//! One-way sections of a two-way fairway (`docs/simulator.md` §7.8): each
+//! section's controller gives the directions their turns, holding the
+//! other direction's ships at its near end, and the section's flows,
+//! greens, clearances and delays measured beside eq. A1 and A2 of
+//! `docs/models.md` §6.
+
+use serde::Serialize;
+
+use crate::model::traffic::alternation::{alternating_flow_per_h, webster_delay_s};
+use crate::model::units::SECONDS_PER_HOUR;
+use crate::scenario::{Controller, DemandModel, OneWaySection, Scenario};
+use crate::sim::engine::kinematic::Hold;
+use crate::sim::measure::encounters::StepPath;
+use crate::sim::measure::gate::crossing_time_s;
+use crate::sim::measure::sections::QUEUED_SPEED_FRACTION;
+
+/// Which direction a section serves: 0 down, 1 up.
+type Side = usize;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Phase {
+    /// The side's ships may enter.
+    Green(Side),
+    /// Nobody may enter until the side's ships have left.
+    Clearing(Side),
+}
+
+/// One section's controller and what it measured.
+#[derive(Debug, Clone)]
+pub(super) struct Alternation {
+    section: OneWaySection,
+    /// The near and far ends of the section in each side's own chainage.
+    ends_m: [(f64, f64); 2],
+    phase: Phase,
+    since_s: f64,
+    /// Each green and each clearance that ended: side, start, end, s.
+    greens: Vec<(Side, f64, f64)>,
+    clearances: Vec<(Side, f64, f64)>,
+    /// Each side's bows crossing the far end: time, s, and the delay
+    /// against sailing from where the ship was first seen at its desired
+    /// speed, s.
+    exits: [Vec<(f64, f64)>; 2],
+    /// Each side's ships seen: id → (time, chainage) first seen.
+    first_seen: [std::collections::HashMap<u64, (f64, f64)>; 2],
+    /// Step ends at which ships of both sides were inside at once.
+    both_inside_steps: u64,
+}
+
+impl Alternation {
+    pub(super) fn new(section: OneWaySection, length_m: f64) -> Self {
+        Self {
+            section,
+            ends_m: [
+                (section.from_m, section.to_m),
+                (length_m - section.to_m, length_m - section.from_m),
+            ],
+            phase: Phase::Green(0),
+            since_s: 0.0,
+            greens: Vec::new(),
+            clearances: Vec::new(),
+            exits: [Vec::new(), Vec::new()],
+            first_seen: [Default::default(), Default::default()],
+            both_inside_steps: 0,
+        }
+    }
+
+    /// The line side `side` is held at now, if it is.
+    pub(super) fn hold(&self, side: Side) -> Option<Hold> {
+        (self.phase != Phase::Green(side)).then_some(Hold {
+            line_m: self.ends_m[side].0,
+            min_lpp_m: self.section.min_lpp_m,
+        })
+    }
+
+    fn counts(&self, p: &StepPath) -> bool {
+        p.lpp_m >= self.section.min_lpp_m
+    }
+
+    /// Whether `p`'s hull lies partly in the section, on side `side`.
+    fn inside(&self, side: Side, p: &StepPath) -> bool {
+        let (near_m, far_m) = self.ends_m[side];
+        self.counts(p) && p.x1_m > near_m && p.x1_m - p.loa_m < far_m
+    }
+
+    /// Side `side`'s ships that want the section: before its near end by
+    /// at most the section's length (those that would reach it sooner than
+    /// the other side's ships could be let through and cleared), or further
+    /// back and queued (slower than half their desired speed).
+    fn queue(&self, side: Side, paths: &[StepPath]) -> usize {
+        let (near_m, far_m) = self.ends_m[side];
+        let detect_m = near_m - (far_m - near_m);
+        paths
+            .iter()
+            .filter(|p| {
+                self.counts(p)
+                    && p.x1_m <= near_m
+                    && (p.x1_m >= detect_m
+                        || p.speed_mps < QUEUED_SPEED_FRACTION * p.desired_speed_mps)
+            })
+            .count()
+    }
+
+    /// After the step from `t0_s` (`dt_s` long) that moved both sides'
+    /// ships along `paths` (each in its own frame): the exits and delays
+    /// measured, then the phase brought up to date at the step's end.
+    pub(super) fn observe(&mut self, (t0_s, dt_s): (f64, f64), paths: [&[StepPath]; 2]) {
+        let t1_s = t0_s + dt_s;
+        for (side, side_paths) in paths.iter().enumerate() {
+            let far_m = self.ends_m[side].1;
+            for p in side_paths.iter() {
+                let (seen_s, seen_m) = *self.first_seen[side].entry(p.id).or_insert((t0_s, p.x0_m));
+                if let Some(t_s) = crossing_time_s(p.x0_m, p.x1_m, far_m, t0_s, dt_s) {
+                    let free_s = (far_m - seen_m) / p.desired_speed_mps;
+                    self.exits[side].push((t_s, (t_s - seen_s - free_s).max(0.0)));
+                    self.first_seen[side].remove(&p.id);
+                }
+            }
+        }
+        let inside = [0, 1].map(|side| paths[side].iter().any(|p| self.inside(side, p)));
+        self.both_inside_steps += u64::from(inside[0] && inside[1]);
+        let elapsed_s = t1_s - self.since_s;
+        let next = match self.phase {
+            Phase::Green(side) => {
+                let other = 1 - side;
+                let turn = match self.section.controller {
+                    Controller::Fixed { green_s } => elapsed_s >= green_s,
+                    Controller::Demand {
+                        min_green_s,
+                        max_green_s,
+                    } => {
+                        let (own, theirs) = (
+                            self.queue(side, paths[side]),
+                            self.queue(other, paths[other]),
+                        );
+                        // Its own queue served, or the most green
+                        // given: the turn goes over if ships wait there.
+                        theirs > 0
+                            && elapsed_s >= min_green_s
+                            && (own == 0 || elapsed_s >= max_green_s)
+                    }
+                };
+                turn.then(|| {
+                    self.greens.push((side, self.since_s, t1_s));
+                    Phase::Clearing(side)
+                })
+            }
+            Phase::Clearing(side) => (!inside[side]).then(|| {
+                self.clearances.push((side, self.since_s, t1_s));
+                Phase::Green(1 - side)
+            }),
+        };
+        if let Some(phase) = next {
+            self.phase = phase;
+            self.since_s = t1_s;
+        }
+    }
+
+    /// Side `side`'s flow out of the section over the whole cycles in
+    /// `window_s`, per hour: its exits between the first and the last end
+    /// of its clearances there (every ship of a green has left by the end
+    /// of the clearance after it), so that a window that cuts a green in
+    /// two does not count a part of it. Over the whole window when fewer
+    /// than two clearances end in it.
+    fn flow_per_h(&self, side: Side, window_s: (f64, f64)) -> f64 {
+        let ends: Vec<f64> = self
+            .clearances
+            .iter()
+            .filter(|c| c.0 == side && (window_s.0..=window_s.1).contains(&c.2))
+            .map(|c| c.2)
+            .collect();
+        let (from_s, to_s) = match (ends.first(), ends.last()) {
+            (Some(&a), Some(&b)) if b > a => (a, b),
+            _ => window_s,
+        };
+        let n = self.exits[side]
+            .iter()
+            .filter(|e| e.0 > from_s && e.0 <= to_s)
+            .count();
+        n as f64 * SECONDS_PER_HOUR / (to_s - from_s)
+    }
+
+    /// The section's summary over `scenario`'s window, beside eq. A1 with
+    /// each direction's saturated one-way flow `saturated_per_h`
+    /// (ships/h, down and up).
+    pub(super) fn summary(&self, scenario: &Scenario, saturated_per_h: [f64; 2]) -> OneWaySummary {
+        let spec = scenario.measure;
+        let window = spec.window_start_s..=spec.window_end_s;
+        let mean_of = |spans: &[(Side, f64, f64)], side: Side| {
+            let d: Vec<f64> = spans
+                .iter()
+                .filter(|s| s.0 == side)
+                .map(|s| s.2 - s.1)
+                .collect();
+            (!d.is_empty()).then(|| d.iter().sum::<f64>() / d.len() as f64)
+        };
+        let greens = [0, 1].map(|side| match self.section.controller {
+            Controller::Fixed { green_s } => Some(green_s),
+            Controller::Demand { .. } => mean_of(&self.greens, side),
+        });
+        let clearances = [0, 1].map(|side| mean_of(&self.clearances, side));
+        let flows =
+            [0, 1].map(|side| self.flow_per_h(side, (spec.window_start_s, spec.window_end_s)));
+        let delays: Vec<f64> = self
+            .exits
+            .iter()
+            .flatten()
+            .filter(|e| window.contains(&e.0))
+            .map(|e| e.1)
+            .collect();
+        let cycle = match (greens, clearances) {
+            ([Some(g0), Some(g1)], [Some(c0), Some(c1)]) => Some(((g0, g1), (c0, c1))),
+            _ => None,
+        };
+        let theory = [0, 1].map(|side| {
+            cycle.map(|(g, c)| {
+                let own = if side == 0 { g.0 } else { g.1 };
+                alternating_flow_per_h(saturated_per_h[side], own, g, c)
+            })
+        });
+        // Webster's delay for each direction's Poisson arrivals, on the
+        // cycle measured, with the saturated flow as the saturation flow.
+        let webster = match (&scenario.demand, cycle) {
+            (DemandModel::Poisson { ships_per_h }, Some((g, c))) => {
+                let cycle_s = g.0 + g.1 + c.0 + c.1;
+                let rates = [*ships_per_h, ships_per_h * scenario.traffic.up_demand_ratio];
+                let d: Option<Vec<f64>> = (0..2)
+                    .map(|side| {
+                        webster_delay_s(
+                            cycle_s,
+                            if side == 0 { g.0 } else { g.1 },
+                            rates[side] / SECONDS_PER_HOUR,
+                            saturated_per_h[side] / SECONDS_PER_HOUR,
+                        )
+                        .map(|d| d * rates[side])
+                    })
+                    .collect();
+                d.map(|d| (d[0] + d[1]) / (rates[0] + rates[1]))
+            }
+            _ => None,
+        };
+        OneWaySummary {
+            from_m: self.section.from_m,
+            to_m: self.section.to_m,
+            controller: self.section.controller,
+            min_lpp_m: self.section.min_lpp_m,
+            green_s: greens,
+            clearance_s: clearances,
+            flow_down_ships_per_h: flows[0],
+            flow_up_ships_per_h: flows[1],
+            theory_ships_per_h: theory,
+            wait_mean_s: (!delays.is_empty())
+                .then(|| delays.iter().sum::<f64>() / delays.len() as f64),
+            theory_wait_webster_s: webster,
+            both_inside_steps: self.both_inside_steps,
+        }
+    }
+}
+
+/// A one-way section's turns and flows over the window: one entry of
+/// `one_way` in `summary.json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OneWaySummary {
+    /// Where it starts, m.
+    pub from_m: f64,
+    /// Where it ends, m.
+    pub to_m: f64,
+    /// Its controller, as given.
+    pub controller: Controller,
+    /// The length from which ships may not meet in it, m.
+    pub min_lpp_m: f64,
+    /// Each direction's green, s (down, up): the given one, or for the
+    /// demand controller the mean of the greens that ended (`null`: none).
+    pub green_s: [Option<f64>; 2],
+    /// Each direction's mean clearance, s: from the end of its green until
+    /// its last ship in the section had left.
+    pub clearance_s: [Option<f64>; 2],
+    /// Down bows leaving the section per hour, over the whole cycles in
+    /// the window (from the end of one down clearance to the end of the
+    /// last).
+    pub flow_down_ships_per_h: f64,
+    /// Up bows leaving it, per hour.
+    pub flow_up_ships_per_h: f64,
+    /// Eq. A1 for each direction (down, up), with the greens and
+    /// clearances above and each direction's saturated one-way flow.
+    pub theory_ships_per_h: [Option<f64>; 2],
+    /// The mean delay of the ships that left the section in the window, s:
+    /// from where each was first seen in the fairway to the section's far
+    /// end, against sailing it at its desired speed.
+    pub wait_mean_s: Option<f64>,
+    /// Webster's delay (eq. A2) under Poisson demand, both directions
+    /// weighted by their arrivals, s (`null` otherwise, or when a direction
+    /// arrives faster than its greens serve).
+    pub theory_wait_webster_s: Option<f64>,
+    /// Step ends at which opposing ships were in the section at once (0:
+    /// the rule held).
+    pub both_inside_steps: u64,
+}
