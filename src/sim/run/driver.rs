@@ -6,16 +6,15 @@ use std::time::Instant;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::theory::CapacityTheory;
 use crate::scenario::{Direction, Scenario};
-use crate::sim::engine::Simulation;
-use crate::sim::measure::encounters::{self, Encounter, StepPath};
+use crate::sim::measure::encounters::Encounter;
 use crate::sim::measure::gate::Crossing;
 use crate::sim::measure::relative::RelativePosition;
 use crate::sim::measure::sections::SectionIntervalRow;
 use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
 use crate::sim::measure::ships::{GateCrossing, ShipRecord};
-use crate::sim::replay::{ReplayFrame, ReplayShip};
+use crate::sim::replay::ReplayFrame;
 
-use super::alternation::Alternation;
+use super::world::World;
 use super::finish::finish;
 use super::summary::RunSummary;
 use super::two_way::both_directions;
@@ -86,65 +85,16 @@ pub fn run_with_replay(
     progress: &mut dyn FnMut(u64, u64),
 ) -> (RunOutput, Vec<ReplayFrame>) {
     let started = Instant::now();
-    let directions = scenario.directions();
-    let mut sims: Vec<Simulation> = directions.iter().map(|(_, s)| Simulation::new(s)).collect();
+    let mut world = World::new(scenario);
     let steps = scenario.steps();
     let mut frames = Vec::new();
     let mut next_frame_s = 0.0;
-    let mut meetings = Vec::new();
-    let mut up_paths: Vec<StepPath> = Vec::new();
-    let length_m = scenario.fairway.length_m;
-    let dt_s = scenario.time.dt_s;
-    let mut sections: Vec<Alternation> = scenario
-        .one_way
-        .iter()
-        .map(|s| Alternation::new(*s, length_m))
-        .collect();
-    let mut holds = Vec::new();
     for step in 0..steps {
-        if !sections.is_empty() {
-            for (side, sim) in sims.iter_mut().enumerate() {
-                holds.clear();
-                holds.extend(sections.iter().filter_map(|a| a.hold(side)));
-                sim.set_holds(&holds);
-            }
-        }
-        for sim in &mut sims {
-            sim.step();
-        }
-        if let [down, up] = sims.as_slice() {
-            let t0_s = down.time_s() - dt_s;
-            for a in &mut sections {
-                a.observe((t0_s, dt_s), [down.last_paths(), up.last_paths()]);
-            }
-            up_paths.clear();
-            up_paths.extend(up.last_paths().iter().map(|p| p.mirrored(length_m)));
-            let up_step_m = up_paths.iter().map(|p| p.x0_m - p.x1_m).fold(0.0, f64::max);
-            encounters::meetings(
-                (t0_s, dt_s),
-                down.last_paths(),
-                &mut up_paths,
-                up_step_m,
-                &mut meetings,
-            );
-        }
+        world.step();
         if let Some(interval_s) = replay_interval_s {
-            let t_s = sims[0].time_s();
+            let t_s = world.time_s();
             if t_s + 1e-9 >= next_frame_s {
-                frames.push(ReplayFrame {
-                    t_s,
-                    ships: sims
-                        .iter()
-                        .enumerate()
-                        .flat_map(|(d, sim)| {
-                            let waterway = &sim.scenario().waterway;
-                            // Ships past the end have left at the step.
-                            sim.ships()
-                                .iter()
-                                .map(move |s| ReplayShip::of(s, d as u8, waterway))
-                        })
-                        .collect(),
-                });
+                frames.push(world.frame());
                 while next_frame_s <= t_s + 1e-9 {
                     next_frame_s += interval_s;
                 }
@@ -154,30 +104,24 @@ pub fn run_with_replay(
             progress(step + 1, steps);
         }
     }
-    (
-        run_finished(
-            scenario,
-            &sims,
-            &directions,
-            (meetings, &sections),
-            steps,
-            started,
-            progress,
-        ),
-        frames,
-    )
+    (run_finished(scenario, world, steps, started, progress), frames)
 }
 
-/// The output of the finished simulations `sims` of `directions`.
-pub(super) fn run_finished(
+/// The output of the finished `world` of `scenario`.
+fn run_finished(
     scenario: &Scenario,
-    sims: &[Simulation],
-    directions: &[(Direction, Scenario)],
-    (meetings, sections): (Vec<Encounter>, &[Alternation]),
+    world: World,
     steps: u64,
     started: Instant,
     progress: &mut dyn FnMut(u64, u64),
 ) -> RunOutput {
+    let World {
+        directions,
+        streams: sims,
+        sections,
+        meetings,
+        ..
+    } = world;
     progress(steps, steps);
     let wall_s = started.elapsed().as_secs_f64();
     if scenario.traffic.is_one_way() {
@@ -185,7 +129,7 @@ pub(super) fn run_finished(
     }
     let mut outs: Vec<RunOutput> = sims
         .iter()
-        .zip(directions)
+        .zip(&directions)
         .map(|(s, (direction, _))| finish(s, *direction, steps, wall_s))
         .collect();
     let up = outs.pop().expect("two directions");

@@ -6,6 +6,7 @@ mod driver;
 mod finish;
 mod summary;
 mod two_way;
+mod world;
 
 pub use alternation::OneWaySummary;
 pub use driver::{DirectionOutput, RunOutput, run, run_with_replay};
