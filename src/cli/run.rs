@@ -104,6 +104,7 @@ pub fn replay_page(
         scenario,
         frames,
         &out.gate_crossings,
+        (&out.encounters, &out.turns),
         interval_s,
         DEFAULT_BUDGET_BYTES,
     );

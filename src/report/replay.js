@@ -17,7 +17,9 @@
   const frames = D.frames;
   let frame = 0;
   let playing = false;
-  let colourBy = "length";
+  let colourBy = D.two_way ? "direction" : "length";
+  // Meetings stay marked this long after they happen, s.
+  const MEETING_MARK_S = 300;
   let simTime = frames.length ? frames[0][0] : 0;
   // View: plane metres to pixels.
   let scale = 1, offX = 0, offY = 0;
@@ -46,6 +48,7 @@
   }
 
   function colour(ship, spec) {
+    if (colourBy === "direction") return ship[0] === 0 ? "hsl(210, 70%, 40%)" : "hsl(25, 85%, 48%)";
     const [lo, hi] = colourBy === "length" ? D.lpp_range_m : D.speed_range_kn;
     const v = colourBy === "length" ? spec[0] : ship[5] / 10;
     const f = hi > lo ? Math.min(1, Math.max(0, (v - lo) / (hi - lo))) : 0.5;
@@ -79,6 +82,28 @@
       ctx.stroke();
     }
     ctx.restore();
+    // The divider of a two-way fairway.
+    ctx.save();
+    ctx.setLineDash([14, 6]);
+    ctx.strokeStyle = "#34495e";
+    ctx.lineWidth = 1.2;
+    for (const line of D.dividers) {
+      ctx.beginPath();
+      line.forEach(([x, y], i) => { const [u, v] = px(x, y); i ? ctx.lineTo(u, v) : ctx.moveTo(u, v); });
+      ctx.stroke();
+    }
+    ctx.restore();
+    // Each one-way section's ends: green where a direction may enter.
+    const t = frames.length ? frames[frame][0] : 0;
+    D.one_way.forEach((w) => {
+      const state = turnAt(w, t);
+      for (const [line, side] of [[w.from, 0], [w.to, 1]]) {
+        ctx.strokeStyle = state === side ? "#27ae60" : "#e74c3c";
+        ctx.lineWidth = 4;
+        const [a, b] = [px(...line[0]), px(...line[1])];
+        ctx.beginPath(); ctx.moveTo(...a); ctx.lineTo(...b); ctx.stroke();
+      }
+    });
     ctx.strokeStyle = "#c0392b";
     ctx.lineWidth = 2;
     for (const g of D.gates) {
@@ -109,6 +134,29 @@
       ctx.fillRect(-l, -b / 2, l, b);
       ctx.restore();
     }
+    // The meetings of the last MEETING_MARK_S, fading with age.
+    for (let i = meetingsUpTo(t) - 1; i >= 0 && D.meetings[i][0] > t - MEETING_MARK_S; i--) {
+      const [tm, x, y] = D.meetings[i];
+      const [u, v] = px(x / 10, y / 10);
+      ctx.strokeStyle = `rgba(142, 68, 173, ${(1 - (t - tm) / MEETING_MARK_S).toFixed(3)})`;
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(u, v, 6, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+  }
+
+  // The meetings at or before time t (they are in time order).
+  function meetingsUpTo(t) {
+    let lo = 0, hi = D.meetings.length;
+    while (lo < hi) { const mid = (lo + hi) >> 1; if (D.meetings[mid][0] <= t) lo = mid + 1; else hi = mid; }
+    return lo;
+  }
+
+  // Who has one-way section w at time t: 0 down, 1 up, 2 nobody (clearing).
+  function turnAt(w, t) {
+    for (const [t0, t1, state] of w.turns) if (t0 <= t && t < t1) return state;
+    return w.turns.length ? w.turns[w.turns.length - 1][2] : 0;
   }
 
   // Crossings at gate g up to time t (each gate's times are sorted).
@@ -139,6 +187,11 @@
       return `<span class="gate">${g.label}: <b id="gate-${i}">${n}</b> crossings, ` +
         `${inWindow} in the window, ${flow} ships/h so far</span>`;
     }).join(" ");
+    $("meetings").textContent = D.two_way ? `meetings so far ${meetingsUpTo(t)}` : "";
+    $("one-way").textContent = D.one_way.map((w) => {
+      const state = turnAt(w, t);
+      return `${w.label}: ${["down ships' turn", "up ships' turn", "clearing"][state]}`;
+    }).join("; ");
     draw();
   }
 
@@ -159,6 +212,9 @@
       crossings: D.gates.map((_, i) => crossings(i, t)),
       shown_ships: Number($("ships").textContent),
       shown_crossings: D.gates.map((_, i) => Number($("gate-" + i).textContent)),
+      meetings: meetingsUpTo(t),
+      one_way: D.one_way.map((w) => turnAt(w, t)),
+      shown_one_way: $("one-way").textContent,
     };
   }
 
@@ -203,6 +259,7 @@
   });
   window.addEventListener("resize", resize);
   $("title").textContent = D.title;
+  $("colour").value = colourBy;
   // Centres the view on plane (x, y) m, `width_m` across the canvas.
   function view(x, y, width_m) {
     scale = canvas.width / width_m;

@@ -1,16 +1,21 @@
 //! `replay.html`: one self-contained page that replays a run on a canvas
 //! (the script and the data inline, nothing fetched): banks, the bank
 //! clearance, gates, every
-//! ship's hull and blocking area coloured by length or speed, with play
+//! ship's hull and blocking area coloured by length, speed or direction
+//! (on a two-way fairway the divider drawn, each meeting marked where it
+//! happens, and each one-way section's ends showing who has it), with play
 //! and pause, speeds from 1× to 1000×, a time slider, the clock, each
 //! gate's crossings and flow so far, and zoom and pan.
 
 use std::fmt::Write;
 
 use crate::geometry::banks::Banks;
+use crate::scenario::Direction;
 use crate::scenario::Scenario;
+use crate::sim::measure::encounters::{Encounter, EncounterKind};
 use crate::sim::measure::ships::GateCrossing;
 use crate::sim::replay::ReplayFrame;
+use crate::sim::run::Turn;
 
 /// The page's script.
 const SCRIPT: &str = include_str!("replay.js");
@@ -32,6 +37,84 @@ pub struct ReplayPage {
     pub warnings: Vec<String>,
 }
 
+/// At most this many meetings are marked on a page.
+const MAX_MEETINGS: usize = 50_000;
+
+/// The page's data between the streams of a two-way run, as JSON members:
+/// the dividers, the meetings (time and place in the plane, 0.1 m, the
+/// first [`MAX_MEETINGS`]) and each one-way section's end lines and turns
+/// (`[from, to, state]`, state 0 down green, 1 up green, 2 clearing).
+fn between_streams(scenario: &Scenario, encounters: &[Encounter], turns: &[Turn]) -> String {
+    let waterway = &scenario.waterway;
+    let centreline = waterway.centreline();
+    let length_m = waterway.length_m();
+    let dividers: Vec<String> = if scenario.traffic.is_one_way() {
+        Vec::new()
+    } else {
+        let d_m = scenario.traffic.divider_m();
+        let sides: &[f64] = if d_m > 0.0 { &[-1.0, 1.0] } else { &[0.0] };
+        sides
+            .iter()
+            .map(|side| {
+                let line: Vec<[f64; 2]> = (0..=400)
+                    .map(|k| centreline.to_plane(length_m * k as f64 / 400.0, side * d_m))
+                    .collect();
+                polyline(&line)
+            })
+            .collect()
+    };
+    let meetings: Vec<String> = encounters
+        .iter()
+        .filter(|e| e.kind == EncounterKind::Meeting)
+        .take(MAX_MEETINGS)
+        .map(|e| {
+            let [x, y] = centreline.to_plane(e.chainage_m, 0.5 * (e.offset_a_m + e.offset_b_m));
+            format!("[{:.1},{:.0},{:.0}]", e.t_s, x * 10.0, y * 10.0)
+        })
+        .collect();
+    let sections: Vec<String> = scenario
+        .one_way
+        .iter()
+        .enumerate()
+        .map(|(k, section)| {
+            let end = |s_m: f64| {
+                let half_m = 0.5 * waterway.width().at_m(s_m);
+                polyline(&[
+                    centreline.to_plane(s_m, -half_m),
+                    centreline.to_plane(s_m, half_m),
+                ])
+            };
+            let states: Vec<String> = turns
+                .iter()
+                .filter(|t| t.section == k)
+                .map(|t| {
+                    let state = match t.green {
+                        Some(Direction::Down) => 0,
+                        Some(Direction::Up) => 1,
+                        None => 2,
+                    };
+                    format!("[{:.1},{:.1},{state}]", t.from_s, t.to_s)
+                })
+                .collect();
+            format!(
+                r#"{{"label":"one-way {:.0}–{:.0} m","from":{},"to":{},"turns":[{}]}}"#,
+                section.from_m,
+                section.to_m,
+                end(section.from_m),
+                end(section.to_m),
+                states.join(",")
+            )
+        })
+        .collect();
+    format!(
+        r#""two_way":{},"dividers":[{}],"meetings":[{}],"one_way":[{}]"#,
+        !scenario.traffic.is_one_way(),
+        dividers.join(","),
+        meetings.join(","),
+        sections.join(",")
+    )
+}
+
 fn polyline(points: &[[f64; 2]]) -> String {
     let inner: Vec<String> = points
         .iter()
@@ -47,10 +130,12 @@ pub fn render_replay(
     scenario: &Scenario,
     frames: &[ReplayFrame],
     crossings: &[GateCrossing],
+    (encounters, turns): (&[Encounter], &[Turn]),
     interval_s: f64,
     budget_bytes: usize,
 ) -> ReplayPage {
     let waterway = &scenario.waterway;
+    let between = between_streams(scenario, encounters, turns);
     let banks = Banks::new(waterway.centreline(), waterway.width());
     let length_m = waterway.length_m();
     // Gates: every (direction, chainage) that was crossed, or the gate.
@@ -169,7 +254,7 @@ pub fn render_replay(
     )
     .replace(['<', '>', '"', '\\'], "");
     let data = format!(
-        r#"{{"title":"{title}","window_s":[{:.3},{:.3}],"banks":[{},{}],"clearance":[{}],"gates":[{}],"ships":{{{}}},"lpp_range_m":[{:.1},{:.1}],"speed_range_kn":[{:.1},{:.1}],"frames":{}}}"#,
+        r#"{{"title":"{title}","window_s":[{:.3},{:.3}],"banks":[{},{}],"clearance":[{}],"gates":[{}],"ships":{{{}}},"lpp_range_m":[{:.1},{:.1}],"speed_range_kn":[{:.1},{:.1}],{between},"frames":{}}}"#,
         scenario.measure.window_start_s,
         scenario.measure.window_end_s,
         polyline(&banks.port_m),
@@ -205,9 +290,11 @@ pub fn render_replay(
   <input id="slider" type="range" min="0" max="0" value="0">
   <span>t = <b id="clock">0:00:00</b> (<span id="time">0</span> s)</span>
   <span>ships <b id="ships">0</b></span>
-  <label>colour by <select id="colour"><option value="length">length</option><option value="speed">speed</option></select></label>
+  <label>colour by <select id="colour"><option value="length">length</option><option value="speed">speed</option><option value="direction">direction</option></select></label>
   <button id="fit">fit view</button>
   <span id="gates"></span>
+  <span id="meetings"></span>
+  <span id="one-way"></span>
 </div>
 <canvas id="view"></canvas>
 <script>window.REPLAY = {};</script>
@@ -257,12 +344,19 @@ mod tests {
     #[test]
     fn a_page_over_its_budget_keeps_every_kth_sample_and_says_so() {
         let scenario = resolve::parse("t", DEFAULT_SCENARIO_TOML).unwrap();
-        let all = render_replay(&scenario, &frames(100, 50), &[], 10.0, DEFAULT_BUDGET_BYTES);
+        let all = render_replay(
+            &scenario,
+            &frames(100, 50),
+            &[],
+            (&[], &[]),
+            10.0,
+            DEFAULT_BUDGET_BYTES,
+        );
         assert_eq!((all.frames, all.thinned_by), (100, 1));
         assert!(all.warnings.is_empty());
         // 100 · 50 samples at 40 B are 200 000 B: a budget of 50 000 B keeps
         // every 4th, 25 samples, one every 40 s.
-        let thin = render_replay(&scenario, &frames(100, 50), &[], 10.0, 50_000);
+        let thin = render_replay(&scenario, &frames(100, 50), &[], (&[], &[]), 10.0, 50_000);
         assert_eq!((thin.frames, thin.thinned_by), (25, 4));
         assert!(
             thin.warnings[0].contains("every 4th sample is kept (one every 40 s)"),
@@ -283,7 +377,7 @@ mod tests {
         // The samples' part of the page (beyond one without samples) shrinks
         // with them, 25 kept of 100: to a quarter, plus the ships' table
         // both keep.
-        let base = render_replay(&scenario, &[], &[], 10.0, DEFAULT_BUDGET_BYTES)
+        let base = render_replay(&scenario, &[], &[], (&[], &[]), 10.0, DEFAULT_BUDGET_BYTES)
             .html
             .len();
         let (thin_part, all_part) = (thin.html.len() - base, all.html.len() - base);

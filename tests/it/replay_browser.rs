@@ -336,6 +336,73 @@ fn the_replay_shows_the_runs_own_numbers_in_a_real_browser() {
     }
 }
 
+/// On a two-way canal with a one-way stretch: the page counts the run's
+/// meetings up to each time, and the stretch shows each direction's turn
+/// and its clearing in turn over a cycle, as the run gave them.
+#[test]
+fn the_replay_shows_meetings_and_whose_turn_a_one_way_section_is() {
+    let Some(driver) = on_path("chromedriver") else {
+        assert!(
+            std::env::var_os("FAIRWAY_REQUIRE_BROWSER").is_none(),
+            "FAIRWAY_REQUIRE_BROWSER is set but chromedriver is not on the PATH"
+        );
+        eprintln!("SKIPPED the browser test of a two-way replay: no chromedriver on the PATH");
+        return;
+    };
+    let chromium = on_path("chromium");
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    fairway_ok(&[
+        "run",
+        "scenarios/one-way-canal.toml",
+        "--set",
+        "time.measure_h=0.5",
+        "--replay",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    let meetings: Vec<f64> = csv::Reader::from_path(run.join("meetings.csv"))
+        .unwrap()
+        .deserialize::<std::collections::HashMap<String, String>>()
+        .map(|r| r.unwrap())
+        .filter(|r| r["kind"] == "meeting")
+        .map(|r| r["t_s"].parse().unwrap())
+        .collect();
+    let browser = Driver::start(&driver, chromium.as_deref());
+    let page = run.join("replay.html");
+    browser.call(
+        "POST",
+        "/url",
+        Some(&json!({"url": format!("file://{}", page.display())})),
+    );
+    let mut states = std::collections::BTreeSet::new();
+    // Every 100 s over the last hour: a fixed 600 s green each way and
+    // clearances of about 400 s make a cycle of about 2 000 s.
+    for k in 0..36 {
+        let t = 1800.0 + 100.0 * k as f64;
+        let state = browser.script("return window.replay.seek(arguments[0]);", json!([t]));
+        let t_s = state["t_s"].as_f64().unwrap();
+        let met = meetings.iter().filter(|&&m| m <= t_s).count();
+        assert_eq!(
+            state["meetings"],
+            json!(met),
+            "meetings by {t_s} s: {state}"
+        );
+        let turn = state["one_way"][0].as_u64().unwrap();
+        let shown = state["shown_one_way"].as_str().unwrap();
+        let words = ["down ships' turn", "up ships' turn", "clearing"][turn as usize];
+        assert!(shown.contains(words), "{shown} at {t_s} s, turn {turn}");
+        states.insert(turn);
+    }
+    assert_eq!(
+        states.len(),
+        3,
+        "down, up and clearing all seen: {states:?}"
+    );
+    let errors = browser.script("return window.replay.errors;", json!([]));
+    assert_eq!(errors, json!([]), "errors on the page");
+}
+
 #[test]
 fn a_replay_made_later_is_the_one_the_run_would_have_written() {
     let dir = tempfile::tempdir().unwrap();

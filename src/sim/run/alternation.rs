@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use crate::model::traffic::alternation::{alternating_flow_per_h, webster_delay_s};
 use crate::model::units::SECONDS_PER_HOUR;
-use crate::scenario::{Controller, DemandModel, OneWaySection, Scenario};
+use crate::scenario::{Controller, DemandModel, Direction, OneWaySection, Scenario};
 use crate::sim::engine::kinematic::Hold;
 use crate::sim::measure::encounters::StepPath;
 use crate::sim::measure::gate::crossing_time_s;
@@ -179,6 +179,34 @@ impl Alternation {
         n as f64 * SECONDS_PER_HOUR / (to_s - from_s)
     }
 
+    /// Every green and clearance of section number `section` in time
+    /// order, the one going on at `end_s` included.
+    pub(super) fn turns(&self, section: usize, end_s: f64) -> Vec<Turn> {
+        let direction = |side: Side| [Direction::Down, Direction::Up][side];
+        let mut turns: Vec<Turn> = self
+            .greens
+            .iter()
+            .map(|&(side, from_s, to_s)| (Some(direction(side)), from_s, to_s))
+            .chain(
+                self.clearances
+                    .iter()
+                    .map(|&(_, from_s, to_s)| (None, from_s, to_s)),
+            )
+            .chain(std::iter::once(match self.phase {
+                Phase::Green(side) => (Some(direction(side)), self.since_s, end_s),
+                Phase::Clearing(_) => (None, self.since_s, end_s),
+            }))
+            .map(|(green, from_s, to_s)| Turn {
+                section,
+                green,
+                from_s,
+                to_s,
+            })
+            .collect();
+        turns.sort_by(|a, b| a.from_s.total_cmp(&b.from_s));
+        turns
+    }
+
     /// The section's summary over `scenario`'s window, beside eq. A1 with
     /// each direction's saturated one-way flow `saturated_per_h`
     /// (ships/h, down and up).
@@ -254,6 +282,20 @@ impl Alternation {
             both_inside_steps: self.both_inside_steps,
         }
     }
+}
+
+/// Who had a one-way section from when to when: a green of a direction,
+/// or a clearance (for the replay).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Turn {
+    /// The section, by its index in `traffic.one_way`.
+    pub section: usize,
+    /// `Some(direction)` for its green, `None` while it clears.
+    pub green: Option<Direction>,
+    /// From, s.
+    pub from_s: f64,
+    /// To, s.
+    pub to_s: f64,
 }
 
 /// A one-way section's turns and flows over the window: one entry of

@@ -14,10 +14,11 @@ use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
 use crate::sim::measure::ships::{GateCrossing, ShipRecord};
 use crate::sim::replay::ReplayFrame;
 
-use super::world::World;
+use super::alternation::Turn;
 use super::finish::finish;
 use super::summary::RunSummary;
 use super::two_way::both_directions;
+use super::world::World;
 
 /// Everything a run produces.
 #[derive(Debug, Clone)]
@@ -31,6 +32,9 @@ pub struct RunOutput {
     /// Every meeting and overtaking of the run, in time order, in the
     /// fairway's frame (`meetings.csv`).
     pub encounters: Vec<Encounter>,
+    /// Every turn of every one-way section, section by section (for the
+    /// replay).
+    pub turns: Vec<Turn>,
     /// Relative positions sampled in the window.
     pub relative_positions: Vec<RelativePosition>,
     /// Ships in the fairway at the end, front to back (on a two-way
@@ -104,7 +108,10 @@ pub fn run_with_replay(
             progress(step + 1, steps);
         }
     }
-    (run_finished(scenario, world, steps, started, progress), frames)
+    (
+        run_finished(scenario, world, steps, started, progress),
+        frames,
+    )
 }
 
 /// The output of the finished `world` of `scenario`.
@@ -139,11 +146,19 @@ fn run_finished(
         .iter()
         .map(|a| a.summary(scenario, saturated_per_h))
         .collect();
-    both_directions(
-        scenario,
-        [(&directions[0].1, down), (&directions[1].1, up)],
-        (meetings, one_way),
-    )
+    let run_end_s = steps as f64 * scenario.time.dt_s;
+    RunOutput {
+        turns: sections
+            .iter()
+            .enumerate()
+            .flat_map(|(k, a)| a.turns(k, run_end_s))
+            .collect(),
+        ..both_directions(
+            scenario,
+            [(&directions[0].1, down), (&directions[1].1, up)],
+            (meetings, one_way),
+        )
+    }
 }
 
 #[cfg(test)]

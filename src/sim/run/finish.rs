@@ -416,6 +416,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         theory,
         crossings: sim.crossings().to_vec(),
         encounters: sim.overtakings().to_vec(),
+        turns: Vec::new(),
         relative_positions: sim.relative_positions().to_vec(),
         final_ships: sim.ships().to_vec(),
         ships: sim.records().to_vec(),

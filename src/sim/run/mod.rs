@@ -8,7 +8,7 @@ mod summary;
 mod two_way;
 mod world;
 
-pub use alternation::OneWaySummary;
+pub use alternation::{OneWaySummary, Turn};
 pub use driver::{DirectionOutput, RunOutput, run, run_with_replay};
 pub use summary::{
     BendSteering, Bottleneck, DirectionSummary, GateSummary, RunSummary, TheoryAlongside,

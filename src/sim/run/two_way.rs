@@ -176,6 +176,7 @@ pub(super) fn both_directions(
         theory: whole.theory.clone(),
         crossings: merged,
         encounters,
+        turns: Vec::new(),
         relative_positions,
         final_ships: Vec::new(),
         ships: Vec::new(),

@@ -79,11 +79,8 @@ impl World {
                 a.observe((t0_s, self.dt_s), [down.last_paths(), up.last_paths()]);
             }
             self.up_paths.clear();
-            self.up_paths.extend(
-                up.last_paths()
-                    .iter()
-                    .map(|p| p.mirrored(self.length_m)),
-            );
+            self.up_paths
+                .extend(up.last_paths().iter().map(|p| p.mirrored(self.length_m)));
             let up_step_m = self
                 .up_paths
                 .iter()
