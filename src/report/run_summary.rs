@@ -322,8 +322,7 @@ fn one_way_line(text: &mut String, o: &OneWaySummary, saturated: bool) {
         .map_or(String::new(), |w| format!(" (Webster, eq. A2: {w:.0} s)"));
     let _ = writeln!(
         text,
-        "  one-way {:.0}–{:.0} m ({controller}): down / up {:.1} / {:.1} ships/h; at most {} by \
-         eq. A1{ratio}; greens {} s, clearances {} s; mean delay {delay}{webster}; opposing \
+        "  one-way {:.0}–{:.0} m ({controller}): down / up {:.1} / {:.1} ships/h; eq. A1 {}{ratio}; greens {} s, clearances {} s; mean delay {delay}{webster}; opposing \
          ships in it at once: {}",
         o.from_m,
         o.to_m,

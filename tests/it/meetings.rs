@@ -135,6 +135,14 @@ fn ships_that_sail_freely_overtake_as_eq_m2_expects() {
         count += o.count;
         expected += o.theory_per_h * s.measure.window_s() / 3600.0;
         assert_eq!(out.summary.meetings.count, 0, "one-way: no meetings");
+        // Every event in the fairway: a bow passing another beyond its end
+        // is no overtaking.
+        let length_m = s.fairway.length_m;
+        assert!(
+            out.encounters
+                .iter()
+                .all(|e| (0.0..=length_m).contains(&e.chainage_m))
+        );
         assert_eq!(out.summary.meetings.theory_per_h, 0.0);
         assert_eq!(out.summary.intrusions, 0);
     }

@@ -175,10 +175,94 @@ fn bad_one_way_sections_are_refused_by_key() {
             "traffic.up_demand_ratio",
             "Poisson",
         ),
+        ("time.initial=\"lattice\"", "traffic.one_way", "start empty"),
     ] {
         let edited = fairway::scenario::overrides::apply(&text, &[set.to_string()]).unwrap();
         let e = parse(CANAL, &edited).unwrap_err();
         assert_eq!(e.key, key, "{set}: {e}");
         assert!(e.message.contains(fault), "{set}: {fault:?} not in {e}");
     }
+}
+
+#[test]
+fn the_up_direction_s_demand_is_held_to_the_demand_limits() {
+    let text = std::fs::read_to_string(CANAL).unwrap();
+    let edited = fairway::scenario::overrides::apply(
+        &text,
+        &[
+            "demand={kind=\"poisson\",ships_per_h=5000.0}".to_string(),
+            "traffic.up_demand_ratio=3".to_string(),
+        ],
+    )
+    .unwrap();
+    let e = parse(CANAL, &edited).unwrap_err();
+    assert_eq!(e.key, "traffic.up_demand_ratio", "{e}");
+    assert!(e.message.contains("15000 ships/h"), "{e}");
+}
+
+/// Two one-way sections whose queues reach into each other: the down
+/// ships waiting for the second fill the first, the up ships waiting for
+/// the first fill the second, and neither clears. A lock, reported as a
+/// stall at each section, never a flow.
+#[test]
+fn two_sections_that_lock_each_other_are_a_stall() {
+    let scenario = |sections: &str| {
+        let text = format!(
+            "name = \"two-sections\"\nseed = 5\n[fairway]\nwidth_m = 500.0\nlength_m = 12000.0\n\
+             [traffic]\ndirections = \"two-way\"\n{sections}\
+             [fleet]\nlength = {{ kind = \"fixed\", lpp_m = 25.0 }}\n\
+             speed = {{ kind = \"regression\", residual_sd = 0.0 }}\n[blocking]\nspeed_exponent = 0.0\n\
+             [time]\ndt_s = 1.0\nwarmup_h = 1.0\nmeasure_h = 4.0\n[measure]\ngate_chainage_m = 9000.0\n"
+        );
+        parse("two-sections.toml", &text).unwrap_or_else(|e| panic!("{e}"))
+    };
+    let first = "[[traffic.one_way]]\nfrom_m = 2000.0\nto_m = 3000.0\ncontroller = \"fixed\"\ngreen_s = 600.0\n";
+    let second = "[[traffic.one_way]]\nfrom_m = 6000.0\nto_m = 7000.0\ncontroller = \"fixed\"\ngreen_s = 900.0\n";
+    // One of the two alone flows.
+    let out = run(&scenario(first), &mut |_, _| {});
+    assert!(!out.summary.stalled, "{:?}", out.summary.stalls);
+    let out = run(&scenario(&format!("{first}{second}")), &mut |_, _| {});
+    assert!(
+        out.summary.stalled,
+        "a lock reported as {} ships/h",
+        out.summary.flow_ships_per_h
+    );
+    let at: Vec<f64> = out.summary.stalls.iter().map(|s| s.chainage_m).collect();
+    assert!(at.contains(&3000.0) || at.contains(&6000.0), "{at:?}");
+    assert!(
+        out.summary
+            .warnings
+            .iter()
+            .any(|w| w.contains("clearance did not end"))
+    );
+    let inside: u64 = out
+        .summary
+        .one_way
+        .iter()
+        .map(|o| o.both_inside_steps)
+        .sum();
+    assert_eq!(inside, 0);
+}
+
+/// A lock away from the section (ships that may not move across at a
+/// taper) is a stall, though the section holds ships at times: only ships
+/// waiting at its line are excused.
+#[test]
+fn a_lock_elsewhere_is_a_stall_beside_a_one_way_section() {
+    let text = std::fs::read_to_string("tests/fixtures/gridlock-taper.toml").unwrap();
+    let text = format!(
+        "{}\n[traffic]\ndirections = \"two-way\"\n[[traffic.one_way]]\nfrom_m = 3500.0\nto_m = 4500.0\ncontroller = \"fixed\"\ngreen_s = 200.0\n",
+        text
+    );
+    let s = parse("gridlock-taper.toml", &text).unwrap_or_else(|e| panic!("{e}"));
+    let out = run(&s, &mut |_, _| {});
+    assert!(out.summary.stalled, "{:?}", out.summary.warnings);
+    let down: Vec<_> = out
+        .summary
+        .stalls
+        .iter()
+        .filter(|s| s.direction == "down")
+        .collect();
+    assert_eq!(down.len(), 1, "one stall, not pieces of it: {down:?}");
+    assert!((2000.0..2500.0).contains(&down[0].chainage_m), "{down:?}");
 }

@@ -97,7 +97,13 @@ pub(super) fn check_size(
     let arrivals = match &scenario.demand {
         DemandModel::Saturated => None,
         DemandModel::Poisson { ships_per_h } => {
-            Some(ships_per_h * scenario.measure.window_end_s / SECONDS_PER_HOUR)
+            // The up direction's rate counts too on a two-way fairway.
+            let rate_per_h = if scenario.traffic.is_one_way() {
+                *ships_per_h
+            } else {
+                ships_per_h * (1.0 + scenario.traffic.up_demand_ratio)
+            };
+            Some(rate_per_h * scenario.measure.window_end_s / SECONDS_PER_HOUR)
         }
         DemandModel::Profile { rates } => Some(rates.arrivals(scenario.measure.window_end_s)),
         // Counted as it was read.
@@ -479,6 +485,14 @@ pub(super) fn check_one_way(
             "one-way sections run under the kinematic dynamics only for now: ships under the \
              Nomoto dynamics do not yet brake for a section held by the other direction; use \
              behaviour.dynamics = \"kinematic\"",
+        ));
+    }
+    if scenario.time.initial == InitialState::Lattice {
+        return Err(ctx.err(
+            list.span(),
+            "traffic.one_way",
+            "one-way sections start empty, and the lattice warm start fills the whole fairway \
+             with both directions: use time.initial = \"empty\"",
         ));
     }
     let (max_r_m, _, _) = scenario.factory().extremes();

@@ -11,7 +11,7 @@ use crate::geometry::width::WidthProfile;
 use crate::model::domain;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::units::lambda_from_lpp;
-use crate::scenario::file::{ControllerKind, ScenarioFile};
+use crate::scenario::file::{ControllerKind, DemandFile, ScenarioFile};
 use crate::scenario::{
     Controller, Directions, FairwaySpec, FleetSpec, OneWaySection, PathSpec, ScenarioError,
     TrafficSpec,
@@ -278,7 +278,7 @@ pub(super) fn traffic(file: &ScenarioFile, ctx: &Ctx) -> Result<TrafficSpec, Sce
             Some(v) => {
                 if !matches!(
                     file.demand.as_ref().map(Spanned::get_ref),
-                    Some(crate::scenario::file::DemandFile::Poisson { .. })
+                    Some(DemandFile::Poisson { .. })
                 ) {
                     return Err(ctx.err(
                         v.span(),
@@ -286,11 +286,24 @@ pub(super) fn traffic(file: &ScenarioFile, ctx: &Ctx) -> Result<TrafficSpec, Sce
                         "applies to Poisson demand only (demand.kind = \"poisson\")",
                     ));
                 }
-                distance(
+                let ratio = distance(
                     &t.up_demand_ratio,
                     "traffic.up_demand_ratio",
                     domain::UP_DEMAND_RATIO,
-                )?
+                )?;
+                if let Some(DemandFile::Poisson { ships_per_h }) =
+                    file.demand.as_ref().map(Spanned::get_ref)
+                {
+                    let up_per_h = ships_per_h * ratio;
+                    domain::DEMAND_SHIPS_PER_H.check(up_per_h).map_err(|m| {
+                        ctx.err(
+                            v.span(),
+                            "traffic.up_demand_ratio",
+                            format!("gives the up direction {up_per_h} ships/h: {m}"),
+                        )
+                    })?;
+                }
+                ratio
             }
         },
     })

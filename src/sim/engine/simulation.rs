@@ -463,12 +463,23 @@ impl Simulation {
         self.counters.ship_updates += self.ships.len() as u64;
         self.interval_mut(t0_s + dt_s).region.add(&sample);
         if !in_order {
+            let from = self.overtakings.len();
             encounters::overtakings(
                 (t0_s, dt_s),
                 Direction::Down,
                 &self.paths,
                 &mut self.overtakings,
             );
+            // A bow passing another past the end is no overtaking in the
+            // fairway: both have left.
+            let mut k = from;
+            while k < self.overtakings.len() {
+                if self.overtakings[k].chainage_m > length_m {
+                    self.overtakings.remove(k);
+                } else {
+                    k += 1;
+                }
+            }
             sort_front_to_back(&mut self.ships);
         }
     }
@@ -631,9 +642,14 @@ impl Simulation {
     fn measure(&mut self, t1_s: f64) {
         // Ships held at a one-way section wait their turn: the flow has
         // stopped there by rule, not by a lock, and a stall is looked for
-        // only a stall's time after the last hold, as after the last
-        // crossing.
-        if !self.motion.holds.is_empty() {
+        // only a stall's time after a ship last waited at a line, as after
+        // the last crossing. A line nobody waits at explains no stop.
+        let waiting = self.motion.holds.iter().any(|h| {
+            self.ships
+                .iter()
+                .any(|s| s.lpp_m >= h.min_lpp_m && (h.line_m - s.x_m).abs() <= 1e-6)
+        });
+        if waiting {
             self.last_held_s = Some(t1_s);
         }
         let last_crossing_s = match (self.crossings.last().map(|c| c.t_s), self.last_held_s) {

@@ -254,7 +254,8 @@ pub struct StreamFlow {
     pub flow_ships_per_h: f64,
     /// The region's space-mean speed, kn.
     pub space_mean_speed_kn: f64,
-    /// The speeds of the ships that crossed the gate in the window, kn.
+    /// The desired speeds of the ships that crossed the gate in the
+    /// window, kn: the speeds they would sail freely at.
     pub gate_speeds_kn: Vec<f64>,
 }
 
@@ -377,7 +378,7 @@ pub fn meeting_summary(
 }
 
 /// The overtakings of a run over `counted`, beside eq. M2 summed over its
-/// streams from the speeds at the gate.
+/// streams from the desired speeds of the ships that crossed the gate.
 pub fn overtaking_summary(
     events: &[Encounter],
     counted: Counted,

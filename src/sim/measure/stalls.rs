@@ -163,12 +163,24 @@ impl StallWatch {
 
     /// Every stall seen, in time order, the one still going on included,
     /// labelled with the simulation's `direction`.
+    /// A stall interrupted (by a look at which the flow had not stopped
+    /// long enough, such as ships let go at a one-way section) and taken
+    /// up again by the same stopped ships is one stall: stalls that overlap
+    /// are merged.
     pub fn stalls(&self, direction: &'static str) -> Vec<Stall> {
-        self.stalls
-            .iter()
-            .chain(&self.current)
-            .map(|s| Stall { direction, ..*s })
-            .collect()
+        let mut merged: Vec<Stall> = Vec::new();
+        for s in self.stalls.iter().chain(&self.current) {
+            match merged.last_mut() {
+                Some(last) if s.from_s <= last.to_s => {
+                    last.to_s = last.to_s.max(s.to_s);
+                    if s.ships > last.ships {
+                        (last.ships, last.chainage_m) = (s.ships, s.chainage_m);
+                    }
+                }
+                _ => merged.push(Stall { direction, ..*s }),
+            }
+        }
+        merged
     }
 }
 
@@ -246,6 +258,43 @@ mod tests {
         let stalls = seen(0.0, 400.0, bows, never);
         assert_eq!(spans(&stalls), [(10.0, 300.0, 2)]);
         assert_eq!(stalls[0].chainage_m, 800.0);
+    }
+
+    #[test]
+    fn a_stall_taken_up_again_by_the_same_ships_is_one_stall() {
+        let mut watch = StallWatch::new(100.0, 1.0, 0.0);
+        watch.stalls = vec![
+            Stall {
+                direction: "down",
+                chainage_m: 500.0,
+                from_s: 50.0,
+                to_s: 160.0,
+                ships: 3,
+            },
+            Stall {
+                direction: "down",
+                chainage_m: 520.0,
+                from_s: 50.0,
+                to_s: 400.0,
+                ships: 5,
+            },
+            Stall {
+                direction: "down",
+                chainage_m: 900.0,
+                from_s: 700.0,
+                to_s: 900.0,
+                ships: 2,
+            },
+        ];
+        let spans: Vec<(f64, f64, u64, f64)> = watch
+            .stalls("up")
+            .iter()
+            .map(|s| (s.from_s, s.to_s, s.ships, s.chainage_m))
+            .collect();
+        assert_eq!(
+            spans,
+            vec![(50.0, 400.0, 5, 520.0), (700.0, 900.0, 2, 900.0)]
+        );
     }
 
     #[test]

@@ -13,6 +13,7 @@ use crate::sim::engine::kinematic::Hold;
 use crate::sim::measure::encounters::StepPath;
 use crate::sim::measure::gate::crossing_time_s;
 use crate::sim::measure::sections::QUEUED_SPEED_FRACTION;
+use crate::sim::measure::stalls::Stall;
 
 /// Which direction a section serves: 0 down, 1 up.
 type Side = usize;
@@ -44,10 +45,18 @@ pub(super) struct Alternation {
     first_seen: [std::collections::HashMap<u64, (f64, f64)>; 2],
     /// Step ends at which ships of both sides were inside at once.
     both_inside_steps: u64,
+    /// How long ships may make no progress before they are stalled, s.
+    stall_after_s: f64,
+    /// When the clearance going on should be over, s: when the slowest
+    /// ship in the section at its start would have left it sailing freely.
+    clear_by_s: f64,
+    /// Clearances that did not end: the ships in the section did not
+    /// leave it (a lock, not a turn).
+    stalls: Vec<Stall>,
 }
 
 impl Alternation {
-    pub(super) fn new(section: OneWaySection, length_m: f64) -> Self {
+    pub(super) fn new(section: OneWaySection, length_m: f64, stall_after_s: f64) -> Self {
         Self {
             section,
             ends_m: [
@@ -61,7 +70,27 @@ impl Alternation {
             exits: [Vec::new(), Vec::new()],
             first_seen: [Default::default(), Default::default()],
             both_inside_steps: 0,
+            stall_after_s,
+            clear_by_s: 0.0,
+            stalls: Vec::new(),
         }
+    }
+
+    /// The ships of side `side` in the section left whole at their desired
+    /// speeds by, s from `t_s`.
+    fn clear_in_s(&self, side: Side, paths: &[StepPath]) -> f64 {
+        let far_m = self.ends_m[side].1;
+        paths
+            .iter()
+            .filter(|p| self.inside(side, p))
+            .map(|p| (far_m - p.x1_m + p.loa_m) / p.desired_speed_mps)
+            .fold(0.0, f64::max)
+    }
+
+    /// The clearances that did not end: in the fairway's chainage, at the
+    /// section's far end for the direction that was clearing.
+    pub(super) fn stalls(&self) -> &[Stall] {
+        &self.stalls
     }
 
     /// The line side `side` is held at now, if it is.
@@ -141,17 +170,49 @@ impl Alternation {
                 };
                 turn.then(|| {
                     self.greens.push((side, self.since_s, t1_s));
+                    self.clear_by_s = t1_s + self.clear_in_s(side, paths[side]);
                     Phase::Clearing(side)
                 })
             }
-            Phase::Clearing(side) => (!inside[side]).then(|| {
-                self.clearances.push((side, self.since_s, t1_s));
-                Phase::Green(1 - side)
-            }),
+            Phase::Clearing(side) => {
+                if inside[side] && t1_s - self.clear_by_s > self.stall_after_s {
+                    self.stalled(side, paths[side], t1_s);
+                }
+                (!inside[side]).then(|| {
+                    self.clearances.push((side, self.since_s, t1_s));
+                    Phase::Green(1 - side)
+                })
+            }
         };
         if let Some(phase) = next {
             self.phase = phase;
             self.since_s = t1_s;
+        }
+    }
+
+    /// A clearance of side `side` at `t_s` that has lasted a stall's time
+    /// longer than its ships needed: the stall it is, begun when they
+    /// should have left, extended while it lasts.
+    fn stalled(&mut self, side: Side, paths: &[StepPath], t_s: f64) {
+        let ships = paths.iter().filter(|p| self.inside(side, p)).count() as u64;
+        let chainage_m = if side == 0 {
+            self.section.to_m
+        } else {
+            self.section.from_m
+        };
+        let direction = ["down", "up"][side];
+        match self.stalls.last_mut() {
+            Some(s) if s.direction == direction && s.from_s == self.clear_by_s => {
+                s.to_s = t_s;
+                s.ships = s.ships.max(ships);
+            }
+            _ => self.stalls.push(Stall {
+                direction,
+                chainage_m,
+                from_s: self.clear_by_s,
+                to_s: t_s,
+                ships,
+            }),
         }
     }
 
@@ -161,7 +222,7 @@ impl Alternation {
     /// of the clearance after it), so that a window that cuts a green in
     /// two does not count a part of it. Over the whole window when fewer
     /// than two clearances end in it.
-    fn flow_per_h(&self, side: Side, window_s: (f64, f64)) -> f64 {
+    fn flow_per_h(&self, side: Side, window_s: (f64, f64)) -> (f64, u64) {
         let ends: Vec<f64> = self
             .clearances
             .iter()
@@ -176,7 +237,10 @@ impl Alternation {
             .iter()
             .filter(|e| e.0 > from_s && e.0 <= to_s)
             .count();
-        n as f64 * SECONDS_PER_HOUR / (to_s - from_s)
+        (
+            n as f64 * SECONDS_PER_HOUR / (to_s - from_s),
+            ends.len().saturating_sub(1) as u64,
+        )
     }
 
     /// Every green and clearance of section number `section` in time
@@ -226,8 +290,10 @@ impl Alternation {
             Controller::Demand { .. } => mean_of(&self.greens, side),
         });
         let clearances = [0, 1].map(|side| mean_of(&self.clearances, side));
-        let flows =
+        let measured =
             [0, 1].map(|side| self.flow_per_h(side, (spec.window_start_s, spec.window_end_s)));
+        let flows = measured.map(|m| m.0);
+        let cycles = measured.map(|m| m.1);
         let delays: Vec<f64> = self
             .exits
             .iter()
@@ -280,6 +346,7 @@ impl Alternation {
                 .then(|| delays.iter().sum::<f64>() / delays.len() as f64),
             theory_wait_webster_s: webster,
             both_inside_steps: self.both_inside_steps,
+            cycles,
         }
     }
 }
@@ -336,4 +403,7 @@ pub struct OneWaySummary {
     /// Step ends at which opposing ships were in the section at once (0:
     /// the rule held).
     pub both_inside_steps: u64,
+    /// The whole cycles each direction's flow was measured over (down,
+    /// up); with none, over the window, which then cuts greens.
+    pub cycles: [u64; 2],
 }

@@ -14,8 +14,8 @@ use crate::sim::measure::series::{GateIntervalRow, IntervalRow};
 use crate::sim::measure::ships::{GateCrossing, ShipRecord};
 use crate::sim::replay::ReplayFrame;
 
-use super::alternation::Turn;
-use super::finish::finish;
+use super::alternation::{Alternation, OneWaySummary, Turn};
+use super::finish::{finish, stall_warning};
 use super::summary::RunSummary;
 use super::two_way::both_directions;
 use super::world::World;
@@ -142,22 +142,46 @@ fn run_finished(
     let up = outs.pop().expect("two directions");
     let down = outs.pop().expect("two directions");
     let saturated_per_h = [0, 1].map(|k| directions[k].1.theory.strip.ships_per_h);
-    let one_way = sections
+    let one_way: Vec<OneWaySummary> = sections
         .iter()
         .map(|a| a.summary(scenario, saturated_per_h))
         .collect();
+    let partial: Vec<String> = one_way
+        .iter()
+        .filter(|o| o.cycles.contains(&0))
+        .map(|o| {
+            format!(
+                "one-way {:.0}–{:.0} m: the window holds no whole cycle of a direction's turns \
+                 (green and clearance), so its flow is measured over a window that cuts a green: \
+                 lengthen time.measure_h or shorten the greens",
+                o.from_m, o.to_m
+            )
+        })
+        .collect();
     let run_end_s = steps as f64 * scenario.time.dt_s;
+    let mut out = both_directions(
+        scenario,
+        [(&directions[0].1, down), (&directions[1].1, up)],
+        (meetings, one_way),
+    );
+    out.summary.warnings.extend(partial);
+    // A clearance that never ends is a lock of the fairway: a stall.
+    let spec = scenario.measure;
+    for stall in sections.iter().flat_map(Alternation::stalls) {
+        out.summary.warnings.push(format!(
+            "{}; the one-way section's clearance did not end: its ships did not leave it",
+            stall_warning(stall, &spec)
+        ));
+        out.summary.stalled |= stall.overlaps(spec.window_start_s, spec.window_end_s);
+        out.summary.stalls.push(*stall);
+    }
     RunOutput {
         turns: sections
             .iter()
             .enumerate()
             .flat_map(|(k, a)| a.turns(k, run_end_s))
             .collect(),
-        ..both_directions(
-            scenario,
-            [(&directions[0].1, down), (&directions[1].1, up)],
-            (meetings, one_way),
-        )
+        ..out
     }
 }
 

@@ -9,11 +9,11 @@ use crate::scenario::{DemandModel, Direction, MeasureSpec, Scenario};
 use crate::sim::engine::Simulation;
 use crate::sim::measure::bottleneck::discharge;
 use crate::sim::measure::encounters::{Counted, StreamFlow, meeting_summary, overtaking_summary};
-use crate::sim::measure::gate::{Crossing, gate_flow};
+use crate::sim::measure::gate::gate_flow;
 use crate::sim::measure::region::kv_ships_per_h;
 use crate::sim::measure::sections::{queued_in, section_rows};
 use crate::sim::measure::series::{GateIntervalRow, gate_interval_rows, interval_rows};
-use crate::sim::measure::ships::{GateCrossing, LevelOfService, QueueTheory};
+use crate::sim::measure::ships::{GateCrossing, LevelOfService, QueueTheory, ShipRecord};
 use crate::sim::measure::stalls::Stall;
 
 use super::driver::RunOutput;
@@ -266,11 +266,11 @@ pub(super) fn counted<'a>(scenario: &Scenario, sections: &'a [Section]) -> Count
     }
 }
 
-/// What the theory of encounters needs of a stream whose gate `crossings`
-/// gave `flow` (ships/h) over `window_s` at `space_mean_speed_kn`: those
-/// and the speeds at the gate in the window.
+/// What the theory of encounters needs of a stream whose gate gave `flow`
+/// (ships/h) over `window_s` at `space_mean_speed_kn`: those, and the
+/// desired speeds of its `ships` that crossed the gate in the window.
 pub(super) fn stream_flow(
-    crossings: &[Crossing],
+    ships: &[ShipRecord],
     window_s: (f64, f64),
     flow: f64,
     space_mean_speed_kn: f64,
@@ -278,10 +278,10 @@ pub(super) fn stream_flow(
     StreamFlow {
         flow_ships_per_h: flow,
         space_mean_speed_kn,
-        gate_speeds_kn: crossings
+        gate_speeds_kn: ships
             .iter()
-            .filter(|c| (window_s.0..=window_s.1).contains(&c.t_s))
-            .map(|c| c.speed_kn)
+            .filter(|r| (window_s.0..=window_s.1).contains(&r.gate_s))
+            .map(|r| r.speed_kn)
             .collect(),
     }
 }
@@ -391,7 +391,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
             sim.overtakings(),
             counted(scenario, &waterway_sections),
             &[stream_flow(
-                sim.crossings(),
+                sim.records(),
                 (spec.window_start_s, spec.window_end_s),
                 flow,
                 region.space_mean_speed_kn,

@@ -36,7 +36,7 @@ pub(super) fn both_directions(
     let window_s = (spec.window_start_s, spec.window_end_s);
     let streams = [&down, &up].map(|o| {
         stream_flow(
-            &o.crossings,
+            &o.ships,
             window_s,
             o.summary.flow_ships_per_h,
             o.summary.space_mean_speed_kn,
@@ -128,7 +128,9 @@ pub(super) fn both_directions(
         }),
         relative_samples: d.relative_samples + u.relative_samples,
         warnings,
-        measured_nothing: d.measured_nothing || u.measured_nothing,
+        // Nothing measured only when neither direction measured anything: one
+        // direction's flow is still a flow (its warning says the other's).
+        measured_nothing: d.measured_nothing && u.measured_nothing,
         stalls: [d.stalls.as_slice(), &u.stalls].concat(),
         stalled: d.stalled || u.stalled,
         steps: d.steps,

@@ -43,7 +43,7 @@ impl World {
             sections: scenario
                 .one_way
                 .iter()
-                .map(|s| Alternation::new(*s, length_m))
+                .map(|s| Alternation::new(*s, length_m, scenario.measure.stall_after_s))
                 .collect(),
             meetings: Vec::new(),
             length_m,
