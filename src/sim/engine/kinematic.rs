@@ -247,12 +247,13 @@ fn general_bound_at(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, q
             let mut b = other.area().max_follower_bow_x_m(y_m, me.s_m);
             // Ships earlier in the front-to-back order (ahead, or level
             // and first) sweep an area on the way to their merge y that
-            // the later ones keep out of; never the other way round, so
-            // that two ships level with each other do not hold each
-            // other up.
+            // the later ones keep out of, once they are near it; never
+            // the other way round, so that two ships level with each
+            // other do not hold each other up.
             if p.path.is_some()
                 && (other.index as usize) < idx
                 && let Some(merge_y_m) = ships[other.index as usize].merge_y_m
+                && claims_its_way(&ships[other.index as usize], merge_y_m)
             {
                 // Its area anywhere on the way across to its merge y:
                 // the nearest such area to this y binds.
@@ -267,6 +268,19 @@ fn general_bound_at(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize, q
         }
     });
     bound
+}
+
+/// How near its merge `y` a merging ship must be, in its own `s`, before
+/// the ships behind it keep out of the water it will cross: further out,
+/// it shifts across where the ships around it leave it room, behind those
+/// nearer the row, which go first (a zipper, `docs/simulator.md` §7.4).
+pub const MERGE_CLAIM_IN_S: f64 = 2.0;
+
+/// Whether merging ship `ship` (making for `merge_y_m`) is near enough its
+/// merge `y` to claim its way across ([`MERGE_CLAIM_IN_S`]).
+#[inline(always)]
+fn claims_its_way(ship: &Ship, merge_y_m: f64) -> bool {
+    (merge_y_m - ship.y_m).abs() <= MERGE_CLAIM_IN_S * ship.s_m
 }
 
 /// Whether `other` counts as ahead of the follower with bow `me_x_m` and
