@@ -284,8 +284,10 @@ impl Scenario {
 
     /// The bottleneck of a fairway that narrows or bends: of its
     /// `sections`, the one of least strip capacity (the first of equals),
-    /// and the chainage where it is narrowest, one of its ends. `None` on a
-    /// straight fairway of one width.
+    /// and the chainage where it is narrowest, one of its ends (its start
+    /// where it is as wide all along, or its middle when it starts at the
+    /// entrance, which no bow crosses). `None` on a straight fairway of
+    /// one width.
     pub fn bottleneck<'a>(
         &self,
         sections: &'a [SectionTheory],
@@ -299,8 +301,13 @@ impl Scenario {
         let width = self.waterway.width();
         let chainage_m = if width.at_m(s.end_m) < width.at_m(s.start_m) {
             s.end_m
-        } else {
+        } else if s.start_m > 0.0 {
             s.start_m
+        } else {
+            // A section that starts at the entrance: no bow crosses the
+            // entrance line (ships are placed past it), so the line is
+            // drawn across the middle of the section.
+            0.5 * (s.start_m + s.end_m)
         };
         Some((chainage_m, s))
     }

@@ -236,3 +236,28 @@ fn under_saturated_demand_the_queue_at_the_entrance_stands_in_every_interval() {
         out.summary.flow_ships_per_h
     );
 }
+
+/// A fairway narrowest at its entrance: its bottleneck section starts
+/// there, where no bow crosses (ships are placed past the line), so the
+/// line is drawn across the section's middle and counts the flow.
+#[test]
+fn a_bottleneck_at_the_entrance_is_counted_across_its_middle() {
+    let s = narrowing(&[
+        "fairway.width_profile=[[0.0, 250.0], [2000.0, 250.0], [2500.0, 1000.0], [9000.0, 1000.0]]",
+        "time.warmup_h=0.5",
+        "time.measure_h=1.0",
+    ]);
+    let out = run(&s, &mut |_, _| {});
+    let b = out.summary.bottleneck.unwrap();
+    assert_eq!(b.chainage_m, 1000.0, "{b:?}");
+    let max = b.max_flow_ships_per_h.unwrap();
+    assert!(max > 100.0, "{b:?}");
+    // The flow there is the entrance's: within the counting noise of the
+    // gate's, 4 km downstream.
+    let gate = out.summary.flow_ships_per_h;
+    let discharge = b.discharge_ships_per_h.unwrap();
+    assert!(
+        (discharge - gate).abs() <= 0.05 * gate,
+        "{discharge} against {gate}: {b:?}"
+    );
+}
