@@ -47,8 +47,9 @@ pub fn line_column(text: &str, offset: usize) -> (usize, usize) {
     (line, column)
 }
 
-/// The dotted key at byte `offset`: the last `[table]` header before it,
-/// and the key that starts its line (if any).
+/// The dotted key at byte `offset`: the last `[table]` (or
+/// `[[array.of.tables]]`) header before it, and the key that starts its
+/// line (if any).
 pub fn key_at(text: &str, offset: usize) -> String {
     let offset = text.floor_char_boundary(offset.min(text.len()));
     let line_start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
@@ -58,7 +59,8 @@ pub fn key_at(text: &str, offset: usize) -> String {
         .lines()
         .rev()
         .map(str::trim)
-        .find(|l| l.starts_with('[') && !l.starts_with("[["))
+        // A `[table]` or an `[[array.of.tables]]` entry's header.
+        .find(|l| l.starts_with('['))
         .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
     if line.starts_with('[') {
         return line

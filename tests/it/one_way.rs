@@ -185,6 +185,16 @@ fn bad_one_way_sections_are_refused_by_key() {
 }
 
 #[test]
+fn a_bad_value_in_a_one_way_entry_is_named_with_its_list() {
+    let text = std::fs::read_to_string(CANAL)
+        .unwrap()
+        .replace("green_s = 600.0", "green_s = \"600\"");
+    let e = parse(CANAL, &text).unwrap_err();
+    assert_eq!(e.key, "traffic.one_way.green_s", "{e}");
+    assert_eq!(e.line, 27, "{e}");
+}
+
+#[test]
 fn the_up_direction_s_demand_is_held_to_the_demand_limits() {
     let text = std::fs::read_to_string(CANAL).unwrap();
     let edited = fairway::scenario::overrides::apply(
