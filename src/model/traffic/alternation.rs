@@ -18,6 +18,11 @@
 /// // 150 × 600 / 1800 = 50 ships/h.
 /// let q = alternating_flow_per_h(150.0, 600.0, (600.0, 600.0), (300.0, 300.0));
 /// assert!((q - 50.0).abs() < 1e-12);
+/// // Unequal turns: 150 × 900 / (900 + 300 + 400 + 200) = 75.
+/// let q = alternating_flow_per_h(150.0, 900.0, (900.0, 300.0), (400.0, 200.0));
+/// assert!((q - 75.0).abs() < 1e-12);
+/// // No cycle, no flow.
+/// assert_eq!(alternating_flow_per_h(150.0, 0.0, (0.0, 0.0), (0.0, 0.0)), 0.0);
 /// ```
 pub fn alternating_flow_per_h(
     saturated_per_h: f64,
@@ -47,7 +52,18 @@ pub fn alternating_flow_per_h(
 /// // × 0.1536 = 29.56 s: 524.44 s.
 /// let d = webster_delay_s(1800.0, 600.0, 30.0 / 3600.0, 150.0 / 3600.0).unwrap();
 /// assert!((d - 524.44).abs() < 0.01, "{d}");
+/// // Arrivals the greens cannot serve (x = 1), and cases without a
+/// // signal to wait at: none.
 /// assert_eq!(webster_delay_s(1800.0, 600.0, 50.0 / 3600.0, 150.0 / 3600.0), None);
+/// assert_eq!(webster_delay_s(1800.0, 600.0, 0.0, 150.0 / 3600.0), None);
+/// assert_eq!(webster_delay_s(0.0, 600.0, 30.0 / 3600.0, 150.0 / 3600.0), None);
+/// assert_eq!(webster_delay_s(1800.0, 600.0, 30.0 / 3600.0, 0.0), None);
+/// // A green of the whole cycle (λ = 1) only the random term is left of,
+/// // less the correction: x = 0.2, 0.04 / (2 q 0.8) = 0.025/q s.
+/// let q = 30.0 / 3600.0;
+/// let d = webster_delay_s(1800.0, 1800.0, q, 150.0 / 3600.0).unwrap();
+/// let expected = 0.04 / (2.0 * q * 0.8) - 0.65 * (1800.0 / (q * q)).cbrt() * 0.2f64.powf(7.0);
+/// assert!((d - expected).abs() < 1e-9, "{d} {expected}");
 /// ```
 pub fn webster_delay_s(
     cycle_s: f64,

@@ -24,7 +24,11 @@ use crate::model::stats::normal_cdf;
 /// // 10 and 20 ships/h on 5 km at 10 and 20 km/h:
 /// // 10 × 20 × 5 × (1/10 + 1/20) = 150 meetings/h.
 /// assert!((meetings_per_h(10.0, 10.0, 20.0, 20.0, 5.0) - 150.0).abs() < 1e-9);
+/// // An empty or a standing stream: no meetings, whichever it is.
 /// assert_eq!(meetings_per_h(0.0, 10.0, 20.0, 20.0, 5.0), 0.0);
+/// assert_eq!(meetings_per_h(10.0, 0.0, 20.0, 20.0, 5.0), 0.0);
+/// assert_eq!(meetings_per_h(10.0, 10.0, 0.0, 20.0, 5.0), 0.0);
+/// assert_eq!(meetings_per_h(10.0, 10.0, 20.0, 0.0, 5.0), 0.0);
 /// ```
 pub fn meetings_per_h(
     q1_per_h: f64,
@@ -55,6 +59,12 @@ pub fn meetings_per_h(
 /// assert!((overtakings_per_h(&speeds, 5.0, 2.0) - 1.5).abs() < 1e-12);
 /// // Ships of one speed never overtake.
 /// assert_eq!(overtakings_per_h(&[15.0; 8], 5.0, 2.0), 0.0);
+/// // Two ships, 10 and 20 km/h, over 1 h on 5 km: 5 × (1/10 − 1/20) = 0.25.
+/// assert!((overtakings_per_h(&[10.0, 20.0], 5.0, 1.0) - 0.25).abs() < 1e-12);
+/// // A ship standing still is left out; one ship, or no window, gives none.
+/// assert_eq!(overtakings_per_h(&[0.0, 10.0, 20.0], 5.0, 1.0), overtakings_per_h(&[10.0, 20.0], 5.0, 1.0));
+/// assert_eq!(overtakings_per_h(&[10.0], 5.0, 1.0), 0.0);
+/// assert_eq!(overtakings_per_h(&[10.0, 20.0], 5.0, 0.0), 0.0);
 /// ```
 pub fn overtakings_per_h(speeds_kmh: &[f64], length_km: f64, window_h: f64) -> f64 {
     let mut slowness: Vec<f64> = speeds_kmh
@@ -93,8 +103,11 @@ pub fn overtakings_per_h(speeds_kmh: &[f64], length_km: f64, window_h: f64) -> f
 /// // (B̄ = 25 m): Φ(−0.3) − Φ(−1.3) = 0.38209 − 0.09680 = 0.28529.
 /// let p = head_on_probability((20.0, 30.0), (-20.0, 40.0), (20.0, 30.0));
 /// assert!((p - 0.28529).abs() < 1e-5);
-/// // Ships held apart by more than B̄ never touch.
+/// // Ships held apart by more than B̄ never touch; centres B̄ apart just
+/// // touch, which is no overlap; nearer, they always do.
 /// assert_eq!(head_on_probability((50.0, 0.0), (-50.0, 0.0), (20.0, 30.0)), 0.0);
+/// assert_eq!(head_on_probability((12.5, 0.0), (-12.5, 0.0), (20.0, 30.0)), 0.0);
+/// assert_eq!(head_on_probability((12.0, 0.0), (-12.0, 0.0), (20.0, 30.0)), 1.0);
 /// ```
 pub fn head_on_probability(
     (mean1_m, sd1_m): (f64, f64),

@@ -407,3 +407,154 @@ pub struct OneWaySummary {
     /// up); with none, over the window, which then cuts greens.
     pub cycles: [u64; 2],
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const LENGTH_M: f64 = 5000.0;
+
+    /// A fixed 100 s section over 1–2 km of a 5 km fairway, holding ships
+    /// from `min_lpp_m`.
+    fn section(min_lpp_m: f64) -> Alternation {
+        Alternation::new(
+            OneWaySection {
+                from_m: 1000.0,
+                to_m: 2000.0,
+                controller: Controller::Fixed { green_s: 100.0 },
+                min_lpp_m,
+            },
+            LENGTH_M,
+            300.0,
+        )
+    }
+
+    /// Ship `id` moved from `x0_m` to `x1_m` in a 10 s step, 25 m long
+    /// (LOA 27.8 m), desired 5 m/s.
+    fn path(id: u64, x0_m: f64, x1_m: f64) -> StepPath {
+        StepPath {
+            id,
+            x0_m,
+            x1_m,
+            offset_m: 0.0,
+            lpp_m: 25.0,
+            breadth_m: 5.0,
+            speed_mps: (x1_m - x0_m) / 10.0,
+            loa_m: 27.8,
+            desired_speed_mps: 5.0,
+        }
+    }
+
+    #[test]
+    fn a_hull_is_inside_from_its_bow_past_the_near_end_to_its_stern_past_the_far_end() {
+        let a = section(0.0);
+        // Down: 1000–2000 m; up, in its own chainage: 3000–4000 m.
+        assert!(!a.inside(0, &path(0, 990.0, 1000.0)), "bow on the line");
+        assert!(a.inside(0, &path(0, 990.0, 1000.1)));
+        assert!(a.inside(0, &path(0, 2000.0, 2027.7)), "stern 0.1 m inside");
+        assert!(
+            !a.inside(0, &path(0, 2000.0, 2027.8)),
+            "stern on the far end"
+        );
+        assert!(a.inside(1, &path(0, 2990.0, 3000.1)));
+        assert!(!a.inside(1, &path(0, 990.0, 1000.1)), "up's own chainage");
+        // Small ships are let through and not counted.
+        let big_only = section(30.0);
+        assert!(!big_only.inside(0, &path(0, 990.0, 1500.0)));
+        assert_eq!(big_only.hold(1).unwrap().min_lpp_m, 30.0);
+    }
+
+    #[test]
+    fn a_ship_wants_the_section_within_its_length_of_the_near_end_or_queued_further_back() {
+        let a = section(0.0);
+        let paths = [
+            path(0, 950.0, 1000.0),  // at the line, sailing up to it
+            path(1, 0.0, 0.0),       // 1 000 m before it, stopped
+            path(2, -60.0, -10.0),   // further back, sailing: not yet
+            path(3, -20.0, -20.0),   // further back, stopped: queued
+            path(4, 1000.0, 1050.0), // inside: not waiting
+        ];
+        assert_eq!(a.queue(0, &paths), 3);
+        // Read as up ships, in their own chainage, all lie more than the
+        // section's length before their near end at 3 km: only the two
+        // stopped ones count.
+        assert_eq!(a.queue(1, &paths), 2);
+    }
+
+    #[test]
+    fn a_fixed_green_ends_after_its_time_and_the_next_begins_when_the_section_is_clear() {
+        let mut a = section(0.0);
+        assert_eq!(
+            (a.hold(0), a.hold(1).map(|h| h.line_m)),
+            (None, Some(3000.0))
+        );
+        let inside = [path(7, 1100.0, 1150.0)];
+        for k in 0..10 {
+            a.observe((10.0 * k as f64, 10.0), [&inside, &[]]);
+        }
+        // 100 s of green: both held while the down ship clears.
+        assert_eq!(a.phase, Phase::Clearing(0));
+        assert_eq!(a.hold(0).map(|h| h.line_m), Some(1000.0));
+        assert!(a.hold(1).is_some());
+        // It needed (2000 − 1150 + 27.8)/5 = 175.56 s to leave.
+        assert!((a.clear_by_s - 275.56).abs() < 1e-9, "{}", a.clear_by_s);
+        a.observe((100.0, 10.0), [&inside, &[]]);
+        assert_eq!(a.phase, Phase::Clearing(0));
+        a.observe((110.0, 10.0), [&[], &[]]);
+        assert_eq!(a.phase, Phase::Green(1));
+        assert_eq!(a.hold(1), None);
+        assert_eq!(a.clearances, vec![(0, 100.0, 120.0)]);
+        assert_eq!(a.greens, vec![(0, 0.0, 100.0)]);
+        let turns = a.turns(0, 500.0);
+        let spans: Vec<(Option<Direction>, f64, f64)> =
+            turns.iter().map(|t| (t.green, t.from_s, t.to_s)).collect();
+        assert_eq!(
+            spans,
+            vec![
+                (Some(Direction::Down), 0.0, 100.0),
+                (None, 100.0, 120.0),
+                (Some(Direction::Up), 120.0, 500.0)
+            ]
+        );
+        assert_eq!(a.both_inside_steps, 0);
+    }
+
+    #[test]
+    fn a_clearance_that_outlasts_its_ships_by_a_stall_time_is_a_stall() {
+        let mut a = section(0.0);
+        let stuck = [path(7, 1100.0, 1100.0), path(8, 1200.0, 1200.0)];
+        for k in 0..80 {
+            a.observe((10.0 * k as f64, 10.0), [&stuck, &[]]);
+        }
+        // Clearing from 100 s; the ships should have left by 100 +
+        // (2000 − 1100 + 27.8)/5 = 285.56 s; a stall 300 s after that.
+        let stalls = a.stalls();
+        assert_eq!(stalls.len(), 1, "{stalls:?}");
+        let s = stalls[0];
+        assert!((s.from_s - 285.56).abs() < 1e-9, "{s:?}");
+        assert_eq!(
+            (s.to_s, s.ships, s.chainage_m, s.direction),
+            (800.0, 2, 2000.0, "down")
+        );
+    }
+
+    #[test]
+    fn flows_are_counted_over_the_whole_cycles_in_the_window() {
+        let mut a = section(0.0);
+        // Down's clearances end at 400, 1400 and 2400 s; its exits at
+        // 150, 500, 600, 1500, 1600, 1700 and 2500 s.
+        a.clearances = vec![(0, 300.0, 400.0), (0, 1300.0, 1400.0), (0, 2300.0, 2400.0)];
+        a.exits[0] = [150.0, 500.0, 600.0, 1500.0, 1600.0, 1700.0, 2500.0]
+            .iter()
+            .map(|&t| (t, 0.0))
+            .collect();
+        // Window 0–3000 s: cycles 400–2400 s, 5 exits in 2 000 s.
+        let (flow, cycles) = a.flow_per_h(0, (0.0, 3000.0));
+        assert!((flow - 9.0).abs() < 1e-12, "{flow}");
+        assert_eq!(cycles, 2);
+        // A window with one clearance end: the whole window, no cycle.
+        let (flow, cycles) = a.flow_per_h(0, (1000.0, 1800.0));
+        assert!((flow - 3.0 * 3600.0 / 800.0).abs() < 1e-9, "{flow}");
+        assert_eq!(cycles, 0);
+    }
+}
