@@ -83,6 +83,32 @@ fn the_demand_controller_delays_ships_less_than_the_fixed_one_at_unequal_demand(
             no_meeting_inside(out);
             assert_eq!(out.summary.intrusions, 0);
         }
+        // Webster's delay beside it, from the cycle the run measured: each
+        // direction's by eq. A2, weighted by its arrivals (30 and 9.9/h),
+        // the saturation flow the strip capacity of a half, 153.9/h.
+        let o = &fixed.summary.one_way[0];
+        let (g, c) = (o.green_s, o.clearance_s);
+        let cycle_s = g[0].unwrap() + g[1].unwrap() + c[0].unwrap() + c[1].unwrap();
+        let saturation = fixed.summary.directions[0].summary.theory.strip_ships_per_h;
+        let rates = [30.0, 30.0 * 0.33];
+        let by_hand: f64 = (0..2)
+            .map(|k| {
+                fairway::model::traffic::alternation::webster_delay_s(
+                    cycle_s,
+                    g[k].unwrap(),
+                    rates[k] / 3600.0,
+                    saturation / 3600.0,
+                )
+                .unwrap()
+                    * rates[k]
+            })
+            .sum::<f64>()
+            / (rates[0] + rates[1]);
+        let webster = o.theory_wait_webster_s.unwrap();
+        assert!(
+            (webster - by_hand).abs() < 1e-9 * by_hand,
+            "{webster} against {by_hand}"
+        );
         fixed_s += fixed.summary.one_way[0].wait_mean_s.unwrap();
         demand_s += demand.summary.one_way[0].wait_mean_s.unwrap();
     }

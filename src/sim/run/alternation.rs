@@ -539,6 +539,69 @@ mod tests {
     }
 
     #[test]
+    fn the_demand_controller_hands_over_once_its_own_ships_are_served_or_at_its_most() {
+        let mut a = Alternation::new(
+            OneWaySection {
+                from_m: 1000.0,
+                to_m: 2000.0,
+                controller: Controller::Demand {
+                    min_green_s: 50.0,
+                    max_green_s: 200.0,
+                },
+                min_lpp_m: 0.0,
+            },
+            LENGTH_M,
+            300.0,
+        );
+        // An up ship waits (stopped 500 m before its near end at 3 km) and
+        // a down ship approaches (within the section's length of 1 km).
+        let up_waiting = [path(1, 2500.0, 2500.0)];
+        let down_coming = [path(2, 200.0, 250.0)];
+        for k in 0..10 {
+            a.observe((10.0 * k as f64, 10.0), [&down_coming, &up_waiting]);
+        }
+        // Its own ship still coming: green stays past the least 50 s.
+        assert_eq!(a.phase, Phase::Green(0));
+        // Nobody of its own wants it: the turn goes at once.
+        a.observe((100.0, 10.0), [&[], &up_waiting]);
+        assert_eq!(a.phase, Phase::Clearing(0));
+        assert_eq!(a.greens, vec![(0, 0.0, 110.0)]);
+        // Cleared: up's turn. Both sides wanting it, up keeps it to its
+        // most, 200 s, then hands over.
+        a.observe((110.0, 10.0), [&down_coming, &up_waiting]);
+        assert_eq!(a.phase, Phase::Green(1));
+        for k in 12..31 {
+            a.observe((10.0 * k as f64, 10.0), [&down_coming, &up_waiting]);
+        }
+        assert_eq!(a.phase, Phase::Green(1), "at 310 s, after 190 s of green");
+        a.observe((310.0, 10.0), [&down_coming, &up_waiting]);
+        assert_eq!(a.phase, Phase::Clearing(1));
+        // Nobody waiting at all: a green never ends.
+        let mut idle = section(0.0);
+        idle.section.controller = Controller::Demand {
+            min_green_s: 10.0,
+            max_green_s: 20.0,
+        };
+        for k in 0..100 {
+            idle.observe((10.0 * k as f64, 10.0), [&[], &[]]);
+        }
+        assert_eq!(idle.phase, Phase::Green(0));
+    }
+
+    #[test]
+    fn a_ship_s_delay_is_its_time_to_the_far_end_over_a_free_sail_from_where_it_was_first_seen() {
+        let mut a = section(0.0);
+        // First seen at 900 m at 0 s; its bow reaches the far end at
+        // 2000 m at 295 s, a free sail at 5 m/s taking 220 s.
+        a.observe((0.0, 10.0), [&[path(4, 900.0, 950.0)], &[]]);
+        a.observe((290.0, 10.0), [&[path(4, 1990.0, 2010.0)], &[]]);
+        assert_eq!(a.exits[0].len(), 1);
+        let (t_s, delay_s) = a.exits[0][0];
+        assert!((t_s - 295.0).abs() < 1e-9, "{t_s}");
+        assert!((delay_s - 75.0).abs() < 1e-9, "{delay_s}");
+    }
+
+    #[test]
     fn flows_are_counted_over_the_whole_cycles_in_the_window() {
         let mut a = section(0.0);
         // Down's clearances end at 400, 1400 and 2400 s; its exits at

@@ -30,6 +30,17 @@ fn opposing_bows_meet_where_their_gap_closes_within_the_step() {
     assert!((m.t_s - 56.25).abs() < 1e-12, "{m:?}");
     assert!((m.chainage_m - 1037.5).abs() < 1e-9, "{m:?}");
     assert!((m.passing_m - 64.0).abs() < 1e-12, "{m:?}");
+    // An up bow in reach that has not yet come abeam: no meeting with it.
+    let down = [path(3, 1000.0, 1060.0, -40.0)];
+    let mut up = [path(8, 1100.0, 1070.0, 40.0)];
+    let mut out = Vec::new();
+    meetings((50.0, 10.0), &down, &mut up, 80.0, &mut out);
+    assert!(out.is_empty(), "{out:?}");
+    // A stopped up ship (held at a line) is met all the same.
+    let mut up = [path(9, 1030.0, 1030.0, 40.0)];
+    meetings((50.0, 10.0), &down, &mut up, 0.0, &mut out);
+    assert_eq!(out.len(), 1, "{out:?}");
+    assert!((out[0].chainage_m - 1030.0).abs() < 1e-9, "{:?}", out[0]);
     // Already past each other at the start: no second meeting.
     let down = [path(3, 1060.0, 1120.0, -40.0)];
     let mut up = [path(8, 1000.0, 900.0, 40.0)];
@@ -139,4 +150,54 @@ fn the_summary_counts_the_window_and_region_by_section_beside_eq_m1() {
         0.0
     );
     assert_eq!(overtaking_summary(&events, counted, &[stream]).count, 0);
+}
+
+#[test]
+fn an_event_seen_from_the_other_end_has_its_chainage_and_offsets_mirrored() {
+    let d = path(0, 990.0, 1010.0, -30.0);
+    let u = path(1, 1010.0, 990.0, 50.0);
+    let e = encounter(
+        EncounterKind::Overtaking,
+        (Direction::Up, &d),
+        (Direction::Up, &u),
+        (0.0, 10.0, 0.5),
+    );
+    let m = e.mirrored(5000.0);
+    assert_eq!(
+        (m.chainage_m, m.offset_a_m, m.offset_b_m),
+        (4000.0, 30.0, -50.0)
+    );
+    assert_eq!(
+        (m.t_s, m.passing_m, m.ship_a),
+        (e.t_s, e.passing_m, e.ship_a)
+    );
+}
+
+#[test]
+fn one_meeting_gives_a_finite_head_on_figure() {
+    let sections = [Section {
+        start_m: 0.0,
+        end_m: 5000.0,
+        width_m: 500.0,
+        bend_radius_m: None,
+    }];
+    let counted = Counted {
+        window_s: (0.0, 3600.0),
+        region_m: (0.0, 5000.0),
+        sections: &sections,
+    };
+    let stream = StreamFlow {
+        flow_ships_per_h: 10.0,
+        space_mean_speed_kn: 10.0,
+        gate_speeds_kn: vec![10.0; 10],
+    };
+    // Offsets ∓13 m, breadth 16 m: with one meeting the SDs are 0, and
+    // centres 26 m apart never touch.
+    let s = meeting_summary(
+        &[meeting_at(100.0, 2500.0, 10.0)],
+        counted,
+        &[stream.clone(), stream],
+    );
+    assert_eq!(s.count, 1);
+    assert_eq!(s.head_on_candidates_per_h, Some(0.0), "{s:?}");
 }
