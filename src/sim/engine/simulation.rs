@@ -92,7 +92,7 @@ pub struct Simulation {
     bottleneck_m: Option<f64>,
     /// Its crossing times, s.
     bottleneck_times_s: Vec<f64>,
-    /// The moves of the last step, front to back at its start.
+    /// The moves of the last step, front to back at its end.
     paths: Vec<StepPath>,
     /// Every overtaking so far, in this simulation's own frame.
     overtakings: Vec<Encounter>,
@@ -314,8 +314,8 @@ impl Simulation {
     }
 
     /// The moves of the last step: every ship present at its start, front
-    /// to back then, in this simulation's own frame (ships that entered
-    /// in it are not among them).
+    /// to back at its end, in this simulation's own frame (ships that
+    /// entered in it are not among them).
     pub fn last_paths(&self) -> &[StepPath] {
         &self.paths
     }
@@ -467,7 +467,7 @@ impl Simulation {
             encounters::overtakings(
                 (t0_s, dt_s),
                 Direction::Down,
-                &self.paths,
+                &mut self.paths,
                 &mut self.overtakings,
             );
             // A bow passing another past the end is no overtaking in the

@@ -163,21 +163,21 @@ pub fn meetings(
 /// The step's overtakings in one stream of `direction`: `paths` in the
 /// stream's own frame, front to back at the step's start; a ship
 /// overtakes each ship ahead of it then whose bow it is ahead of at the
-/// end. Every pair whose order changed counts once (an insertion sort of
-/// the end positions, a swap an overtaking: linear when few change). The
-/// events are in the stream's frame; [`Encounter::mirrored`] turns those
-/// of an `up` stream to the fairway's.
+/// end. Every pair whose order changed counts once: `paths` are put in
+/// their order at the end by an insertion sort, each swap an overtaking
+/// (linear when few change, and without allocating). The events are in
+/// the stream's frame; [`Encounter::mirrored`] turns those of an `up`
+/// stream to the fairway's.
 pub fn overtakings(
     (t0_s, dt_s): (f64, f64),
     direction: Direction,
-    paths: &[StepPath],
+    paths: &mut [StepPath],
     out: &mut Vec<Encounter>,
 ) {
-    let mut order: Vec<usize> = (0..paths.len()).collect();
-    for i in 1..order.len() {
+    for i in 1..paths.len() {
         let mut j = i;
-        while j > 0 && paths[order[j - 1]].x1_m < paths[order[j]].x1_m {
-            let (ahead, behind) = (&paths[order[j - 1]], &paths[order[j]]);
+        while j > 0 && paths[j - 1].x1_m < paths[j].x1_m {
+            let (ahead, behind) = (&paths[j - 1], &paths[j]);
             let gap0_m = behind.x0_m - ahead.x0_m;
             let gap1_m = behind.x1_m - ahead.x1_m;
             let tau = -gap0_m / (gap1_m - gap0_m);
@@ -187,7 +187,7 @@ pub fn overtakings(
                 (direction, ahead),
                 (t0_s, dt_s, tau.clamp(0.0, 1.0)),
             ));
-            order.swap(j - 1, j);
+            paths.swap(j - 1, j);
             j -= 1;
         }
     }

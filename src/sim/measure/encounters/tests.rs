@@ -54,13 +54,13 @@ fn every_pair_whose_order_changes_is_one_overtaking() {
     // Front to back at the start: 0 at 500, 1 at 480, 2 at 450. Ship 2
     // ends at 530, past both (at 520 and 510): two overtakings; 1 stays
     // behind 0.
-    let paths = [
+    let mut paths = [
         path(0, 500.0, 520.0, 0.0),
         path(1, 480.0, 510.0, 30.0),
         path(2, 450.0, 530.0, 60.0),
     ];
     let mut out = Vec::new();
-    overtakings((0.0, 10.0), Direction::Down, &paths, &mut out);
+    overtakings((0.0, 10.0), Direction::Down, &mut paths.clone(), &mut out);
     let pairs: Vec<(u64, u64)> = out.iter().map(|e| (e.ship_a, e.ship_b)).collect();
     assert_eq!(pairs, vec![(2, 1), (2, 0)]);
     // Past 1: the gap −30 m becomes +20 m at τ = 0.6, at 498 m.
@@ -71,7 +71,7 @@ fn every_pair_whose_order_changes_is_one_overtaking() {
     assert!((out[1].passing_m - 44.0).abs() < 1e-12, "{:?}", out[1]);
     // In order at the end: none.
     let mut out = Vec::new();
-    overtakings((0.0, 10.0), Direction::Down, &paths[..2], &mut out);
+    overtakings((0.0, 10.0), Direction::Down, &mut paths[..2], &mut out);
     assert!(out.is_empty());
 }
 
