@@ -134,12 +134,17 @@ pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize
         let reach_m = me.desired_speed_mps * p.dt_s;
         bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, reach_m));
     }
-    held_at(&ships[idx], &p.holds, bound)
+    if p.holds.is_empty() {
+        bound
+    } else {
+        held_at(&ships[idx], &p.holds, bound)
+    }
 }
 
 /// `bound_m` for `me`, no further than the first line of `holds` its bow
-/// has not passed.
-#[inline(always)]
+/// has not passed. Out of line: most runs hold no ship anywhere.
+#[cold]
+#[inline(never)]
 fn held_at(me: &Ship, holds: &[Hold], mut bound_m: f64) -> f64 {
     for h in holds {
         if me.x_m <= h.line_m && me.lpp_m >= h.min_lpp_m && h.line_m < bound_m {
