@@ -5,6 +5,7 @@
 //! overtook.
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
@@ -378,6 +379,32 @@ pub fn section_maps(
 /// The bins of the encounter plot along a fairway of `length_m`.
 const ENCOUNTER_BINS: usize = 50;
 
+/// A panel of chainage (0 to `x_hi_km`) against a quantity up to `y_max`
+/// (a tenth of headroom; 0 to 1 when there is none), its mesh drawn.
+fn chainage_panel<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    x_hi_km: f64,
+    y_max: f64,
+    y_desc: &str,
+) -> PlotResult<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>>
+where
+    DB::ErrorType: 'static,
+{
+    let y_hi = if y_max > 0.0 { y_max * 1.1 } else { 1.0 };
+    let mut chart = ChartBuilder::on(area)
+        .margin(8)
+        .x_label_area_size(30)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..x_hi_km, 0.0..y_hi)?;
+    chart
+        .configure_mesh()
+        .x_desc("chainage, km")
+        .y_desc(y_desc)
+        .label_style(("sans-serif", 13))
+        .draw()?;
+    Ok(chart)
+}
+
 fn encounter_chart<DB: DrawingBackend>(
     root: DrawingArea<DB, Shift>,
     events: &[Encounter],
@@ -425,22 +452,11 @@ where
         })
         .collect();
     let panels = root.split_evenly((2, 1));
-    let y_hi = rates
+    let y_max = rates
         .iter()
         .flat_map(|(_, p)| p.iter().map(|q| q.1))
         .fold(0.0, f64::max);
-    let y_hi = if y_hi > 0.0 { y_hi * 1.1 } else { 1.0 };
-    let mut chart = ChartBuilder::on(&panels[0])
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..x_hi_km, 0.0..y_hi)?;
-    chart
-        .configure_mesh()
-        .x_desc("chainage, km")
-        .y_desc("per hour and km")
-        .label_style(("sans-serif", 13))
-        .draw()?;
+    let mut chart = chainage_panel(&panels[0], x_hi_km, y_max, "per hour and km")?;
     for (i, (label, points)) in rates.into_iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
         chart
@@ -457,19 +473,8 @@ where
         .filter(|e| e.kind == EncounterKind::Meeting)
         .map(|e| (e.chainage_m / 1000.0, e.passing_m))
         .collect();
-    let p_hi = passing.iter().map(|p| p.1).fold(0.0, f64::max);
-    let p_hi = if p_hi > 0.0 { p_hi * 1.1 } else { 1.0 };
-    let mut chart = ChartBuilder::on(&panels[1])
-        .margin(8)
-        .x_label_area_size(30)
-        .y_label_area_size(70)
-        .build_cartesian_2d(0.0..x_hi_km, 0.0..p_hi)?;
-    chart
-        .configure_mesh()
-        .x_desc("chainage, km")
-        .y_desc("hull to hull at a meeting, m")
-        .label_style(("sans-serif", 13))
-        .draw()?;
+    let p_max = passing.iter().map(|p| p.1).fold(0.0, f64::max);
+    let mut chart = chainage_panel(&panels[1], x_hi_km, p_max, "hull to hull at a meeting, m")?;
     chart.draw_series(
         passing
             .iter()

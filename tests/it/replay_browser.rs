@@ -211,6 +211,24 @@ fn base64_decode(text: &str) -> Vec<u8> {
 
 /// The run's own numbers at `t_s`: ships present (entered, not exited)
 /// and crossings of the gate at `gate_m`.
+/// chromedriver and chromium on the PATH, for the browser test of `what`;
+/// `None` (the test skipped, and said) without chromedriver, unless
+/// `FAIRWAY_REQUIRE_BROWSER` is set, as in CI.
+fn browser(what: &str) -> Option<(PathBuf, Option<PathBuf>)> {
+    let Some(driver) = on_path("chromedriver") else {
+        assert!(
+            std::env::var_os("FAIRWAY_REQUIRE_BROWSER").is_none(),
+            "FAIRWAY_REQUIRE_BROWSER is set but chromedriver is not on the PATH"
+        );
+        eprintln!(
+            "SKIPPED the browser test of {what}: no chromedriver on the PATH \
+             (apt-get install chromium chromium-driver)"
+        );
+        return None;
+    };
+    Some((driver, on_path("chromium")))
+}
+
 fn run_numbers(dir: &Path, t_s: f64, gate_m: f64) -> (usize, usize) {
     let mut ships = csv::Reader::from_path(dir.join("ships.csv")).unwrap();
     let present = ships
@@ -235,18 +253,9 @@ fn run_numbers(dir: &Path, t_s: f64, gate_m: f64) -> (usize, usize) {
 
 #[test]
 fn the_replay_shows_the_runs_own_numbers_in_a_real_browser() {
-    let Some(driver) = on_path("chromedriver") else {
-        assert!(
-            std::env::var_os("FAIRWAY_REQUIRE_BROWSER").is_none(),
-            "FAIRWAY_REQUIRE_BROWSER is set but chromedriver is not on the PATH"
-        );
-        eprintln!(
-            "SKIPPED the browser test of replay.html: no chromedriver on the PATH \
-             (apt-get install chromium chromium-driver)"
-        );
+    let Some((driver, chromium)) = browser("replay.html") else {
         return;
     };
-    let chromium = on_path("chromium");
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     fairway_ok(&[
@@ -341,15 +350,9 @@ fn the_replay_shows_the_runs_own_numbers_in_a_real_browser() {
 /// and its clearing in turn over a cycle, as the run gave them.
 #[test]
 fn the_replay_shows_meetings_and_whose_turn_a_one_way_section_is() {
-    let Some(driver) = on_path("chromedriver") else {
-        assert!(
-            std::env::var_os("FAIRWAY_REQUIRE_BROWSER").is_none(),
-            "FAIRWAY_REQUIRE_BROWSER is set but chromedriver is not on the PATH"
-        );
-        eprintln!("SKIPPED the browser test of a two-way replay: no chromedriver on the PATH");
+    let Some((driver, chromium)) = browser("a two-way replay") else {
         return;
     };
-    let chromium = on_path("chromium");
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     fairway_ok(&[

@@ -463,23 +463,12 @@ impl Simulation {
         self.counters.ship_updates += self.ships.len() as u64;
         self.interval_mut(t0_s + dt_s).region.add(&sample);
         if !in_order {
-            let from = self.overtakings.len();
             encounters::overtakings(
                 (t0_s, dt_s),
                 Direction::Down,
-                &mut self.paths,
+                (&mut self.paths, length_m),
                 &mut self.overtakings,
             );
-            // A bow passing another past the end is no overtaking in the
-            // fairway: both have left.
-            let mut k = from;
-            while k < self.overtakings.len() {
-                if self.overtakings[k].chainage_m > length_m {
-                    self.overtakings.remove(k);
-                } else {
-                    k += 1;
-                }
-            }
             sort_front_to_back(&mut self.ships);
         }
     }

@@ -167,11 +167,12 @@ pub fn meetings(
 /// their order at the end by an insertion sort, each swap an overtaking
 /// (linear when few change, and without allocating). The events are in
 /// the stream's frame; [`Encounter::mirrored`] turns those of an `up`
-/// stream to the fairway's.
+/// stream to the fairway's. A bow passing another past the end of the
+/// fairway, `length_m` long, is no overtaking in it: both have left.
 pub fn overtakings(
     (t0_s, dt_s): (f64, f64),
     direction: Direction,
-    paths: &mut [StepPath],
+    (paths, length_m): (&mut [StepPath], f64),
     out: &mut Vec<Encounter>,
 ) {
     for i in 1..paths.len() {
@@ -181,12 +182,15 @@ pub fn overtakings(
             let gap0_m = behind.x0_m - ahead.x0_m;
             let gap1_m = behind.x1_m - ahead.x1_m;
             let tau = -gap0_m / (gap1_m - gap0_m);
-            out.push(encounter(
+            let e = encounter(
                 EncounterKind::Overtaking,
                 (direction, behind),
                 (direction, ahead),
                 (t0_s, dt_s, tau.clamp(0.0, 1.0)),
-            ));
+            );
+            if e.chainage_m <= length_m {
+                out.push(e);
+            }
             paths.swap(j - 1, j);
             j -= 1;
         }

@@ -60,7 +60,12 @@ fn every_pair_whose_order_changes_is_one_overtaking() {
         path(2, 450.0, 530.0, 60.0),
     ];
     let mut out = Vec::new();
-    overtakings((0.0, 10.0), Direction::Down, &mut paths.clone(), &mut out);
+    overtakings(
+        (0.0, 10.0),
+        Direction::Down,
+        (&mut paths.clone(), 5000.0),
+        &mut out,
+    );
     let pairs: Vec<(u64, u64)> = out.iter().map(|e| (e.ship_a, e.ship_b)).collect();
     assert_eq!(pairs, vec![(2, 1), (2, 0)]);
     // Past 1: the gap −30 m becomes +20 m at τ = 0.6, at 498 m.
@@ -71,7 +76,32 @@ fn every_pair_whose_order_changes_is_one_overtaking() {
     assert!((out[1].passing_m - 44.0).abs() < 1e-12, "{:?}", out[1]);
     // In order at the end: none.
     let mut out = Vec::new();
-    overtakings((0.0, 10.0), Direction::Down, &mut paths[..2], &mut out);
+    overtakings(
+        (0.0, 10.0),
+        Direction::Down,
+        (&mut paths[..2], 5000.0),
+        &mut out,
+    );
+    assert!(out.is_empty());
+    // Past the end of the fairway both have left: on one 510 m long only
+    // the overtaking at 498 m is in it, on one 490 m long neither.
+    overtakings(
+        (0.0, 10.0),
+        Direction::Down,
+        (&mut paths.clone(), 510.0),
+        &mut out,
+    );
+    assert_eq!(
+        out.iter().map(|e| (e.ship_a, e.ship_b)).collect::<Vec<_>>(),
+        vec![(2, 1)]
+    );
+    out.clear();
+    overtakings(
+        (0.0, 10.0),
+        Direction::Down,
+        (&mut paths.clone(), 490.0),
+        &mut out,
+    );
     assert!(out.is_empty());
 }
 
