@@ -17,6 +17,14 @@
 //! `c` from its divider, pass at least `2d` apart. The other direction's
 //! half is the starboard half of the [reversed](Waterway::reversed)
 //! waterway.
+//!
+//! A one-way section of a two-way fairway, where the directions take turns,
+//! is one lane: there a direction's half is the **whole width**
+//! ([`Waterway::with_whole_width`]). The band is then not nested along the
+//! way (the whole width of a narrow stretch need not lie inside the half
+//! before it), so a ship looks ahead only as far as the band stays
+//! non-empty ([`Waterway::band_ahead_y_m`]): it crosses the divider once its
+//! hull is in the stretch, and is back in its half before its bow leaves it.
 
 use super::bend::hull_sagitta_m;
 use super::centreline::Centreline;
@@ -36,6 +44,9 @@ pub struct Waterway {
     /// Offset of the divider to starboard of the centreline, m, when this
     /// is one direction's half of a two-way fairway.
     divider_m: Option<f64>,
+    /// Stretches `[from, to]` of chainage, m, in order and apart, where one
+    /// direction's half is the whole width (a one-way section).
+    whole_width_m: Vec<[f64; 2]>,
 }
 
 /// What a ship sees of the band ahead.
@@ -80,6 +91,7 @@ impl Waterway {
             width,
             entrance_half_m,
             divider_m: None,
+            whole_width_m: Vec::new(),
         }
     }
 
@@ -93,17 +105,67 @@ impl Waterway {
         }
     }
 
+    /// This half with the whole width to sail on the stretches
+    /// `stretches_m` (`[from, to]`, m, in order and apart): the one-way
+    /// sections, where the directions take turns.
+    pub fn with_whole_width(&self, stretches_m: &[[f64; 2]]) -> Self {
+        Self {
+            whole_width_m: stretches_m.to_vec(),
+            ..self.clone()
+        }
+    }
+
     /// The same waterway sailed the other way (chainage `L − s`, offset
-    /// `−n`), keeping its divider: the starboard half of the reversed
-    /// waterway is the port half of this one.
+    /// `−n`), keeping its divider and its whole-width stretches: the
+    /// starboard half of the reversed waterway is the port half of this one.
     pub fn reversed(&self) -> Self {
+        let l_m = self.length_m();
         Self {
             divider_m: self.divider_m,
-            ..Self::new(
-                self.centreline.reversed(),
-                self.width.reversed(self.length_m()),
-            )
+            whole_width_m: self
+                .whole_width_m
+                .iter()
+                .rev()
+                .map(|&[a, b]| [l_m - b, l_m - a])
+                .collect(),
+            ..Self::new(self.centreline.reversed(), self.width.reversed(l_m))
         }
+    }
+
+    /// The stretches where one direction's half is the whole width, m.
+    pub fn whole_width_m(&self) -> &[[f64; 2]] {
+        &self.whole_width_m
+    }
+
+    /// The stretches `[from, to]` of chainage where the divider is a bank:
+    /// the whole length but the whole-width stretches.
+    pub fn divider_stretches_m(&self) -> Vec<[f64; 2]> {
+        let mut out = Vec::new();
+        let mut from_m = 0.0;
+        for &[a, b] in &self.whole_width_m {
+            if a > from_m {
+                out.push([from_m, a]);
+            }
+            from_m = b;
+        }
+        if self.length_m() > from_m {
+            out.push([from_m, self.length_m()]);
+        }
+        out
+    }
+
+    /// Whether all of `[from_m, to_m]` lies in one whole-width stretch.
+    pub fn is_whole_width(&self, from_m: f64, to_m: f64) -> bool {
+        self.whole_width_m
+            .iter()
+            .any(|&[a, b]| a <= from_m && to_m <= b)
+    }
+
+    /// The divider's offset that binds on `[from_m, to_m]`: none without a
+    /// divider or inside a whole-width stretch.
+    fn divider_on_m(&self, from_m: f64, to_m: f64) -> Option<f64> {
+        self.divider_m
+            .filter(|_| !self.is_whole_width(from_m, to_m))
     }
 
     /// The divider's offset to starboard, m, on one direction's half.
@@ -113,15 +175,51 @@ impl Waterway {
 
     /// The width of the water a ship sails at chainage `x_m`, m: the whole
     /// width, or on one direction's half, from its bank to the divider.
+    /// On a whole-width stretch, its ends included, the whole width.
     pub fn lane_width_m(&self, x_m: f64) -> f64 {
-        self.lane_of(self.width.at_m(x_m))
+        self.lane_of(self.width.at_m(x_m), self.divider_on_m(x_m, x_m))
     }
 
-    fn lane_of(&self, width_m: f64) -> f64 {
-        match self.divider_m {
+    /// The lane of a width `width_m` with the divider `divider_m` binding.
+    fn lane_of(&self, width_m: f64, divider_m: Option<f64>) -> f64 {
+        match divider_m {
             None => width_m,
             Some(d_m) => 0.5 * width_m - d_m,
         }
+    }
+
+    /// The boundaries of the whole-width stretches strictly inside
+    /// `(from_m, to_m)`, in order.
+    fn whole_width_cuts(&self, from_m: f64, to_m: f64) -> impl Iterator<Item = f64> + '_ {
+        self.whole_width_m
+            .iter()
+            .flatten()
+            .copied()
+            .filter(move |&c| c > from_m && c < to_m)
+    }
+
+    /// The narrowest lane anywhere and the first chainage where it holds,
+    /// m: on the profile's points and the ends of the whole-width stretches
+    /// (a lane is linear in the width between them), the half's lane on
+    /// those ends, where a ship must be back in its half.
+    pub fn narrowest_lane(&self) -> (f64, f64) {
+        let l_m = self.length_m();
+        let mut at: Vec<f64> = self.width.points().iter().map(|p| p[0]).collect();
+        at.extend(self.whole_width_m.iter().flatten());
+        at.extend([0.0, l_m]);
+        at.retain(|x| (0.0..=l_m).contains(x));
+        at.sort_by(f64::total_cmp);
+        at.dedup();
+        let mut best = (at[0], f64::INFINITY);
+        for &x_m in &at {
+            let inside = self.whole_width_m.iter().any(|&[a, b]| a < x_m && x_m < b);
+            let divider_m = self.divider_m.filter(|_| !inside);
+            let lane_m = self.lane_of(self.width.at_m(x_m), divider_m);
+            if lane_m < best.1 {
+                best = (x_m, lane_m);
+            }
+        }
+        best
     }
 
     /// The centreline.
@@ -142,7 +240,7 @@ impl Waterway {
     /// Whether this is a straight fairway of one width, where the engine's
     /// curvilinear coordinates are the plane's and nothing varies along it.
     pub fn is_uniform_straight(&self) -> bool {
-        self.centreline.is_straight() && self.width.is_constant()
+        self.centreline.is_straight() && self.width.is_constant() && self.whole_width_m.is_empty()
     }
 
     /// Whether the centreline bends.
@@ -207,7 +305,7 @@ impl Waterway {
     /// nowhere.
     pub fn band_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
         let half_m = self.clear_half_m(from_m, to_m, clearance_m);
-        let hi_m = match self.divider_m {
+        let hi_m = match self.divider_on_m(from_m, to_m) {
             // The divider is straight along the centreline: one offset.
             Some(d_m) => -d_m - clearance_m,
             None => half_m,
@@ -215,21 +313,76 @@ impl Waterway {
         (self.entrance_half_m - half_m, self.entrance_half_m + hi_m)
     }
 
+    /// The band of `y` for a bow on `[from_m, to_m]` that leads through it:
+    /// [`Waterway::band_y_m`] where the band is nested along the way (it
+    /// always is without whole-width stretches). Where the band past an end
+    /// of a whole-width stretch lies apart from the band before it (a narrow
+    /// one-way stretch holds none of the half before it), the band is the
+    /// part of the one before nearest the one past, as wide as that one: the
+    /// ship sails there, to shift across once it may, and looks no further.
+    pub fn band_ahead_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
+        if self.whole_width_m.is_empty() {
+            return self.band_y_m(from_m, to_m, clearance_m);
+        }
+        let mut start_m = from_m;
+        let mut band = self.band_y_m(from_m, from_m, clearance_m);
+        for end_m in self.whole_width_cuts(from_m, to_m).chain([to_m]) {
+            let piece = self.band_y_m(start_m, end_m, clearance_m);
+            let next = (band.0.max(piece.0), band.1.min(piece.1));
+            if next.0 > next.1 && band.0 <= band.1 {
+                let wide_m = (piece.1 - piece.0).max(0.0);
+                return if piece.0 > band.1 {
+                    (band.0.max(band.1 - wide_m), band.1)
+                } else {
+                    (band.0, band.1.min(band.0 + wide_m))
+                };
+            }
+            band = next;
+            start_m = end_m;
+        }
+        band
+    }
+
     /// The largest bow chainage, from `x_m` up to `x_m + reach_m`, that a
     /// ship at `y_m` may reach without its bow leaving its band;
     /// `f64::INFINITY` if it stays inside all the way. [`BANK_MARGIN_M`]
     /// is kept inside.
+    ///
+    /// A bow across the divider in a whole-width stretch stops at the
+    /// stretch's end.
     pub fn bank_bound_m(&self, x_m: f64, y_m: f64, clearance_m: f64, reach_m: f64) -> f64 {
+        let divider_bound_m = self.divider_bound_m(x_m, y_m, clearance_m, reach_m);
         if self.width.is_constant() {
-            return f64::INFINITY;
+            return divider_bound_m;
         }
         let n_m = self.offset_m(y_m);
         match self
             .width
             .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
         {
-            Some(s_m) => s_m - BANK_MARGIN_M,
-            None => f64::INFINITY,
+            Some(s_m) => (s_m - BANK_MARGIN_M).min(divider_bound_m),
+            None => divider_bound_m,
+        }
+    }
+
+    /// Where a bow at `(x_m, y_m)` would cross back over the divider into
+    /// water where it binds, up to `x_m + reach_m`, less [`BANK_MARGIN_M`];
+    /// `f64::INFINITY` if it does not.
+    fn divider_bound_m(&self, x_m: f64, y_m: f64, clearance_m: f64, reach_m: f64) -> f64 {
+        let Some(d_m) = self.divider_m else {
+            return f64::INFINITY;
+        };
+        // As the band's upper end is reckoned, to the bit.
+        if self.whole_width_m.is_empty() || y_m <= self.entrance_half_m + (-d_m - clearance_m) {
+            return f64::INFINITY;
+        }
+        match self
+            .whole_width_m
+            .iter()
+            .find(|&&[a, b]| a <= x_m && x_m <= b)
+        {
+            Some(&[_, b]) if b <= x_m + reach_m => b - BANK_MARGIN_M,
+            _ => f64::INFINITY,
         }
     }
 
@@ -251,9 +404,9 @@ impl Waterway {
         let ahead_m = |shift_m: f64| lead_m + 1.5 * speed_mps * shift_m / lateral_speed_mps;
         // The farthest look-ahead any shift could need, then the one this
         // shift needs.
-        let far = self.band_y_m(x_m, x_m + ahead_m(self.width.max_m()), clearance_m);
+        let far = self.band_ahead_y_m(x_m, x_m + ahead_m(self.width.max_m()), clearance_m);
         let shift_m = (far.0 - y_m).max(y_m - far.1).max(0.0);
-        let near = self.band_y_m(x_m, x_m + ahead_m(shift_m), clearance_m);
+        let near = self.band_ahead_y_m(x_m, x_m + ahead_m(shift_m), clearance_m);
         let here = self.band_y_m(x_m, x_m, clearance_m);
         let merge_y_m = if near.0 > near.1 {
             Some(0.5 * (near.0 + near.1))
@@ -291,6 +444,7 @@ impl Waterway {
     pub fn sections(&self) -> Vec<Section> {
         let mut cuts: Vec<f64> = vec![0.0, self.length_m()];
         cuts.extend(self.width.points().iter().map(|p| p[0]));
+        cuts.extend(self.whole_width_m.iter().flatten());
         for c in self.centreline.corners() {
             cuts.push(c.start_m);
             cuts.push(c.end_m);
@@ -305,7 +459,10 @@ impl Waterway {
                 Section {
                     start_m: w[0],
                     end_m: w[1],
-                    width_m: self.lane_of(self.width.min_between_m(w[0], w[1])),
+                    width_m: self.lane_of(
+                        self.width.min_between_m(w[0], w[1]),
+                        self.divider_on_m(w[0], w[1]),
+                    ),
                     bend_radius_m: if bend {
                         self.centreline.bend_radius_m()
                     } else {
@@ -327,10 +484,16 @@ impl Waterway {
                 .map(|p| p[0])
                 .filter(|&s| s > x0_m && s < x1_m),
         );
+        knots.extend(self.whole_width_cuts(x0_m, x1_m));
+        knots.sort_by(f64::total_cmp);
         knots.push(x1_m);
         knots
             .windows(2)
-            .map(|w| 0.5 * (self.lane_width_m(w[0]) + self.lane_width_m(w[1])) * (w[1] - w[0]))
+            .map(|w| {
+                let divider_m = self.divider_on_m(w[0], w[1]);
+                let lane_m = |x_m| self.lane_of(self.width.at_m(x_m), divider_m);
+                0.5 * (lane_m(w[0]) + lane_m(w[1])) * (w[1] - w[0])
+            })
             .sum()
     }
 }
@@ -430,6 +593,77 @@ mod tests {
         );
         // Centre of the entrance y = 500: band up to 500 − 50 − 10.
         assert_eq!(w.band_y_m(3550.0, 4000.0, 10.0), (385.0, 440.0));
+    }
+
+    #[test]
+    fn a_one_way_stretch_is_the_whole_width_and_its_ends_are_the_half() {
+        // 500 m wide, narrowing to 150 m over 3500–4500 inside a one-way
+        // stretch 3000–5000; divider on the centreline, 55 m clearance.
+        let width = WidthProfile::new(
+            &[
+                [0.0, 500.0],
+                [3000.0, 500.0],
+                [3500.0, 150.0],
+                [4500.0, 150.0],
+                [5000.0, 500.0],
+            ],
+            8000.0,
+        )
+        .unwrap();
+        let w = Waterway::new(Centreline::straight(8000.0), width)
+            .starboard_half(0.0)
+            .with_whole_width(&[[3000.0, 5000.0]]);
+        assert!(!w.is_uniform_straight());
+        assert_eq!(
+            (w.lane_width_m(2000.0), w.lane_width_m(4000.0)),
+            (250.0, 150.0)
+        );
+        // The half's 250 m on the stretch's end, where ships are back in it.
+        assert_eq!(w.narrowest_lane(), (3500.0, 150.0));
+        // In the narrow part the band is 250 ± (75 − 55); before it, the half.
+        assert_eq!(w.band_y_m(3600.0, 4400.0, 55.0), (230.0, 270.0));
+        assert_eq!(w.band_y_m(2000.0, 2500.0, 55.0), (55.0, 195.0));
+        // Across the stretch's start the band past it holds none of the
+        // one before: the part of the half next to the divider, 40 m wide.
+        assert_eq!(w.band_ahead_y_m(2000.0, 4000.0, 55.0), (155.0, 195.0));
+        // And from inside, the part of the narrow band next to the half.
+        assert_eq!(w.band_ahead_y_m(3600.0, 6000.0, 55.0), (230.0, 270.0));
+        // Nested bands are cut nowhere; on the taper out, where the band
+        // still holds none of the half, the band of the taper is kept.
+        assert_eq!(
+            w.band_ahead_y_m(4900.0, 6000.0, 55.0),
+            w.band_y_m(4900.0, 6000.0, 55.0)
+        );
+        let taper = w.band_y_m(4600.0, 5000.0, 55.0);
+        assert!(taper.0 > 195.0);
+        assert_eq!(w.band_ahead_y_m(4600.0, 6000.0, 55.0), taper);
+        // A bow across the divider stops at the stretch's end; one in its
+        // half, or outside the stretch, does not.
+        assert_eq!(
+            w.bank_bound_m(4990.0, 260.0, 55.0, 50.0),
+            5000.0 - BANK_MARGIN_M
+        );
+        assert_eq!(w.bank_bound_m(4990.0, 195.0, 55.0, 50.0), f64::INFINITY);
+        assert_eq!(w.bank_bound_m(4900.0, 260.0, 55.0, 50.0), f64::INFINITY);
+        // The area: 3000 m at 250, the stretch at its whole width (two
+        // tapers at 325 on average, 1000 m at 150), 3000 m at 250.
+        let area = w.area_m2(0.0, 8000.0);
+        assert!(
+            (area - (750_000.0 + 325_000.0 + 150_000.0 + 750_000.0)).abs() < 1e-6,
+            "{area}"
+        );
+        let s = w.sections();
+        assert_eq!(
+            s.iter().map(|s| s.width_m).collect::<Vec<_>>(),
+            [250.0, 150.0, 150.0, 150.0, 250.0]
+        );
+        assert_eq!(w.divider_stretches_m(), [[0.0, 3000.0], [5000.0, 8000.0]]);
+        // Sailed the other way, the stretches are mirrored, in order.
+        let r = w
+            .with_whole_width(&[[1000.0, 2000.0], [3000.0, 4500.0]])
+            .reversed();
+        assert_eq!(r.whole_width_m(), [[3500.0, 5000.0], [6000.0, 7000.0]]);
+        assert!(r.is_whole_width(3500.0, 5000.0) && !r.is_whole_width(3400.0, 4000.0));
     }
 
     #[test]

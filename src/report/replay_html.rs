@@ -53,13 +53,18 @@ fn between_streams(scenario: &Scenario, encounters: &[Encounter], turns: &[Turn]
     } else {
         let d_m = scenario.traffic.divider_m();
         let sides: &[f64] = if d_m > 0.0 { &[-1.0, 1.0] } else { &[0.0] };
+        // Not across a one-way section sailed over its whole width.
+        let stretches = scenario.down_half().divider_stretches_m();
         sides
             .iter()
-            .map(|side| {
-                let line: Vec<[f64; 2]> = (0..=400)
-                    .map(|k| centreline.to_plane(length_m * k as f64 / 400.0, side * d_m))
-                    .collect();
-                polyline(&line)
+            .flat_map(|side| {
+                stretches.iter().map(move |&[a, b]| {
+                    let points = (400.0 * (b - a) / length_m).ceil().max(1.0);
+                    let line: Vec<[f64; 2]> = (0..=points as u32)
+                        .map(|k| centreline.to_plane(a + (b - a) * k as f64 / points, side * d_m))
+                        .collect();
+                    polyline(&line)
+                })
             })
             .collect()
     };

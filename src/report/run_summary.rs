@@ -362,6 +362,13 @@ fn bottleneck_flow_line(text: &mut String, direction: &str, b: &crate::sim::run:
         max / b.strip_ships_per_h
     );
     let _ = match (b.discharge_ships_per_h, b.capacity_drop) {
+        (Some(q), None) if b.one_lane => writeln!(
+            text,
+            "; out of a standing queue {q:.1} ({:.3} of strip, {} intervals), set by the one-way \
+             section's turns",
+            q / b.strip_ships_per_h,
+            b.queue_intervals
+        ),
         (Some(q), Some(drop)) => writeln!(
             text,
             "; out of a standing queue {q:.1} ({:.3} of strip, {} intervals): a capacity drop of {:.1} %",

@@ -10,6 +10,7 @@ use super::spec::*;
 
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::particulars::{Residuals, ShipParticulars};
+use crate::geometry::waterway::Waterway;
 use crate::model::manoeuvring::path_following::Bend;
 use crate::model::traffic::blocking::{BlockingArea, BlockingParams};
 use crate::model::traffic::theory::{CapacityCase, CapacityTheory, TheoryError};
@@ -107,8 +108,13 @@ pub struct SectionTheory {
 
 impl SectionTheory {
     /// The section of a two-way fairway from that of one of its two equal
-    /// halves: the widths and capacities of both.
-    pub fn both_directions(&self) -> Self {
+    /// halves, on the down direction's water `half`: the widths and
+    /// capacities of both; on a one-way section sailed over the whole
+    /// width, its own, which the directions have in turn.
+    pub fn both_directions(&self, half: &Waterway) -> Self {
+        if half.is_whole_width(self.start_m, self.end_m) {
+            return *self;
+        }
         Self {
             width_m: 2.0 * self.width_m,
             usable_width_m: 2.0 * self.usable_width_m,
@@ -323,7 +329,6 @@ impl Scenario {
     /// that half's width; for `Up`, the waterway sailed the other way (gates,
     /// region and wind mirrored) and the seed plus [`UP_SEED_OFFSET`].
     pub fn direction(&self, direction: Direction) -> Scenario {
-        let divider_m = self.traffic.divider_m();
         let l_m = self.fairway.length_m;
         let mut out = self.clone();
         out.traffic = TrafficSpec::ONE_WAY;
@@ -331,7 +336,6 @@ impl Scenario {
             if let DemandModel::Poisson { ships_per_h } = &mut out.demand {
                 *ships_per_h *= self.traffic.up_demand_ratio;
             }
-            out.waterway = self.waterway.reversed();
             out.seed = self.seed.wrapping_add(UP_SEED_OFFSET);
             let m = &mut out.measure;
             m.gate_x_m = l_m - self.measure.gate_x_m;
@@ -345,7 +349,10 @@ impl Scenario {
                 w.from_deg += if w.from_deg < 0.0 { 180.0 } else { -180.0 };
             }
         }
-        out.waterway = out.waterway.starboard_half(divider_m);
+        out.waterway = match direction {
+            Direction::Down => self.down_half(),
+            Direction::Up => self.down_half().reversed(),
+        };
         out.fairway.width_m = resolve::theory_width_m(&out.waterway, self.reference.lpp_m);
         out.reference =
             ReferenceShip::new(&out.fleet, &out.fairway, &out.blocking, out.wind.as_ref());
@@ -355,6 +362,21 @@ impl Scenario {
             .theories(&out.fleet, &out.fairway, &out.blocking)
             .expect("each direction's half was checked to hold the reference ship");
         out
+    }
+
+    /// The down direction's water on a two-way fairway: its starboard
+    /// half, and the whole width on every one-lane one-way section
+    /// ([`OneWaySection::is_one_lane`]).
+    pub fn down_half(&self) -> Waterway {
+        let one_lane: Vec<[f64; 2]> = self
+            .one_way
+            .iter()
+            .filter(|s| s.is_one_lane())
+            .map(|s| [s.from_m, s.to_m])
+            .collect();
+        self.waterway
+            .starboard_half(self.traffic.divider_m())
+            .with_whole_width(&one_lane)
     }
 
     /// The one-way scenarios this scenario runs: itself, or on a two-way

@@ -372,6 +372,15 @@ pub struct OneWaySection {
     pub min_lpp_m: f64,
 }
 
+impl OneWaySection {
+    /// Whether it is one lane, each direction sailing its whole width in
+    /// turn: when every ship takes turns (`min_lpp_m = 0`). Where smaller
+    /// ships may meet, each direction keeps its half.
+    pub fn is_one_lane(&self) -> bool {
+        self.min_lpp_m == 0.0
+    }
+}
+
 /// How ships move (`docs/simulator.md` §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]

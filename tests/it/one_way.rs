@@ -18,6 +18,34 @@ fn canal(overrides: &[&str]) -> Scenario {
     parse(CANAL, &text).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The canal narrowed to `narrow_m` over the middle half of its one-way
+/// stretch (3–5 km), with 500 m tapers: narrower than two halves, since a
+/// 25 m ship's `2c` is 110.8 m.
+fn narrow_canal(
+    narrow_m: f64,
+    overrides: &[&str],
+) -> Result<Scenario, fairway::scenario::ScenarioError> {
+    let text = narrowed_text(3000.0, 5000.0, narrow_m);
+    let overrides: Vec<String> = overrides.iter().map(|s| s.to_string()).collect();
+    let text = fairway::scenario::overrides::apply(&text, &overrides).unwrap();
+    parse(CANAL, &text)
+}
+
+/// The canal's text narrowed to `narrow_m` over the middle half of
+/// `[from_m, to_m]`, with tapers over its first and last quarters.
+fn narrowed_text(from_m: f64, to_m: f64, narrow_m: f64) -> String {
+    let quarter_m = 0.25 * (to_m - from_m);
+    std::fs::read_to_string(CANAL).unwrap().replace(
+        "width_m = 500.0",
+        &format!(
+            "width_profile = [[0.0, 500.0], [{from_m}, 500.0], [{}, {narrow_m}], \
+             [{}, {narrow_m}], [{to_m}, 500.0]]",
+            from_m + quarter_m,
+            to_m - quarter_m
+        ),
+    )
+}
+
 /// No meeting with its chainage inside a section: two bows abeam there
 /// would be two opposing ships in it. A ship that waits has its bow on the
 /// end line, where ships leaving meet it; the up ships' line, mirrored from
@@ -61,6 +89,68 @@ fn a_fixed_cycle_carries_eq_a1_each_way_and_opposing_ships_never_share_the_secti
     no_meeting_inside(&out);
     // Ships still meet outside it.
     assert!(out.summary.meetings.count > 1000);
+}
+
+#[test]
+fn a_stretch_narrower_than_two_halves_is_sailed_one_way_over_its_whole_width() {
+    let out = run(&narrow_canal(150.0, &[]).unwrap(), &mut |_, _| {});
+    let o = &out.summary.one_way[0];
+    // C is the strip packing of the 150 m lane, one row: 82.3 ships/h; eq.
+    // A1 gives each direction C·600/(1200 + c₁ + c₂).
+    let c = out.summary.directions[0].summary.theory.strip_ships_per_h;
+    assert!((c - 82.3).abs() < 0.05, "{c}");
+    for (flow, theory) in [
+        (o.flow_down_ships_per_h, o.theory_ships_per_h[0].unwrap()),
+        (o.flow_up_ships_per_h, o.theory_ships_per_h[1].unwrap()),
+    ] {
+        let ratio = flow / theory;
+        assert!(
+            (0.90..=1.05).contains(&ratio),
+            "{flow} ships/h against eq. A1's {theory} ({ratio}): {o:?}"
+        );
+    }
+    assert_eq!(out.summary.intrusions, 0);
+    assert_eq!(out.summary.clearance_violations, 0);
+    assert!(out.summary.stalls.is_empty(), "{:?}", out.summary.stalls);
+    no_meeting_inside(&out);
+    // The narrow part's theory is its own lane's, which the directions
+    // have in turn, not two halves of it.
+    let b = out.summary.bottleneck.as_ref().unwrap();
+    assert!(b.one_lane);
+    assert_eq!((b.width_m, b.strip_ships_per_h), (150.0, c));
+    let narrow: Vec<_> = out
+        .summary
+        .sections
+        .iter()
+        .filter(|s| s.start_m >= 3000.0 && s.end_m <= 5000.0)
+        .map(|s| s.width_m)
+        .collect();
+    assert_eq!(narrow, [150.0, 150.0, 150.0]);
+}
+
+#[test]
+fn a_stretch_too_narrow_for_two_halves_is_refused_unless_it_is_one_way() {
+    // The canal without its one-way stretch.
+    let text = narrowed_text(3000.0, 5000.0, 150.0);
+    let (head, rest) = text.split_once("[[traffic.one_way]]").unwrap();
+    let two_way = format!("{head}{}", &rest[rest.find("[fleet]").unwrap()..]);
+    let e = parse(CANAL, &two_way).unwrap_err();
+    assert_eq!(e.key, "traffic.directions", "{e}");
+    assert!(
+        e.message.contains("75.0 m of the 150 m at chainage 3500 m"),
+        "{e}"
+    );
+    assert!(e.message.contains("declare the stretch one-way"), "{e}");
+    // Smaller ships meeting in it keep the directions in their halves.
+    let e = narrow_canal(150.0, &["traffic.one_way.0.min_lpp_m=30.0"]).unwrap_err();
+    assert!(e.message.contains("min_lpp_m = 30 m"), "{e}");
+    // Narrower than one ship's band is refused one-way too, as anywhere.
+    let e = narrow_canal(100.0, &[]).unwrap_err();
+    assert_eq!(e.key, "fairway.width_profile", "{e}");
+    assert!(e.message.contains("below a single lane"), "{e}");
+    // Ships must be back in their halves at the stretch's ends.
+    let e = narrow_canal(150.0, &["traffic.one_way.0.from_m=3400.0"]).unwrap_err();
+    assert!(e.message.contains("back in their half"), "{e}");
 }
 
 #[test]
@@ -122,7 +212,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 12, ..ProptestConfig::default() })]
 
     /// Wherever the section lies, however long the greens, under either
-    /// controller and with small ships let through: no two opposing ships
+    /// controller, with small ships let through or with the section
+    /// narrower than two halves: no two opposing ships
     /// of the length it holds are ever in it at once, and the rule holds.
     #[test]
     fn opposing_ships_are_never_in_a_one_way_section_at_once(
@@ -131,6 +222,7 @@ proptest! {
         green_s in 60.0f64..1200.0,
         demand in proptest::bool::ANY,
         mixed in proptest::bool::ANY,
+        narrow_m in proptest::option::of(115.0f64..400.0),
     ) {
         let controller = if demand {
             format!("controller=\"demand\",min_green_s={green_s},max_green_s={}", 2.0 * green_s)
@@ -146,7 +238,18 @@ proptest! {
         if mixed {
             with.push("fleet.length={kind=\"lambda_uniform\",lambda_min=1.2,lambda_max=1.6}");
         }
-        let out = run(&canal(&with), &mut |_, _| {});
+        // Narrowed inside the section (below 221.6 m, narrower than two
+        // halves), where every ship takes turns.
+        let scenario = match narrow_m.filter(|_| !mixed) {
+            Some(w) => {
+                let text = narrowed_text(from_m, from_m + length_m, w);
+                let with: Vec<String> = with.iter().map(|s| s.to_string()).collect();
+                let text = fairway::scenario::overrides::apply(&text, &with).unwrap();
+                parse(CANAL, &text).unwrap_or_else(|e| panic!("{e}"))
+            }
+            None => canal(&with),
+        };
+        let out = run(&scenario, &mut |_, _| {});
         prop_assert_eq!(out.summary.intrusions, 0);
         prop_assert_eq!(out.summary.clearance_violations, 0);
         prop_assert_eq!(out.summary.conservation_failures, 0);

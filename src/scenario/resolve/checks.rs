@@ -257,20 +257,41 @@ pub(super) fn check_two_way(
             "traffic.directions",
         ),
     };
-    let half = scenario
-        .waterway
-        .starboard_half(scenario.traffic.divider_m());
-    let (narrow_at_m, narrow_m) = scenario.waterway.width().narrowest();
-    let lane_m = half.lane_width_m(narrow_at_m);
+    let half = scenario.down_half();
+    let (narrow_at_m, lane_m) = half.narrowest_lane();
+    let narrow_m = scenario.waterway.width().at_m(narrow_at_m);
     let (clearance_m, sag_m) = largest_clearance_m(scenario);
     let needed_m = 2.0 * (clearance_m + sag_m);
     if lane_m <= needed_m {
+        let one_way = scenario
+            .one_way
+            .iter()
+            .find(|s| s.from_m <= narrow_at_m && narrow_at_m <= s.to_m);
+        let remedy = match one_way {
+            Some(s) if !s.is_one_lane() => format!(
+                ": the one-way section from {} m to {} m sets min_lpp_m = {} m, so smaller ships \
+                 meet there and each direction keeps its half; without min_lpp_m every ship \
+                 takes turns and sails its whole width",
+                s.from_m, s.to_m, s.min_lpp_m
+            ),
+            // On a one-lane section's end: ships must be back in their half.
+            Some(s) => format!(
+                ": ships are back in their half at the ends of the one-way section from {} m to \
+                 {} m, so start and end it where each half holds them",
+                s.from_m, s.to_m
+            ),
+            None => " (for two-way traffic): widen it, or declare the stretch one-way with \
+                     [[traffic.one_way]], where the directions take turns and each sails the \
+                     whole width"
+                .to_string(),
+        };
         return Err(ctx.err(
             span,
             key,
             format!(
                 "a separation of {} m and a passing distance of {} m leave each direction \
-                 {lane_m:.1} m of the {narrow_m} m {}; the fleet's largest ship needs {needed_m:.1} m",
+                 {lane_m:.1} m of the {narrow_m} m {}; the fleet's largest ship needs \
+                 {needed_m:.1} m{remedy}",
                 scenario.traffic.separation_m,
                 scenario.traffic.passing_distance_m,
                 if scenario.waterway.width().is_constant() {

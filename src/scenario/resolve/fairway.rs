@@ -234,8 +234,7 @@ pub fn theory_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
 /// `lpp_m`).
 pub fn bottleneck_width_m(waterway: &Waterway, lpp_m: f64) -> f64 {
     let loa_m = crate::model::traffic::loa::loa_from_lpp(lpp_m);
-    let (at_m, _) = waterway.width().narrowest();
-    let narrowest_m = waterway.lane_width_m(at_m);
+    let (_, narrowest_m) = waterway.narrowest_lane();
     narrowest_m - 2.0 * waterway.bend_sagitta_m(loa_m).unwrap_or(narrowest_m)
 }
 

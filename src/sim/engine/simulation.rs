@@ -588,7 +588,7 @@ impl Simulation {
         if self.scenario.entry.band == EntryBand::Entrance {
             return ship;
         }
-        let (lo, hi) = path.band_y_m(0.0, path.length_m(), ship.bank_clearance_m);
+        let (lo, hi) = path.band_ahead_y_m(0.0, path.length_m(), ship.bank_clearance_m);
         let (lo, hi) = (lo.max(ship.y_min_m), hi.min(ship.y_max_m));
         if lo <= hi {
             ship.y_min_m = lo;

@@ -244,14 +244,16 @@ pub(super) fn bottleneck(
         run_end_s,
         (spec.window_start_s, spec.window_end_s),
     );
+    let one_lane = scenario.waterway.is_whole_width(chainage_m, chainage_m);
     Some(Bottleneck {
         chainage_m,
         width_m: section.usable_width_m,
         strip_ships_per_h: section.strip_ships_per_h,
         max_flow_ships_per_h: flows.max_flow_ships_per_h,
         discharge_ships_per_h: flows.discharge_ships_per_h,
-        capacity_drop: flows.capacity_drop,
+        capacity_drop: flows.capacity_drop.filter(|_| !one_lane),
         queue_intervals: flows.queue_intervals,
+        one_lane,
     })
 }
 

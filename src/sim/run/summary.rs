@@ -250,10 +250,15 @@ pub struct Bottleneck {
     /// or at the entrance), ships/h: the discharge out of a standing queue;
     /// null when none stood.
     pub discharge_ships_per_h: Option<f64>,
-    /// `1 − discharge / max flow`: the capacity drop.
+    /// `1 − discharge / max flow`: the capacity drop; null in a one-way
+    /// section, where the directions' turns set the discharge.
     pub capacity_drop: Option<f64>,
     /// The window's intervals in which a queue stood upstream.
     pub queue_intervals: u64,
+    /// Whether it lies in a one-way section sailed over the whole width,
+    /// which each direction has in turn (its width and strip are the
+    /// section's, not each direction's).
+    pub one_lane: bool,
 }
 
 /// Under the Nomoto dynamics on a fairway that bends

@@ -1,7 +1,7 @@
 //! A two-way run from its two directions' runs: totals at the fairway's own
 //! gates and region, beside the theory of both halves.
 
-use crate::scenario::{Direction, Scenario, SectionTheory};
+use crate::scenario::{Direction, Scenario};
 use crate::sim::measure::encounters::{Encounter, meeting_summary, overtaking_summary};
 use crate::sim::measure::gate::{Crossing, gate_flow};
 use crate::sim::measure::region::kv_ships_per_h;
@@ -139,8 +139,16 @@ pub(super) fn both_directions(
         // The two directions' bottleneck lines lie apart: each one's flows
         // there are in its own summary.
         bottleneck: d.bottleneck.map(|b| Bottleneck {
-            width_m: 2.0 * b.width_m,
-            strip_ships_per_h: 2.0 * b.strip_ships_per_h,
+            width_m: if b.one_lane {
+                b.width_m
+            } else {
+                2.0 * b.width_m
+            },
+            strip_ships_per_h: if b.one_lane {
+                b.strip_ships_per_h
+            } else {
+                2.0 * b.strip_ships_per_h
+            },
             max_flow_ships_per_h: None,
             discharge_ships_per_h: None,
             capacity_drop: None,
@@ -154,7 +162,7 @@ pub(super) fn both_directions(
         sections: d
             .sections
             .iter()
-            .map(SectionTheory::both_directions)
+            .map(|s| s.both_directions(&down_scenario.waterway))
             .collect(),
         gates,
         directions: [
