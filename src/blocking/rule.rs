@@ -15,6 +15,119 @@ use crate::model::frame::Heading;
 /// inside by rounding; this margin keeps it out.
 pub const BOUNDARY_MARGIN_M: f64 = 1e-6;
 
+/// The blocking area of a ship crossing the fairway (a ferry,
+/// `docs/simulator.md` §7.9), its bow at `(x_m, y_m)` and heading across:
+/// `{ behind the bow along its course, (Δy/r)² + (Δx/s)² < 1 }`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrosswiseArea {
+    /// Bow position along the fairway, m.
+    pub x_m: f64,
+    /// Bow position across the fairway, m.
+    pub y_m: f64,
+    /// Semi-axis along its course (across the fairway), m.
+    pub r_m: f64,
+    /// Semi-axis across its course (along the fairway), m.
+    pub s_m: f64,
+    /// Whether it heads towards `+y`.
+    pub towards_plus_y: bool,
+}
+
+impl CrosswiseArea {
+    /// Whether `(x_m, y_m)` lies inside this area.
+    ///
+    /// ```
+    /// use fairway::blocking::rule::CrosswiseArea;
+    /// let a = CrosswiseArea { x_m: 0.0, y_m: 100.0, r_m: 50.0, s_m: 20.0, towards_plus_y: true };
+    /// assert!(a.contains(10.0, 80.0));   // (−20/50)² + (10/20)² = 0.41
+    /// assert!(!a.contains(10.0, 101.0)); // ahead of the bow
+    /// assert!(!a.contains(18.0, 70.0));  // (−30/50)² + (18/20)² = 1.17
+    /// ```
+    pub fn contains(&self, x_m: f64, y_m: f64) -> bool {
+        let eta = y_m - self.y_m;
+        let behind = if self.towards_plus_y {
+            eta <= 0.0
+        } else {
+            eta >= 0.0
+        };
+        behind && (eta / self.r_m).powi(2) + ((x_m - self.x_m) / self.s_m).powi(2) < 1.0
+    }
+
+    /// Whether some point of the box `x ∈ [x_lo_m, x_hi_m]`,
+    /// `y ∈ [y_lo_m, y_hi_m]` lies inside this area: its point nearest the
+    /// bow, on the side behind it, does. For a box of one point it is
+    /// [`CrosswiseArea::contains`].
+    ///
+    /// ```
+    /// use fairway::blocking::rule::CrosswiseArea;
+    /// let a = CrosswiseArea { x_m: 0.0, y_m: 100.0, r_m: 50.0, s_m: 20.0, towards_plus_y: true };
+    /// // Reaches from 30 to 10 m before x = 0 at y = 70: (−30/50)² + (−10/20)² = 0.61.
+    /// assert!(a.meets_box(-30.0, -10.0, 60.0, 70.0));
+    /// // All of it ahead of the bow, or too far along the fairway.
+    /// assert!(!a.meets_box(-10.0, 10.0, 101.0, 140.0));
+    /// assert!(!a.meets_box(-60.0, -21.0, 90.0, 110.0));
+    /// ```
+    pub fn meets_box(&self, x_lo_m: f64, x_hi_m: f64, y_lo_m: f64, y_hi_m: f64) -> bool {
+        let (y_lo_m, y_hi_m) = if self.towards_plus_y {
+            (y_lo_m, y_hi_m.min(self.y_m))
+        } else {
+            (y_lo_m.max(self.y_m), y_hi_m)
+        };
+        if y_lo_m > y_hi_m {
+            return false;
+        }
+        let eta = self.y_m.clamp(y_lo_m, y_hi_m) - self.y_m;
+        let x_m = self.x_m.clamp(x_lo_m, x_hi_m);
+        (eta / self.r_m).powi(2) + ((x_m - self.x_m) / self.s_m).powi(2) < 1.0
+    }
+
+    /// The largest chainage a bow at `y_m`, now at `x_bow_m` and sailing
+    /// along `+x` with an area of half-width `own_s_m`, may reach keeping
+    /// the rule with this area's ship:
+    ///
+    /// - out of this area: [`BOUNDARY_MARGIN_M`] short of its edge at `y_m`,
+    ///   `s √(1 − (Δy/r)²)` before its centre line, where `y_m` meets it;
+    /// - not past the crossing ship's bow where its own area would take it
+    ///   in (`|Δy| < own s`): the margin short of the bow's chainage.
+    ///
+    /// `f64::INFINITY` where neither binds (the bow is past both). A bow
+    /// inside the area is held where it is or behind (it may not move
+    /// further in).
+    ///
+    /// ```
+    /// use fairway::blocking::rule::{BOUNDARY_MARGIN_M, CrosswiseArea};
+    /// let a = CrosswiseArea { x_m: 500.0, y_m: 100.0, r_m: 50.0, s_m: 20.0, towards_plus_y: false };
+    /// // 30 m behind the bow across: the edge 20 √(1 − 0.36) = 16 m before x = 500.
+    /// let b = a.max_bow_x_m(400.0, 130.0, 10.0);
+    /// assert!((b - (484.0 - BOUNDARY_MARGIN_M)).abs() < 1e-9);
+    /// // Ahead of its bow, 10 m across: it may not draw past the bow with an
+    /// // area 12 m wide, but may with one 8 m wide.
+    /// assert_eq!(a.max_bow_x_m(400.0, 90.0, 12.0), 500.0 - BOUNDARY_MARGIN_M);
+    /// assert_eq!(a.max_bow_x_m(400.0, 90.0, 8.0), f64::INFINITY);
+    /// // Past it along the fairway: free.
+    /// assert_eq!(a.max_bow_x_m(517.0, 130.0, 10.0), f64::INFINITY);
+    /// ```
+    pub fn max_bow_x_m(&self, x_bow_m: f64, y_m: f64, own_s_m: f64) -> f64 {
+        let eta = y_m - self.y_m;
+        let mut bound_m = f64::INFINITY;
+        if eta.abs() < own_s_m && x_bow_m <= self.x_m {
+            bound_m = self.x_m - BOUNDARY_MARGIN_M;
+        }
+        let behind = if self.towards_plus_y {
+            eta <= 0.0
+        } else {
+            eta >= 0.0
+        };
+        if !behind || eta.abs() >= self.r_m {
+            return bound_m;
+        }
+        let half_chord_m = self.s_m * (1.0 - (eta / self.r_m).powi(2)).sqrt();
+        if x_bow_m >= self.x_m + half_chord_m {
+            return bound_m;
+        }
+        bound_m.min(self.x_m - half_chord_m - BOUNDARY_MARGIN_M)
+    }
+}
+
 /// A ship's blocking area placed at its bow.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PlacedArea {

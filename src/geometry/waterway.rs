@@ -253,6 +253,12 @@ impl Waterway {
         y_m - self.entrance_half_m
     }
 
+    /// The engine's `y` of the lateral offset `offset_m` to port of the
+    /// centreline, m: the inverse of [`Waterway::offset_m`].
+    pub fn y_of_offset_m(&self, offset_m: f64) -> f64 {
+        offset_m + self.entrance_half_m
+    }
+
     /// Plane position of the engine's place `(x_m, y_m)`, with the tangent
     /// heading there: the frame a bow's blocking area is turned to.
     pub fn plane(&self, x_m: f64, y_m: f64) -> ([f64; 2], Heading) {

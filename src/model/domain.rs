@@ -121,6 +121,14 @@ pub const UP_DEMAND_RATIO: Bounds = Bounds::above(0.0, 100.0, "");
 pub const GREEN_S: Bounds = Bounds::closed(10.0, 86_400.0, "s");
 /// The one-way sections of a fairway.
 pub const MAX_ONE_WAY_SECTIONS: usize = 8;
+/// Crossings of ferries on one fairway.
+pub const MAX_CROSSINGS: usize = 4;
+/// Between one ferry's departures and the next.
+pub const FERRY_HEADWAY_S: Bounds = Bounds::closed(10.0, 86_400.0, "s");
+/// Ferry departures an hour, Poisson.
+pub const FERRY_SHIPS_PER_H: Bounds = Bounds::above(0.0, 360.0, "ships/h");
+/// Departures in one crossing's timetable.
+pub const MAX_FERRY_DEPARTURES: usize = 1_000_000;
 /// A two-way fairway's least lateral distance between opposing hulls.
 pub const PASSING_DISTANCE_M: Bounds = Bounds::closed(0.0, 100_000.0, "m");
 /// Bow clearance from a bank.

@@ -43,14 +43,24 @@ impl OutputKind {
         Self::ALL.into_iter().find(|kind| kind.command() == command)
     }
 
-    /// Every file name the command may write into its folder: what its
-    /// own entries are when a manifest lists none.
+    /// Every file name the command may write into its folder.
     pub fn files(self) -> &'static [&'static str] {
         match self {
             Self::Run => super::run_files::FILES,
             Self::Sweep => super::sweep_files::FILES,
             Self::Observe => super::observe_files::FILES,
             Self::Fit => super::fit_files::FILES,
+        }
+    }
+
+    /// What its own entries are when a manifest lists none: the files the
+    /// command wrote before manifests listed theirs. A file it writes only
+    /// since (a run's `meetings.csv`, `crossings.csv`, …) in such a folder
+    /// is someone else's.
+    pub fn files_before_lists(self) -> &'static [&'static str] {
+        match self {
+            Self::Run => super::run_files::FILES_BEFORE_LISTS,
+            other => other.files(),
         }
     }
 

@@ -2,7 +2,8 @@
 //! `gates.csv`, `ships.csv`, `timeseries.csv` (and its plot),
 //! `timeseries_sections.csv` (and its maps, `sections.svg` and `.png`),
 //! `meetings.csv` (every meeting and overtaking, and where they were,
-//! `meetings.svg` and `.png`),
+//! `meetings.svg` and `.png`), `crossings.csv` (every ferry's crossing,
+//! with crossings),
 //! `relative_positions.csv`, `manifest.json`, `snapshot.svg`, and with
 //! `--replay` (or a later `fairway replay`) `replay.html`.
 
@@ -28,10 +29,28 @@ pub const FILES: &[&str] = &[
     "meetings.csv",
     "meetings.svg",
     "meetings.png",
+    "crossings.csv",
     "timeseries.svg",
     "timeseries.png",
     "sections.svg",
     "sections.png",
+    "relative_positions.csv",
+    "manifest.json",
+    "snapshot.svg",
+    REPLAY_PAGE,
+];
+
+/// The files a run wrote before its manifest listed them (the names a
+/// manifest without a list owns).
+pub const FILES_BEFORE_LISTS: &[&str] = &[
+    "summary.json",
+    "gates.csv",
+    "ships.csv",
+    "ship_gates.csv",
+    "timeseries.csv",
+    "timeseries_gates.csv",
+    "timeseries.svg",
+    "timeseries.png",
     "relative_positions.csv",
     "manifest.json",
     "snapshot.svg",
@@ -202,6 +221,9 @@ pub fn run_files(
             .into_bytes(),
         ),
     ];
+    if !scenario.crossings.is_empty() {
+        files.push(("crossings.csv", csv_bytes(&out.ferry_crossings)?));
+    }
     if let Some(page) = replay {
         files.push((REPLAY_PAGE, page.into_bytes()));
     }

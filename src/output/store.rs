@@ -218,7 +218,7 @@ fn is_own_entry(dir: &Path, name: &OsStr, kind: OutputKind, listed: Option<&[Str
     name == MANIFEST
         || match listed {
             Some(list) => list.iter().any(|n| n == name),
-            None => kind.files().contains(&name),
+            None => kind.files_before_lists().contains(&name),
         }
 }
 

@@ -48,6 +48,7 @@
   }
 
   function colour(ship, spec) {
+    if (ship[0] === 2) return "hsl(140, 60%, 30%)"; // a crossing ferry
     if (colourBy === "direction") return ship[0] === 0 ? "hsl(210, 70%, 40%)" : "hsl(25, 85%, 48%)";
     const [lo, hi] = colourBy === "length" ? D.lpp_range_m : D.speed_range_kn;
     const v = colourBy === "length" ? spec[0] : ship[5] / 10;
@@ -209,6 +210,7 @@
     return {
       t_s: t,
       ships: frames.length ? frames[frame][1].length : 0,
+      ferries: frames.length ? frames[frame][1].filter((s) => s[0] === 2).length : 0,
       crossings: D.gates.map((_, i) => crossings(i, t)),
       shown_ships: Number($("ships").textContent),
       shown_crossings: D.gates.map((_, i) => Number($("gate-" + i).textContent)),

@@ -242,6 +242,9 @@ pub fn render_run(scenario: &Scenario, out: &RunOutput) -> String {
     for o in &s.one_way {
         one_way_line(&mut text, o, s.saturated);
     }
+    for f in &s.ferries {
+        ferry_line(&mut text, f, s.flow_ships_per_h);
+    }
     let _ = writeln!(
         text,
         "\n  ships entered {}, exited {}, present {}; intrusions {}, clearance violations {}",
@@ -291,6 +294,60 @@ fn encounter_line(text: &mut String, what: &str, e: &EncounterSummary, eq: &str)
         "  {what}: {} in the window and region, {:.1}/h; theory {:.1}/h (eq. {eq}){ratio}{passing}{head_on}",
         e.count, e.per_h, e.theory_per_h
     );
+}
+
+/// A crossing's ferries: their waits beside eq. G1 and G2, the line's
+/// closures, and the main flow `flow_per_h` beside the flow without the
+/// crossing and eq. G3.
+fn ferry_line(text: &mut String, f: &crate::sim::run::crossing::FerrySummary, flow_per_h: f64) {
+    let s = |v: Option<f64>| v.map_or("none".to_string(), |x| format!("{x:.1} s"));
+    let priority = match f.priority {
+        crate::scenario::CrossingPriority::GiveWay => "give way",
+        crate::scenario::CrossingPriority::StandOn => "stand on",
+    };
+    let gap = match f.critical_gap_s {
+        Some(tau) => format!(
+            "; critical gap {tau:.1} s, main flow at the line {:.1}/h: Adams (eq. G1) {}, Tanner \
+             (eq. G2, least headway {:.1} s) {}",
+            f.main_flow_at_line_per_h,
+            s(f.theory_wait_adams_s),
+            f.min_headway_s,
+            s(f.theory_wait_tanner_s)
+        ),
+        None => String::new(),
+    };
+    let _ = writeln!(
+        text,
+        "  ferries at {:.0} m ({priority}, Lpp {:.0} m at {:.1} kn, area r {:.1} s {:.1} m): {} \
+         left in the window, {} still waiting at the end; wait mean {}, 95 % {}, longest {}; \
+         gaps rejected {}{gap}; line closed {} per crossing",
+        f.chainage_m,
+        f.lpp_m,
+        f.speed_kn,
+        f.r_m,
+        f.s_m,
+        f.departures,
+        f.waiting_at_end,
+        s(f.wait_mean_s),
+        s(f.wait_p95_s),
+        s(f.wait_max_s),
+        f.gaps_rejected,
+        s(f.line_closed_s_mean),
+    );
+    if let Some(without) = f.main_flow_without_ships_per_h {
+        let theory = f.theory_main_flow_ships_per_h.map_or(String::new(), |t| {
+            format!(
+                "; eq. G3 C (1 − n t_b) {t:.1} (measured ÷ {:.3})",
+                flow_per_h / t
+            )
+        });
+        let _ = writeln!(
+            text,
+            "    main flow {flow_per_h:.1} ships/h with the crossing, {without:.1} without it \
+             (÷ {:.3}){theory}",
+            flow_per_h / without
+        );
+    }
 }
 
 /// A one-way section's turns and flows beside eq. A1 (a capacity, so

@@ -280,6 +280,30 @@ pub struct TrafficFile {
     /// Two-way: `[[traffic.one_way]]`, the stretches where the directions
     /// take turns.
     pub one_way: Option<Spanned<Vec<OneWayFile>>>,
+    /// `[[traffic.crossing]]`, ferries crossing the fairway.
+    pub crossing: Option<Spanned<Vec<CrossingFile>>>,
+}
+
+/// `[[traffic.crossing]]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossingFile {
+    /// Where the ferries cross, m of chainage.
+    pub chainage_m: Spanned<f64>,
+    /// The ferry's `Lpp`, m.
+    pub lpp_m: Spanned<f64>,
+    /// Its speed, kn.
+    pub speed_kn: Spanned<f64>,
+    /// One departure every this, s.
+    pub headway_s: Option<Spanned<f64>>,
+    /// Or Poisson departures at this rate, per hour.
+    pub ships_per_h: Option<Spanned<f64>>,
+    /// Or a timetable: a CSV file with a `t_s` column, beside the scenario.
+    pub file: Option<Spanned<String>>,
+    /// `"port"`, `"starboard"` or `"alternate"` (default).
+    pub from: Option<Spanned<super::FerrySide>>,
+    /// `"give_way"` (default) or `"stand_on"`.
+    pub priority: Option<Spanned<super::CrossingPriority>>,
 }
 
 /// How a one-way section's turns are given.

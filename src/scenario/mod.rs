@@ -26,7 +26,8 @@ pub use load::{
 pub use resolved::{ReferenceShip, Scenario, SectionTheory, UP_SEED_OFFSET};
 pub use side_files::SideFiles;
 pub use spec::{
-    Controller, DemandModel, Direction, Directions, Dynamics, EntryBand, EntryPolicy, EntrySpec,
-    FairwaySpec, FleetSpec, InitialState, MeasureSpec, OneWaySection, ParticularsMode, PathSpec,
-    RateProfile, Schedule, ScheduledArrival, TimeSpec, TrafficSpec,
+    Controller, Crossing, CrossingPriority, DemandModel, Direction, Directions, Dynamics,
+    EntryBand, EntryPolicy, EntrySpec, FairwaySpec, FerrySchedule, FerrySide, FleetSpec,
+    InitialState, MeasureSpec, OneWaySection, ParticularsMode, PathSpec, RateProfile, Schedule,
+    ScheduledArrival, TimeSpec, TrafficSpec,
 };

@@ -53,6 +53,9 @@ pub struct Scenario {
     /// On a two-way fairway, the stretches where the directions take turns.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub one_way: Vec<OneWaySection>,
+    /// Ferries crossing the fairway.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub crossings: Vec<Crossing>,
     /// Ship dynamics.
     pub dynamics: Dynamics,
     /// A steady wind, if any.

@@ -1,5 +1,6 @@
 //! The files a scenario names beside itself: a GeoJSON centreline
-//! (`fairway.centreline_geojson`) and an arrival schedule (`demand.file`).
+//! (`fairway.centreline_geojson`), an arrival schedule (`demand.file`) and
+//! the ferries' timetables (`traffic.crossing.file`).
 //! The loaders read them, bounded in size, from the scenario file's folder;
 //! parsing then only looks them up, so that it is pure: the same text and
 //! files give the same scenario, and a scenario given as text reads
@@ -60,6 +61,20 @@ impl SideFiles {
             .is_some_and(|d| d.get("kind").and_then(toml::Value::as_str) == Some("schedule"));
         if schedule && let Some(name) = named("demand", "file") {
             files.push(read(folder, name, domain::MAX_SCHEDULE_BYTES));
+        }
+        // Each crossing's timetable.
+        let crossings = table
+            .get("traffic")
+            .and_then(|t| t.get("crossing"))
+            .and_then(toml::Value::as_array);
+        for name in crossings
+            .into_iter()
+            .flatten()
+            .filter_map(|c| c.get("file")?.as_str())
+        {
+            if !files.iter().any(|f| f.written == name) {
+                files.push(read(folder, name.to_string(), domain::MAX_SCHEDULE_BYTES));
+            }
         }
         Self { files }
     }

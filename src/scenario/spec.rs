@@ -381,6 +381,69 @@ impl OneWaySection {
     }
 }
 
+/// When a crossing's ferries want to leave their bank.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum FerrySchedule {
+    /// One every `headway_s`, the first one headway into the run.
+    Headway {
+        /// Between departures, s.
+        headway_s: f64,
+    },
+    /// Poisson, at `ships_per_h`.
+    Poisson {
+        /// Departures an hour.
+        ships_per_h: f64,
+    },
+    /// At the times of a timetable.
+    Timetable {
+        /// Departure times, s from the start of the run, in order.
+        departures_s: Vec<f64>,
+    },
+}
+
+/// Which bank a crossing's ferries leave from, looking down the fairway.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FerrySide {
+    /// The port bank, for the starboard one.
+    Port,
+    /// The starboard bank, for the port one.
+    Starboard,
+    /// Each bank in turn, the starboard one first.
+    Alternate,
+}
+
+/// Who gives way at a crossing (`docs/simulator.md` §7.9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CrossingPriority {
+    /// The ferry (COLREG Rule 9): it leaves only when its whole crossing
+    /// keeps clear of the main flow (default).
+    GiveWay,
+    /// The main flow: the ferry leaves on time and main ships brake to
+    /// keep their bows out of its area.
+    StandOn,
+}
+
+/// Ferries crossing the fairway at one chainage (`docs/simulator.md`
+/// §7.9).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossing {
+    /// Where they cross, m of the fairway's chainage.
+    pub chainage_m: f64,
+    /// The ferry's `Lpp`, m.
+    pub lpp_m: f64,
+    /// Its speed, kn.
+    pub speed_kn: f64,
+    /// When ferries want to leave.
+    pub schedule: FerrySchedule,
+    /// From which bank.
+    pub from: FerrySide,
+    /// Who gives way.
+    pub priority: CrossingPriority,
+}
+
 /// How ships move (`docs/simulator.md` §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -5,10 +5,14 @@ use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 use crate::model::units::mps_to_kn;
 
+/// [`ReplayShip::direction`] of a crossing ferry.
+pub const FERRY: u8 = 2;
+
 /// One ship at one sample time.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReplayShip {
-    /// 0 for `down` (a one-way fairway's direction), 1 for `up`.
+    /// 0 for `down` (a one-way fairway's direction), 1 for `up`,
+    /// [`FERRY`] for a crossing ferry.
     pub direction: u8,
     /// The ship's id (per direction).
     pub id: u64,

@@ -222,6 +222,30 @@ pub struct RunMetrics {
     /// The mean delay of the ships that left it, s (NaN without one).
     #[serde(serialize_with = "display", deserialize_with = "number")]
     pub one_way_wait_mean_s: f64,
+    /// The first crossing's mean ferry wait at the bank, s (NaN without
+    /// one, or without a ferry leaving in the window).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub ferry_wait_mean_s: f64,
+    /// Its critical gap, s (NaN: none measured, or `stand_on`).
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub ferry_critical_gap_s: f64,
+    /// Eq. G1 for it, s.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub ferry_theory_wait_adams_s: f64,
+    /// Eq. G2 for it, s.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub ferry_theory_wait_tanner_s: f64,
+    /// How long each of its crossings kept main bows from the line, s.
+    #[serde(serialize_with = "display", deserialize_with = "number")]
+    pub ferry_line_closed_s_mean: f64,
+}
+
+/// A figure of the first crossing's ferries, NaN without one.
+fn ferry(
+    s: &RunSummary,
+    figure: impl Fn(&crate::sim::run::crossing::FerrySummary) -> Option<f64>,
+) -> serde_json::Value {
+    serde_json::json!(s.ferries.first().and_then(figure).unwrap_or(f64::NAN))
 }
 
 impl RunMetrics {
@@ -312,6 +336,20 @@ impl RunMetrics {
                 "one_way_wait_mean_s",
                 serde_json::json!(s.one_way.first().and_then(|o| o.wait_mean_s).unwrap_or(nan)),
             ),
+            ("ferry_wait_mean_s", ferry(s, |f| f.wait_mean_s)),
+            ("ferry_critical_gap_s", ferry(s, |f| f.critical_gap_s)),
+            (
+                "ferry_theory_wait_adams_s",
+                ferry(s, |f| f.theory_wait_adams_s),
+            ),
+            (
+                "ferry_theory_wait_tanner_s",
+                ferry(s, |f| f.theory_wait_tanner_s),
+            ),
+            (
+                "ferry_line_closed_s_mean",
+                ferry(s, |f| f.line_closed_s_mean),
+            ),
         ] {
             columns.insert(name.to_string(), value);
         }
@@ -366,11 +404,12 @@ impl RunMetrics {
     /// ```
     /// use fairway::sweep::record::RunMetrics;
     /// let columns = RunMetrics::columns();
-    /// assert_eq!(columns.len(), 55);
+    /// assert_eq!(columns.len(), 60);
     /// assert_eq!((columns[0], columns[21], columns[38]), ("replicate", "hard_stops", "dt_s"));
     /// assert_eq!((columns[44], columns[45]), ("queue_mean", "packing_reference_rs"));
     /// assert_eq!(columns[46], "stalled");
     /// assert_eq!((columns[47], columns[51]), ("meetings_per_h", "overtakings_theory_per_h"));
+    /// assert_eq!((columns[55], columns[59]), ("ferry_wait_mean_s", "ferry_line_closed_s_mean"));
     /// ```
     pub fn columns() -> &'static [&'static str] {
         crate::columns::of::<Self>()

@@ -9,6 +9,7 @@ mod cli_observe;
 mod cli_run;
 mod cli_wind;
 mod common;
+mod crossings;
 mod engine_invariants;
 mod entry_policies;
 mod flow_vs_theory;

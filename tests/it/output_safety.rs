@@ -618,23 +618,31 @@ fn a_manifest_without_a_file_list_takes_the_commands_names() {
     let tmp = tempfile::tempdir().unwrap();
     let d = tmp.path();
     assert!(run_into(d, "out", &["--replay"]).status.success());
-    // As an earlier version wrote it: the same manifest with no list.
+    // As an earlier version wrote it: the same manifest with no list, and
+    // only the files a run wrote then.
     let path = d.join("out/manifest.json");
     let mut manifest: serde_json::Value =
         serde_json::from_slice(&fs::read(&path).unwrap()).unwrap();
     manifest.as_object_mut().unwrap().remove("files").unwrap();
-    fs::write(&path, serde_json::to_vec_pretty(&manifest).unwrap()).unwrap();
+    let earlier = fairway::output::run_files::FILES_BEFORE_LISTS;
+    let as_then = || {
+        for entry in fs::read_dir(d.join("out")).unwrap() {
+            let entry = entry.unwrap();
+            if !earlier.contains(&entry.file_name().to_str().unwrap()) {
+                fs::remove_file(entry.path()).unwrap();
+            }
+        }
+        fs::write(&path, serde_json::to_vec_pretty(&manifest).unwrap()).unwrap();
+    };
+    as_then();
     let again = run_into(d, "out", &["--replay"]);
     assert!(again.status.success(), "{}", stderr(&again));
     assert_eq!(message_lines(&again), Vec::<String>::new());
-    fs::write(
-        d.join("out/manifest.json"),
-        serde_json::to_vec_pretty(&manifest).unwrap(),
-    )
-    .unwrap();
-    fs::write(d.join("out/crossings.csv"), "mine").unwrap();
+    // A file a run writes only since is someone else's in such a folder.
+    as_then();
+    fs::write(d.join("out/meetings.csv"), "mine").unwrap();
     let refused = run_into(d, "out", &[]);
-    assert_refused(&refused, &["out: holds `crossings.csv`", "--force"]);
+    assert_refused(&refused, &["out: holds `meetings.csv`", "--force"]);
 }
 
 #[cfg(target_os = "linux")]

@@ -407,6 +407,56 @@ fn the_replay_shows_meetings_and_whose_turn_a_one_way_section_is() {
 }
 
 #[test]
+fn the_replay_shows_each_ferry_while_it_crosses() {
+    let Some((driver, chromium)) = browser("a replay with ferries") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    fairway_ok(&[
+        "run",
+        "scenarios/ferry-strait.toml",
+        "--set",
+        "time.measure_h=1.0",
+        "--replay",
+        "--out",
+        run.to_str().unwrap(),
+    ]);
+    let crossings: Vec<(f64, f64)> = csv::Reader::from_path(run.join("crossings.csv"))
+        .unwrap()
+        .deserialize::<std::collections::HashMap<String, String>>()
+        .map(|r| r.unwrap())
+        .filter_map(|r| Some((r["departed_s"].parse().ok()?, r["arrived_s"].parse().ok()?)))
+        .filter(|(d, a): &(f64, f64)| d.is_finite() && a.is_finite())
+        .collect();
+    assert!(!crossings.is_empty());
+    let browser = Driver::start(&driver, chromium.as_deref());
+    let page = run.join("replay.html");
+    browser.call(
+        "POST",
+        "/url",
+        Some(&json!({"url": format!("file://{}", page.display())})),
+    );
+    let mut seen = 0;
+    for k in 0..70 {
+        let t = 60.0 * k as f64;
+        let state = browser.script("return window.replay.seek(arguments[0]);", json!([t]));
+        let t_s = state["t_s"].as_f64().unwrap();
+        // A ferry is in the frame of every step end from the one it left at
+        // to the one before it arrived.
+        let crossing = crossings
+            .iter()
+            .filter(|(d, a)| *d <= t_s && t_s < *a)
+            .count();
+        assert_eq!(state["ferries"], json!(crossing), "at {t_s} s: {state}");
+        seen += crossing;
+    }
+    assert!(seen > 0, "no frame caught a ferry crossing");
+    let errors = browser.script("return window.replay.errors;", json!([]));
+    assert_eq!(errors, json!([]), "errors on the page");
+}
+
+#[test]
 fn a_replay_made_later_is_the_one_the_run_would_have_written() {
     let dir = tempfile::tempdir().unwrap();
     let (with, without) = (dir.path().join("with"), dir.path().join("without"));

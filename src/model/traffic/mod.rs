@@ -11,6 +11,7 @@ pub mod alternation;
 pub mod blocking;
 pub mod capacity;
 pub mod encounters;
+pub mod gap_acceptance;
 pub mod headway;
 pub mod lanes;
 pub mod loa;

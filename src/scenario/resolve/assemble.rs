@@ -170,6 +170,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
         lateral_speed_mps,
         traffic,
         one_way: fairway::one_way_sections(file, ctx, traffic.directions, length_m_for_one_way)?,
+        crossings: super::crossing::crossings(file, ctx)?,
         dynamics,
         wind,
         time,
@@ -187,6 +188,7 @@ fn resolve(file: &ScenarioFile, ctx: &Ctx) -> Result<Scenario, ScenarioError> {
     checks::check_path(&scenario, file, ctx)?;
     checks::check_two_way(&scenario, file, ctx)?;
     checks::check_one_way(&scenario, file, ctx)?;
+    super::crossing::check_crossings(&scenario, file, ctx)?;
     Ok(scenario)
 }
 

@@ -280,6 +280,7 @@ pub(super) fn check_two_way(
                  {} m, so start and end it where each half holds them",
                 s.from_m, s.to_m
             ),
+            None if scenario.waterway.width().is_constant() => String::new(),
             None => " (for two-way traffic): widen it, or declare the stretch one-way with \
                      [[traffic.one_way]], where the directions take turns and each sails the \
                      whole width"

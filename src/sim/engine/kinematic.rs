@@ -10,7 +10,7 @@
 use std::sync::Arc;
 
 use super::grid::{Grid, GridItem};
-use crate::blocking::rule::PlacedArea;
+use crate::blocking::rule::{CrosswiseArea, PlacedArea};
 use crate::fleet::ship::Ship;
 use crate::geometry::waterway::Waterway;
 
@@ -41,6 +41,9 @@ pub struct MotionParams {
     /// The lines ships may not pass now: the near ends of one-way sections
     /// the other direction has (empty on most fairways).
     pub holds: Vec<Hold>,
+    /// The areas of the ferries crossing now, in this stream's frame
+    /// (empty on most fairways).
+    pub crossing_areas: Vec<CrosswiseArea>,
 }
 
 /// A line across the fairway that bows behind it may not pass, for ships
@@ -134,22 +137,26 @@ pub fn forward_bound_m(ships: &[Ship], grid: &Grid, p: &MotionParams, idx: usize
         let reach_m = me.desired_speed_mps * p.dt_s;
         bound = bound.min(path.bank_bound_m(me.x_m, y_m, me.bank_clearance_m, reach_m));
     }
-    if p.holds.is_empty() {
+    if p.holds.is_empty() && p.crossing_areas.is_empty() {
         bound
     } else {
-        held_at(&ships[idx], &p.holds, bound)
+        held_at(&ships[idx], p, y_m, bound)
     }
 }
 
-/// `bound_m` for `me`, no further than the first line of `holds` its bow
-/// has not passed. Out of line: most runs hold no ship anywhere.
+/// `bound_m` for `me` at `y_m`, no further than the first line of
+/// `p.holds` its bow has not passed, nor into a crossing ferry's area. Out
+/// of line: most runs hold no ship anywhere.
 #[cold]
 #[inline(never)]
-fn held_at(me: &Ship, holds: &[Hold], mut bound_m: f64) -> f64 {
-    for h in holds {
+fn held_at(me: &Ship, p: &MotionParams, y_m: f64, mut bound_m: f64) -> f64 {
+    for h in &p.holds {
         if me.x_m <= h.line_m && me.lpp_m >= h.min_lpp_m && h.line_m < bound_m {
             bound_m = h.line_m;
         }
+    }
+    for a in &p.crossing_areas {
+        bound_m = bound_m.min(a.max_bow_x_m(me.x_m, y_m, me.s_m));
     }
     bound_m
 }

@@ -19,4 +19,4 @@ pub mod ship_list;
 mod simulation;
 pub mod steered;
 
-pub use self::simulation::{Counters, Simulation, streams};
+pub use self::simulation::{Counters, Simulation, stream, streams};

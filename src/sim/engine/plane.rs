@@ -262,6 +262,7 @@ mod tests {
             path: None,
             reach_factor: 1.25,
             holds: Vec::new(),
+            crossing_areas: Vec::new(),
         }
     }
 

@@ -11,6 +11,7 @@ use super::kinematic::{Hold, MotionParams, sort_front_to_back};
 use super::ship_list::ShipList;
 use super::steered::{Around, safe_entry_speed_mps};
 use super::{audit, kinematic, plane, steered};
+use crate::blocking::rule::CrosswiseArea;
 use crate::fleet::factory::ShipFactory;
 use crate::fleet::ship::Ship;
 use crate::model::traffic::lanes::lane_count;
@@ -33,6 +34,9 @@ pub mod streams {
     pub const PARTICULARS: u64 = 1;
     /// Behaviour (random entry positions).
     pub const BEHAVIOUR: u64 = 2;
+    /// Poisson ferry departures, the first crossing's (the next crossing
+    /// takes the next stream).
+    pub const FERRIES: u64 = 16;
 }
 
 /// Counters kept over the whole run.
@@ -121,7 +125,8 @@ fn interval_cells(cells: &mut Vec<SectionSums>, count: usize, k: usize) -> &mut 
     &mut cells[k * count..(k + 1) * count]
 }
 
-fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
+/// The generator of `stream` under `seed`.
+pub fn stream(seed: u64, stream: u64) -> ChaCha8Rng {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(stream);
     rng
@@ -174,6 +179,7 @@ impl Simulation {
             path: (!waterway.is_uniform_straight()).then(|| std::sync::Arc::new(waterway.clone())),
             reach_factor,
             holds: Vec::new(),
+            crossing_areas: Vec::new(),
         };
         let grid = if waterway.is_uniform_straight() {
             Grid::new(
@@ -311,6 +317,13 @@ impl Simulation {
     pub fn set_holds(&mut self, holds: &[Hold]) {
         self.motion.holds.clear();
         self.motion.holds.extend_from_slice(holds);
+    }
+
+    /// The areas of the ferries crossing the fairway now, in this stream's
+    /// frame, which its bows keep out of until the next call.
+    pub fn set_crossing_areas(&mut self, areas: &[CrosswiseArea]) {
+        self.motion.crossing_areas.clear();
+        self.motion.crossing_areas.extend_from_slice(areas);
     }
 
     /// The moves of the last step: every ship present at its start, front

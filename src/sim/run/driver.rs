@@ -15,6 +15,7 @@ use crate::sim::measure::ships::{GateCrossing, ShipRecord};
 use crate::sim::replay::ReplayFrame;
 
 use super::alternation::{Alternation, OneWaySummary, Turn};
+use super::crossing::{FerryLine, FerryRecord};
 use super::finish::{finish, stall_warning};
 use super::summary::RunSummary;
 use super::two_way::both_directions;
@@ -35,6 +36,9 @@ pub struct RunOutput {
     /// Every turn of every one-way section, section by section (for the
     /// replay).
     pub turns: Vec<Turn>,
+    /// Every ferry's crossing, crossing by crossing, in order of departure
+    /// (`crossings.csv`).
+    pub ferry_crossings: Vec<FerryRecord>,
     /// Relative positions sampled in the window.
     pub relative_positions: Vec<RelativePosition>,
     /// Ships in the fairway at the end, front to back (on a two-way
@@ -108,10 +112,53 @@ pub fn run_with_replay(
             progress(step + 1, steps);
         }
     }
-    (
-        run_finished(scenario, world, steps, started, progress),
-        frames,
-    )
+    let baseline = (!scenario.crossings.is_empty()).then(|| without_crossings(scenario));
+    let ferries = std::mem::take(&mut world.ferries);
+    let mut out = run_finished(scenario, world, steps, started, progress);
+    with_ferries(scenario, &mut out, &ferries, baseline);
+    (out, frames)
+}
+
+/// The main flow of `scenario` run again without its crossings, ships/h,
+/// and whether it was saturated: the same ships, so that what the
+/// crossings cost is their difference.
+fn without_crossings(scenario: &Scenario) -> (f64, bool) {
+    let plain = Scenario {
+        crossings: Vec::new(),
+        ..scenario.clone()
+    };
+    let s = run(&plain, &mut |_, _| {}).summary;
+    (s.flow_ships_per_h, s.saturated)
+}
+
+/// `out` with the ferries' records and summaries, the main flow beside
+/// eq. G3 from `baseline` (the flow without the crossings, and whether it
+/// was saturated: eq. G3 is a capacity).
+fn with_ferries(
+    scenario: &Scenario,
+    out: &mut RunOutput,
+    ferries: &[FerryLine],
+    baseline: Option<(f64, bool)>,
+) {
+    let saturated_per_h = scenario.theory.strip.ships_per_h;
+    for f in ferries {
+        out.ferry_crossings.extend_from_slice(f.records());
+        let mut summary = f.summary(saturated_per_h);
+        if let Some((without_per_h, saturated)) = baseline {
+            summary.main_flow_without_ships_per_h = Some(without_per_h);
+            if saturated && summary.priority == crate::scenario::CrossingPriority::StandOn {
+                summary.theory_main_flow_ships_per_h = f.flow_left_per_h(without_per_h, &summary);
+            }
+        }
+        if summary.intrusions > 0 {
+            out.summary.warnings.push(format!(
+                "crossing at {:.0} m: {} intrusions between ferries and main ships",
+                summary.chainage_m, summary.intrusions
+            ));
+        }
+        out.summary.intrusions += summary.intrusions;
+        out.summary.ferries.push(summary);
+    }
 }
 
 /// The output of the finished `world` of `scenario`.

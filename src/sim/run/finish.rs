@@ -389,6 +389,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         bottleneck: bottleneck(sim, &sections, run_end_s),
         meetings: meeting_summary(&[], counted(scenario, &waterway_sections), &[]),
         one_way: Vec::new(),
+        ferries: Vec::new(),
         overtakings: overtaking_summary(
             sim.overtakings(),
             counted(scenario, &waterway_sections),
@@ -419,6 +420,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         crossings: sim.crossings().to_vec(),
         encounters: sim.overtakings().to_vec(),
         turns: Vec::new(),
+        ferry_crossings: Vec::new(),
         relative_positions: sim.relative_positions().to_vec(),
         final_ships: sim.ships().to_vec(),
         ships: sim.records().to_vec(),

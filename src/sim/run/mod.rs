@@ -2,6 +2,7 @@
 //! every measured capacity is reported next to its theory.
 
 mod alternation;
+pub mod crossing;
 mod driver;
 mod finish;
 mod summary;

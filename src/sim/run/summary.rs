@@ -182,6 +182,11 @@ pub struct RunSummary {
     /// Each one-way section's turns, flows and delays (`docs/simulator.md`
     /// §7.8), beside eq. A1 and A2; empty without one.
     pub one_way: Vec<super::alternation::OneWaySummary>,
+    /// Each crossing's ferries (`docs/simulator.md` §7.9): waits beside
+    /// eq. G1 and G2, the line's closures, the main flow beside eq. G3;
+    /// empty (and left out) without one.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub ferries: Vec<super::crossing::FerrySummary>,
     /// The autopilot in the bends and the plane rule's cut-backs, under the
     /// Nomoto dynamics on a fairway that bends (null otherwise).
     pub steering_in_bends: Option<BendSteering>,

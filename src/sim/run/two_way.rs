@@ -158,6 +158,7 @@ pub(super) fn both_directions(
         meetings,
         overtakings,
         one_way,
+        ferries: Vec::new(),
         steering_in_bends: BendSteering::both(d.steering_in_bends, u.steering_in_bends),
         sections: d
             .sections
@@ -187,6 +188,7 @@ pub(super) fn both_directions(
         crossings: merged,
         encounters,
         turns: Vec::new(),
+        ferry_crossings: Vec::new(),
         relative_positions,
         final_ships: Vec::new(),
         ships: Vec::new(),

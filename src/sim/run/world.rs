@@ -3,7 +3,9 @@
 //! together, so that rules between the streams apply: the meetings of
 //! opposing bows are found after each step, and each one-way section's
 //! controller holds the direction that does not have it before each step
-//! and is brought up to date after it.
+//! and is brought up to date after it; each crossing's ferries keep main
+//! bows out of their areas during the step (a `stand_on` crossing's closed
+//! line is a hold too), and leave and move after it.
 
 use crate::scenario::{Direction, Scenario};
 use crate::sim::engine::Simulation;
@@ -12,6 +14,8 @@ use crate::sim::measure::encounters::{self, Encounter, StepPath};
 use crate::sim::replay::{ReplayFrame, ReplayShip};
 
 use super::alternation::Alternation;
+use super::crossing::FerryLine;
+use crate::blocking::rule::CrosswiseArea;
 
 /// The streams of one run and what lies between them.
 pub(super) struct World {
@@ -23,12 +27,16 @@ pub(super) struct World {
     pub(super) sections: Vec<Alternation>,
     /// Every meeting so far, in the fairway's frame.
     pub(super) meetings: Vec<Encounter>,
+    /// The crossings' ferries.
+    pub(super) ferries: Vec<FerryLine>,
     length_m: f64,
     dt_s: f64,
     /// Scratch: the up stream's paths of a step, mirrored.
     up_paths: Vec<StepPath>,
     /// Scratch: the lines a stream is held at.
     holds: Vec<Hold>,
+    /// Scratch: the ferries' areas in a stream's frame.
+    areas: Vec<CrosswiseArea>,
 }
 
 impl World {
@@ -46,10 +54,14 @@ impl World {
                 .map(|s| Alternation::new(*s, length_m, scenario.measure.stall_after_s))
                 .collect(),
             meetings: Vec::new(),
+            ferries: (0..scenario.crossings.len())
+                .map(|k| FerryLine::new(scenario, k))
+                .collect(),
             length_m,
             dt_s: scenario.time.dt_s,
             up_paths: Vec::new(),
             holds: Vec::new(),
+            areas: Vec::new(),
         }
     }
 
@@ -62,16 +74,29 @@ impl World {
     /// streams moved, then the meetings found and the sections' controllers
     /// brought up to date.
     pub(super) fn step(&mut self) {
-        if !self.sections.is_empty() {
+        if !self.sections.is_empty() || !self.ferries.is_empty() {
             for (side, sim) in self.streams.iter_mut().enumerate() {
                 self.holds.clear();
                 self.holds
                     .extend(self.sections.iter().filter_map(|a| a.hold(side)));
+                self.holds
+                    .extend(self.ferries.iter().filter_map(|f| f.hold(side)));
                 sim.set_holds(&self.holds);
+                self.areas.clear();
+                let waterway = &sim.scenario().waterway;
+                self.areas
+                    .extend(self.ferries.iter().filter_map(|f| f.area(side, waterway)));
+                sim.set_crossing_areas(&self.areas);
             }
         }
         for sim in &mut self.streams {
             sim.step();
+        }
+        if !self.ferries.is_empty() {
+            let t1_s = self.streams[0].time_s();
+            for f in &mut self.ferries {
+                f.after_step(t1_s - self.dt_s, t1_s, &self.streams);
+            }
         }
         if let [down, up] = self.streams.as_slice() {
             let t0_s = down.time_s() - self.dt_s;
@@ -96,8 +121,11 @@ impl World {
         }
     }
 
-    /// Every ship present now, each stream's in the plane, for the replay.
+    /// Every ship present now, each stream's in the plane, and the ferries
+    /// crossing, for the replay.
     pub(super) fn frame(&self) -> ReplayFrame {
+        let waterway = &self.directions[0].1.waterway;
+        let ferries = self.ferries.iter().filter_map(|f| f.replay_ship(waterway));
         ReplayFrame {
             t_s: self.time_s(),
             ships: self
@@ -111,6 +139,7 @@ impl World {
                         .iter()
                         .map(move |s| ReplayShip::of(s, d as u8, waterway))
                 })
+                .chain(ferries)
                 .collect(),
         }
     }

@@ -5,7 +5,7 @@ pub(crate) fn metrics() -> RunMetrics {
     let text = "0,7,25,250,2.256,201.4,110.8,148.5,297,24.2,0.71,38.3,0.854,8.37,1.0,true,\
                     446,398,48,0,0,0,201.9,146.3,278.8,153.9,2,0.957,188.6,153.9,2,0.735,0.965,\
                     0.965,0.892,10800,400000,0,1,50,0.325,2.5,2.1,9.5,0.03,0.851,false,\
-                    0,0,97.1,0.5,0.52,87.1,89.8,1754";
+                    0,0,97.1,0.5,0.52,87.1,89.8,1754,35.2,104.6,24.7,33.1,28.4";
     csv::StringRecord::from(text.split(',').collect::<Vec<_>>())
         .deserialize(None)
         .unwrap()
@@ -36,7 +36,9 @@ fn records_round_trip_with_display_numbers() {
     // Display, not an exponent, and 25 rather than 25.0.
     assert!(text.contains(",0.0000001,50,"), "{text}");
     assert!(
-        text.ends_with(",9.5,0.03,0.851,false,0,0,97.1,0.5,0.52,87.1,89.8,1754\n"),
+        text.ends_with(
+            ",9.5,0.03,0.851,false,0,0,97.1,0.5,0.52,87.1,89.8,1754,35.2,104.6,24.7,33.1,28.4\n"
+        ),
         "{text}"
     );
     assert!(text.contains("\n3,1,earliest,0,7,25,250,"), "{text}");

@@ -42,6 +42,7 @@ pub(crate) fn params(lateral_speed_mps: f64) -> MotionParams {
         path: None,
         reach_factor: 1.0,
         holds: Vec::new(),
+        crossing_areas: Vec::new(),
     }
 }
 
