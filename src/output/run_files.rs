@@ -214,9 +214,9 @@ pub fn run_files(
         (
             "snapshot.svg",
             if out.directions.is_empty() {
-                render_snapshot(scenario, &out.final_ships, x0_m, x1_m)
+                render_snapshot(scenario, &out.final_ships, &out.final_ferries, x0_m, x1_m)
             } else {
-                render_two_way_snapshot(scenario, &out.directions, x0_m, x1_m)
+                render_two_way_snapshot(scenario, &out.directions, &out.final_ferries, x0_m, x1_m)
             }
             .into_bytes(),
         ),

@@ -8,6 +8,7 @@ use crate::fleet::ship::Ship;
 use crate::geometry::banks::Banks;
 use crate::geometry::waterway::Waterway;
 use crate::scenario::{Direction, Scenario};
+use crate::sim::replay::ReplayShip;
 use crate::sim::run::DirectionOutput;
 
 /// Picture width, px.
@@ -34,13 +35,38 @@ fn svg_open(height_px: f64) -> String {
     svg
 }
 
-/// An SVG of the stretch `[x0_m, x1_m]` of the fairway; on a fairway that
-/// bends or narrows, the whole of it in the plane ([`render_waterway`]).
-pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64) -> String {
+/// An SVG of the stretch `[x0_m, x1_m]` of the fairway, with the
+/// `ferries` crossing it (in the plane, as the replay has them); on a
+/// fairway that bends or narrows, the whole of it in the plane
+/// ([`render_waterway`]).
+pub fn render_snapshot(
+    scenario: &Scenario,
+    ships: &[Ship],
+    ferries: &[ReplayShip],
+    x0_m: f64,
+    x1_m: f64,
+) -> String {
     if !scenario.waterway.is_uniform_straight() {
-        return render_waterway(scenario, &[(&scenario.waterway, ships)]);
+        return render_waterway(scenario, &[(&scenario.waterway, ships)], ferries);
     }
-    render_window(scenario, &[(Direction::Down, ships)], x0_m, x1_m)
+    render_window(scenario, &[(Direction::Down, ships)], ferries, x0_m, x1_m)
+}
+
+/// A crossing ferry drawn at its bow `(bx, by)` px, heading `heading_rad`
+/// in the plane, `scale` px/m: its half ellipse and hull, in green.
+fn ferry_svg(ferry: &ReplayShip, (bx, by): (f64, f64), scale: f64) -> String {
+    // SVG turns clockwise with y down: the plane's heading, negated.
+    let deg = -ferry.heading_rad.to_degrees();
+    let (rx, ry) = (ferry.r_m * scale, ferry.s_m * scale);
+    format!(
+        r##"<g transform="translate({bx:.1} {by:.1}) rotate({deg:.2})"><path d="M 0 {:.1} A {rx:.1} {ry:.1} 0 0 0 0 {:.1} Z" fill="#58d68d" fill-opacity="0.25" stroke="#1e8449" stroke-width="0.8"/><rect x="{:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#1e8449"/></g>"##,
+        -ry,
+        ry,
+        -ferry.loa_m * scale,
+        -ferry.breadth_m * scale / 2.0,
+        (ferry.loa_m * scale).max(1.0),
+        (ferry.breadth_m * scale).max(1.0)
+    )
 }
 
 /// The snapshot of a two-way run: both directions' ships, each half's
@@ -48,6 +74,7 @@ pub fn render_snapshot(scenario: &Scenario, ships: &[Ship], x0_m: f64, x1_m: f64
 pub fn render_two_way_snapshot(
     scenario: &Scenario,
     parts: &[DirectionOutput],
+    ferries: &[ReplayShip],
     x0_m: f64,
     x1_m: f64,
 ) -> String {
@@ -56,13 +83,13 @@ pub fn render_two_way_snapshot(
             .iter()
             .map(|p| (&p.scenario.waterway, p.final_ships.as_slice()))
             .collect();
-        return render_waterway(scenario, &groups);
+        return render_waterway(scenario, &groups, ferries);
     }
     let groups: Vec<(Direction, &[Ship])> = parts
         .iter()
         .map(|p| (p.direction, p.final_ships.as_slice()))
         .collect();
-    render_window(scenario, &groups, x0_m, x1_m)
+    render_window(scenario, &groups, ferries, x0_m, x1_m)
 }
 
 /// The stretch `[x0_m, x1_m]` of a straight fairway of one width, with
@@ -71,6 +98,7 @@ pub fn render_two_way_snapshot(
 fn render_window(
     scenario: &Scenario,
     groups: &[(Direction, &[Ship])],
+    ferries: &[ReplayShip],
     x0_m: f64,
     x1_m: f64,
 ) -> String {
@@ -166,19 +194,37 @@ fn render_window(
             );
         }
     }
+    // A ferry's plane offset is from the centreline; y from the starboard bank.
+    for ferry in ferries
+        .iter()
+        .filter(|f| (x0_m..=x1_m).contains(&f.xy_m[0]))
+    {
+        let bow = (px(ferry.xy_m[0]), py(ferry.xy_m[1] + width_m / 2.0));
+        let _ = writeln!(svg, "{}", ferry_svg(ferry, bow, scale));
+    }
     let _ = writeln!(
         svg,
-        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: x = {:.0}–{:.0} m of {:.0} m, width {:.0} m; blocking half-ellipses in orange, hulls in blue, gate in red, bank clearance dashed{}</text>"##,
+        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: x = {:.0}–{:.0} m of {:.0} m, width {:.0} m; blocking half-ellipses in orange, hulls in blue, gate in red, bank clearance dashed{}{}</text>"##,
         height_px - 8.0,
         scenario.name,
         x0_m,
         x1_m,
         scenario.fairway.length_m,
         width_m,
-        two_way_caption(scenario)
+        two_way_caption(scenario),
+        ferry_caption(ferries)
     );
     svg.push_str("</svg>\n");
     svg
+}
+
+/// The caption's note on the ferries crossing (empty without one).
+fn ferry_caption(ferries: &[ReplayShip]) -> &'static str {
+    if ferries.is_empty() {
+        ""
+    } else {
+        "; a crossing ferry and its area in green"
+    }
 }
 
 /// The caption's note on a two-way fairway (empty on a one-way one).
@@ -205,7 +251,11 @@ pub fn snapshot_window_m(scenario: &Scenario) -> (f64, f64) {
 /// the water between the banks, the centreline, each ship's band at the
 /// reference clearance, hulls and areas turned to their headings, and the
 /// gates across the fairway.
-pub fn render_waterway(scenario: &Scenario, groups: &[(&Waterway, &[Ship])]) -> String {
+pub fn render_waterway(
+    scenario: &Scenario,
+    groups: &[(&Waterway, &[Ship])],
+    ferries: &[ReplayShip],
+) -> String {
     let waterway = &scenario.waterway;
     let banks = Banks::new(waterway.centreline(), waterway.width());
     let all = banks.port_m.iter().chain(&banks.starboard_m);
@@ -323,16 +373,20 @@ pub fn render_waterway(scenario: &Scenario, groups: &[(&Waterway, &[Ship])]) -> 
             (ship.breadth_m * scale).max(1.0)
         );
     }
+    for ferry in ferries {
+        let _ = writeln!(svg, "{}", ferry_svg(ferry, px(ferry.xy_m), scale));
+    }
     let w = waterway.width();
     let _ = writeln!(
         svg,
-        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: {:.0} m along the centreline, {:.0}–{:.0} m wide, north up; blocking half-ellipses in orange, hulls in blue, gates in red, centreline and reference clearance dashed{}</text>"##,
+        r##"<text x="{MARGIN_PX:.0}" y="{:.0}" font-family="sans-serif" font-size="13" fill="#2c3e50">{}: {:.0} m along the centreline, {:.0}–{:.0} m wide, north up; blocking half-ellipses in orange, hulls in blue, gates in red, centreline and reference clearance dashed{}{}</text>"##,
         height_px - 8.0,
         scenario.name,
         waterway.length_m(),
         w.narrowest().1,
         w.max_m(),
-        two_way_caption(scenario)
+        two_way_caption(scenario),
+        ferry_caption(ferries)
     );
     svg.push_str("</svg>\n");
     svg

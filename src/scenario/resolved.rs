@@ -368,13 +368,14 @@ impl Scenario {
     }
 
     /// The down direction's water on a two-way fairway: its starboard
-    /// half, and the whole width on every one-lane one-way section
+    /// half, and under the kinematic dynamics (whose ships merge) the whole
+    /// width on every one-lane one-way section
     /// ([`OneWaySection::is_one_lane`]).
     pub fn down_half(&self) -> Waterway {
         let one_lane: Vec<[f64; 2]> = self
             .one_way
             .iter()
-            .filter(|s| s.is_one_lane())
+            .filter(|s| s.is_one_lane() && self.dynamics == Dynamics::Kinematic)
             .map(|s| [s.from_m, s.to_m])
             .collect();
         self.waterway

@@ -177,7 +177,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 10, ..ProptestConfig::default() })]
 
     /// Wherever the crossing lies, one way or two, whatever the ferry,
-    /// its priority, its bank and the traffic: no intrusion between ferries
+    /// its priority, its bank, the traffic and the dynamics: no intrusion between ferries
     /// and main ships, every ship inside its banks, ships conserved.
     #[test]
     fn ferries_keep_the_rule_and_the_banks(
@@ -190,6 +190,7 @@ proptest! {
         ships_per_h in 10.0f64..120.0,
         lateral in proptest::bool::ANY,
         from in 0usize..3,
+        nomoto in proptest::bool::ANY,
     ) {
         let text = format!(
             r#"name = "crossing-prop"
@@ -219,6 +220,7 @@ ships_per_h = {ships_per_h}
 
 [behaviour]
 lateral_speed_mps = {}
+dynamics = "{}"
 
 [time]
 dt_s = 1.0
@@ -229,6 +231,7 @@ measure_h = 0.8
             ["port", "starboard", "alternate"][from],
             if stand_on { "stand_on" } else { "give_way" },
             if lateral { 0.5 } else { 0.0 },
+            if nomoto { "nomoto" } else { "kinematic" },
         );
         let scenario = match parse("prop", &text) {
             Ok(s) => s,
@@ -283,12 +286,6 @@ fn bad_crossings_are_refused_by_key() {
             "",
         ),
         (
-            "chainage_m = 2500.0\nlpp_m = 30.0\nspeed_kn = 10.0\nheadway_s = 900.0\n",
-            "behaviour.dynamics=\"nomoto\"",
-            "traffic.crossing",
-            "kinematic",
-        ),
-        (
             "chainage_m = 2500.0\nlpp_m = 30.0\nspeed_kn = 10.0\nfile = \"nowhere.csv\"\n",
             "",
             "traffic.crossing.file",
@@ -333,4 +330,66 @@ fn a_timetable_beside_the_scenario_sets_the_departures() {
     std::fs::write(dir.path().join("ferries.csv"), "t_s\n4000\n3000\n").unwrap();
     let e = fairway::scenario::load::load(Some(&path), &[]).unwrap_err();
     assert!(e.to_string().contains("ferries.csv:3"), "{e}");
+}
+
+#[test]
+fn a_wind_widens_the_ferrys_area_on_its_course_across() {
+    let crossing = "chainage_m = 2500.0\nlpp_m = 30.0\nspeed_kn = 10.0\nheadway_s = 900.0\n";
+    let wind = |from_deg: f64| {
+        keihin_with(
+            crossing,
+            &[&format!(
+                "wind={{speed_mps=15.0,from_deg={from_deg},ship_type=\"cargo-midship-loaded\",method=\"ueda-absmax\"}}"
+            )],
+        )
+    };
+    let calm = keihin_with(crossing, &[]);
+    let s_m = |s: &Scenario| {
+        fairway::scenario::resolve::ferry_dimensions(&s.crossings[0], s)
+            .0
+            .s_m
+    };
+    // Across the fairway the wind is ahead or astern of the ferry: no drift.
+    assert_eq!(s_m(&wind(90.0)), s_m(&calm));
+    // Along it, on the ferry's beam: its swept width less its breadth.
+    let along = wind(0.0);
+    let beam = fairway::model::wind::drift::SteadyWind {
+        from_deg: 90.0,
+        ..along.wind.unwrap()
+    };
+    let hull = fairway::fleet::particulars::ShipParticulars::median(30.0).hull();
+    let extra_m = fairway::model::wind::drift::wind_effect(&beam, &hull, 10.0 * 1852.0 / 3600.0)
+        .extra_width_m;
+    assert!(extra_m > 0.1, "{extra_m}");
+    assert!((s_m(&along) - (s_m(&calm) + extra_m)).abs() < 1e-9);
+}
+
+#[test]
+fn the_snapshot_shows_a_ferry_crossing_at_the_end() {
+    // Ferries leave every 15 minutes and cross in 55 s: the run ends some
+    // 20 s into the crossing that left at 9 900 s.
+    let s = keihin_with(
+        "chainage_m = 2500.0\nlpp_m = 30.0\nspeed_kn = 10.0\nheadway_s = 900.0\npriority = \"stand_on\"\nfrom = \"starboard\"\n",
+        &["time.measure_h=1.7556"],
+    );
+    let out = run(&s, &mut |_, _| {});
+    assert_eq!(out.final_ferries.len(), 1);
+    let f = out.final_ferries[0];
+    // From the starboard bank (125 m to starboard of the centreline) at
+    // 10 kn, a step at its departure's step end and one at every one after.
+    let end_s = s.steps() as f64 * s.time.dt_s;
+    let n_m = -125.0 + 10.0 * 1852.0 / 3600.0 * (end_s - 9900.0 + 1.0);
+    assert!((f.xy_m[0] - 2500.0).abs() < 1e-9);
+    assert!((f.xy_m[1] - n_m).abs() < 1e-9, "{:?} against {n_m}", f.xy_m);
+    assert!((f.heading_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    let (x0_m, x1_m) = fairway::report::snapshot_svg::snapshot_window_m(&s);
+    let svg = fairway::report::snapshot_svg::render_snapshot(
+        &s,
+        &out.final_ships,
+        &out.final_ferries,
+        x0_m,
+        x1_m,
+    );
+    assert_eq!(svg.matches("fill=\"#58d68d\"").count(), 1);
+    assert!(svg.contains("a crossing ferry and its area in green"));
 }

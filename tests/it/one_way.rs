@@ -148,6 +148,9 @@ fn a_stretch_too_narrow_for_two_halves_is_refused_unless_it_is_one_way() {
     let e = narrow_canal(100.0, &[]).unwrap_err();
     assert_eq!(e.key, "fairway.width_profile", "{e}");
     assert!(e.message.contains("below a single lane"), "{e}");
+    // The Nomoto dynamics have no merging: their ships keep their halves.
+    let e = narrow_canal(150.0, &["behaviour.dynamics=\"nomoto\""]).unwrap_err();
+    assert!(e.message.contains("under the Nomoto dynamics"), "{e}");
     // Ships must be back in their halves at the stretch's ends.
     let e = narrow_canal(150.0, &["traffic.one_way.0.from_m=3400.0"]).unwrap_err();
     assert!(e.message.contains("back in their half"), "{e}");
@@ -213,7 +216,9 @@ proptest! {
 
     /// Wherever the section lies, however long the greens, under either
     /// controller, with small ships let through or with the section
-    /// narrower than two halves: no two opposing ships
+    /// narrower than two halves, under either dynamics (the Nomoto ships
+    /// brake for the line they are held at, or, too near to stop, sail on
+    /// past it into the clearance): no two opposing ships
     /// of the length it holds are ever in it at once, and the rule holds.
     #[test]
     fn opposing_ships_are_never_in_a_one_way_section_at_once(
@@ -223,6 +228,7 @@ proptest! {
         demand in proptest::bool::ANY,
         mixed in proptest::bool::ANY,
         narrow_m in proptest::option::of(115.0f64..400.0),
+        nomoto in proptest::bool::ANY,
     ) {
         let controller = if demand {
             format!("controller=\"demand\",min_green_s={green_s},max_green_s={}", 2.0 * green_s)
@@ -238,9 +244,12 @@ proptest! {
         if mixed {
             with.push("fleet.length={kind=\"lambda_uniform\",lambda_min=1.2,lambda_max=1.6}");
         }
+        if nomoto {
+            with.push("behaviour.dynamics=\"nomoto\"");
+        }
         // Narrowed inside the section (below 221.6 m, narrower than two
         // halves), where every ship takes turns.
-        let scenario = match narrow_m.filter(|_| !mixed) {
+        let scenario = match narrow_m.filter(|_| !mixed && !nomoto) {
             Some(w) => {
                 let text = narrowed_text(from_m, from_m + length_m, w);
                 let with: Vec<String> = with.iter().map(|s| s.to_string()).collect();
@@ -293,11 +302,6 @@ fn bad_one_way_sections_are_refused_by_key() {
             "traffic.one_way.0.green_s=1.0",
             "traffic.one_way.green_s",
             "10",
-        ),
-        (
-            "behaviour.dynamics=\"nomoto\"",
-            "traffic.one_way",
-            "kinematic",
         ),
         (
             "traffic.up_demand_ratio=0.5",

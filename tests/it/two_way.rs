@@ -313,8 +313,13 @@ fn the_two_way_snapshot_draws_both_directions_and_the_divider() {
     ));
     let out = run_of(&whole);
     let (x0_m, x1_m) = fairway::report::snapshot_svg::snapshot_window_m(&whole);
-    let svg =
-        fairway::report::snapshot_svg::render_two_way_snapshot(&whole, &out.directions, x0_m, x1_m);
+    let svg = fairway::report::snapshot_svg::render_two_way_snapshot(
+        &whole,
+        &out.directions,
+        &[],
+        x0_m,
+        x1_m,
+    );
     // The divider zone: two dotted lines 30 m either side of the centre.
     assert_eq!(svg.matches(r##"stroke="#8e44ad""##).count(), 2, "{svg}");
     // Areas open behind each bow: to −x going down (sweep 0), to +x going up.

@@ -531,7 +531,7 @@ fn the_snapshot_draws_the_curved_fairway() {
     for _ in 0..2500 {
         sim.step();
     }
-    let svg = fairway::report::snapshot_svg::render_snapshot(&s, sim.ships(), 0.0, 1.0);
+    let svg = fairway::report::snapshot_svg::render_snapshot(&s, sim.ships(), &[], 0.0, 1.0);
     assert_eq!(svg.matches("<g transform=").count(), sim.ships().len());
     assert_eq!(
         svg.matches("<polyline").count(),

@@ -268,6 +268,12 @@ pub(super) fn check_two_way(
             .iter()
             .find(|s| s.from_m <= narrow_at_m && narrow_at_m <= s.to_m);
         let remedy = match one_way {
+            Some(s) if scenario.dynamics == Dynamics::Nomoto => format!(
+                ": under the Nomoto dynamics, which have no merging, each direction keeps its \
+                 half in the one-way section from {} m to {} m too; use behaviour.dynamics = \
+                 \"kinematic\" to sail it over its whole width",
+                s.from_m, s.to_m
+            ),
             Some(s) if !s.is_one_lane() => format!(
                 ": the one-way section from {} m to {} m sets min_lpp_m = {} m, so smaller ships \
                  meet there and each direction keeps its half; without min_lpp_m every ship \
@@ -500,15 +506,6 @@ pub(super) fn check_one_way(
     let Some(list) = &file.traffic.one_way else {
         return Ok(());
     };
-    if scenario.dynamics == Dynamics::Nomoto {
-        return Err(ctx.err(
-            list.span(),
-            "traffic.one_way",
-            "one-way sections run under the kinematic dynamics only for now: ships under the \
-             Nomoto dynamics do not yet brake for a section held by the other direction; use \
-             behaviour.dynamics = \"kinematic\"",
-        ));
-    }
     if scenario.time.initial == InitialState::Lattice {
         return Err(ctx.err(
             list.span(),

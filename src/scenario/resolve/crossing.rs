@@ -8,7 +8,7 @@ use toml::Spanned;
 use crate::model::domain;
 use crate::model::traffic::blocking::BlockingArea;
 use crate::scenario::file::{CrossingFile, ScenarioFile};
-use crate::scenario::{Crossing, CrossingPriority, Dynamics, FerrySchedule, FerrySide, Scenario};
+use crate::scenario::{Crossing, CrossingPriority, FerrySchedule, FerrySide, Scenario};
 
 use super::Ctx;
 use crate::scenario::ScenarioError;
@@ -146,10 +146,28 @@ fn timetable(shown: &str, bytes: &[u8]) -> Result<Vec<f64>, String> {
 }
 
 /// The ferry's blocking area (eq. 5, 6 at its length and speed, as every
-/// ship's), its LOA and breadth (Table 2 and 3 medians), m.
+/// ship's; in a wind widened by its swept width as every ship's is, on the
+/// worse of its two courses across), its LOA and breadth (Table 2 and 3
+/// medians), m.
 pub fn ferry_dimensions(c: &Crossing, scenario: &Scenario) -> (BlockingArea, f64, f64) {
-    let area = BlockingArea::new(c.lpp_m, c.speed_kn, &scenario.blocking);
+    let mut area = BlockingArea::new(c.lpp_m, c.speed_kn, &scenario.blocking);
     let ship = crate::fleet::particulars::ShipParticulars::median(c.lpp_m);
+    if let Some(wind) = scenario.wind {
+        let speed_mps = crate::model::units::kn_to_mps(c.speed_kn);
+        // The wind's direction off the ferry's course, heading to port or
+        // to starboard of the fairway's axis.
+        area.s_m += [-90.0, 90.0]
+            .map(|turn_deg| {
+                let across = crate::model::wind::drift::SteadyWind {
+                    from_deg: (wind.from_deg - turn_deg + 540.0).rem_euclid(360.0) - 180.0,
+                    ..wind
+                };
+                crate::model::wind::drift::wind_effect(&across, &ship.hull(), speed_mps)
+                    .extra_width_m
+            })
+            .into_iter()
+            .fold(0.0, f64::max);
+    }
     (area, ship.loa_m, ship.breadth_m)
 }
 
@@ -166,14 +184,6 @@ pub(super) fn check_crossings(
     let Some(list) = &file.traffic.crossing else {
         return Ok(());
     };
-    if scenario.dynamics == Dynamics::Nomoto {
-        return Err(ctx.err(
-            list.span(),
-            "traffic.crossing",
-            "crossings run under the kinematic dynamics only for now: ships under the Nomoto \
-             dynamics do not yet brake for a ferry; use behaviour.dynamics = \"kinematic\"",
-        ));
-    }
     let (max_r_m, _, _) = scenario.factory().extremes();
     let length_m = scenario.fairway.length_m;
     for (c, w) in scenario.crossings.iter().zip(list.get_ref()) {

@@ -96,7 +96,53 @@ pub fn safe_speed_ahead_mps(
             }
         },
     );
+    if !p.holds.is_empty() || !p.crossing_areas.is_empty() {
+        safe = safe.min(held_speed_mps(me, p, mine));
+    }
     (!past).then_some(safe)
+}
+
+/// The largest speed `me`, anywhere in `mine`, may hold over this step and
+/// still stop, braking from the next, behind the lines it is held at and
+/// the crossing ferries' areas (edges that stand still along the fairway).
+/// A line it can no longer stop for does not hold it: it sails on past it
+/// (as through an amber light), and the line's controller sees it there.
+#[cold]
+#[inline(never)]
+fn held_speed_mps(me: &Ship, p: &MotionParams, mine: &Reach) -> f64 {
+    let stop_behind = |edge_m: f64| {
+        let q = Pursuit {
+            gap_m: edge_m - me.x_m,
+            leader_speed_mps: 0.0,
+            leader_decel_mps2: me.steering.decel_mps2,
+            decel_mps2: me.steering.decel_mps2,
+            dt_s: p.dt_s,
+        };
+        let slowest = (me.speed_mps - me.steering.decel_mps2 * p.dt_s).max(0.0);
+        let u = q.no_overrun_mps();
+        // Too near to stop for: not held by it.
+        if q.gap_m < 0.0 || u < slowest {
+            f64::INFINITY
+        } else {
+            u
+        }
+    };
+    let mut safe = f64::INFINITY;
+    for h in &p.holds {
+        if me.x_m <= h.line_m && me.lpp_m >= h.min_lpp_m {
+            safe = safe.min(stop_behind(h.line_m));
+        }
+    }
+    for a in &p.crossing_areas {
+        let edge_m = [mine.lo_m, me.y_m, mine.hi_m]
+            .map(|y_m| a.max_bow_x_m(me.x_m, y_m, me.s_m))
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
+        if edge_m.is_finite() {
+            safe = safe.min(stop_behind(edge_m));
+        }
+    }
+    safe
 }
 
 /// Whether every ship behind `moved` (ship `idx` after its step, not yet

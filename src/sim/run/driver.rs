@@ -39,6 +39,8 @@ pub struct RunOutput {
     /// Every ferry's crossing, crossing by crossing, in order of departure
     /// (`crossings.csv`).
     pub ferry_crossings: Vec<FerryRecord>,
+    /// The ferries crossing at the end, in the plane (for the snapshot).
+    pub final_ferries: Vec<crate::sim::replay::ReplayShip>,
     /// Relative positions sampled in the window.
     pub relative_positions: Vec<RelativePosition>,
     /// Ships in the fairway at the end, front to back (on a two-way
@@ -113,9 +115,15 @@ pub fn run_with_replay(
         }
     }
     let baseline = (!scenario.crossings.is_empty()).then(|| without_crossings(scenario));
+    let final_ferries: Vec<_> = world
+        .ferries
+        .iter()
+        .filter_map(|f| f.replay_ship(&world.directions[0].1.waterway))
+        .collect();
     let ferries = std::mem::take(&mut world.ferries);
     let mut out = run_finished(scenario, world, steps, started, progress);
     with_ferries(scenario, &mut out, &ferries, baseline);
+    out.final_ferries = final_ferries;
     (out, frames)
 }
 

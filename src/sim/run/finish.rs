@@ -421,6 +421,7 @@ pub(super) fn finish(sim: &Simulation, direction: Direction, steps: u64, wall_s:
         encounters: sim.overtakings().to_vec(),
         turns: Vec::new(),
         ferry_crossings: Vec::new(),
+        final_ferries: Vec::new(),
         relative_positions: sim.relative_positions().to_vec(),
         final_ships: sim.ships().to_vec(),
         ships: sim.records().to_vec(),

@@ -189,6 +189,7 @@ pub(super) fn both_directions(
         encounters,
         turns: Vec::new(),
         ferry_crossings: Vec::new(),
+        final_ferries: Vec::new(),
         relative_positions,
         final_ships: Vec::new(),
         ships: Vec::new(),
