@@ -163,7 +163,11 @@ impl Waterway {
 
     /// The divider's offset that binds on `[from_m, to_m]`: none without a
     /// divider or inside a whole-width stretch.
+    #[inline]
     fn divider_on_m(&self, from_m: f64, to_m: f64) -> Option<f64> {
+        if self.whole_width_m.is_empty() {
+            return self.divider_m;
+        }
         self.divider_m
             .filter(|_| !self.is_whole_width(from_m, to_m))
     }
@@ -326,10 +330,19 @@ impl Waterway {
     /// one-way stretch holds none of the half before it), the band is the
     /// part of the one before nearest the one past, as wide as that one: the
     /// ship sails there, to shift across once it may, and looks no further.
+    #[inline]
     pub fn band_ahead_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
         if self.whole_width_m.is_empty() {
             return self.band_y_m(from_m, to_m, clearance_m);
         }
+        self.band_across_ends_y_m(from_m, to_m, clearance_m)
+    }
+
+    /// [`Waterway::band_ahead_y_m`] across the ends of whole-width
+    /// stretches. Out of line: most waterways have none.
+    #[cold]
+    #[inline(never)]
+    fn band_across_ends_y_m(&self, from_m: f64, to_m: f64, clearance_m: f64) -> (f64, f64) {
         let mut start_m = from_m;
         let mut band = self.band_y_m(from_m, from_m, clearance_m);
         for end_m in self.whole_width_cuts(from_m, to_m).chain([to_m]) {
@@ -357,29 +370,34 @@ impl Waterway {
     /// A bow across the divider in a whole-width stretch stops at the
     /// stretch's end.
     pub fn bank_bound_m(&self, x_m: f64, y_m: f64, clearance_m: f64, reach_m: f64) -> f64 {
-        let divider_bound_m = self.divider_bound_m(x_m, y_m, clearance_m, reach_m);
-        if self.width.is_constant() {
-            return divider_bound_m;
+        let banks_m = if self.width.is_constant() {
+            f64::INFINITY
+        } else {
+            let n_m = self.offset_m(y_m);
+            match self
+                .width
+                .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
+            {
+                Some(s_m) => s_m - BANK_MARGIN_M,
+                None => f64::INFINITY,
+            }
+        };
+        if self.whole_width_m.is_empty() {
+            return banks_m;
         }
-        let n_m = self.offset_m(y_m);
-        match self
-            .width
-            .first_closer_than_m(x_m, x_m + reach_m, n_m.abs(), clearance_m)
-        {
-            Some(s_m) => (s_m - BANK_MARGIN_M).min(divider_bound_m),
-            None => divider_bound_m,
-        }
+        banks_m.min(self.divider_bound_m(x_m, y_m, clearance_m, reach_m))
     }
 
     /// Where a bow at `(x_m, y_m)` would cross back over the divider into
     /// water where it binds, up to `x_m + reach_m`, less [`BANK_MARGIN_M`];
     /// `f64::INFINITY` if it does not.
+    #[cold]
     fn divider_bound_m(&self, x_m: f64, y_m: f64, clearance_m: f64, reach_m: f64) -> f64 {
         let Some(d_m) = self.divider_m else {
             return f64::INFINITY;
         };
         // As the band's upper end is reckoned, to the bit.
-        if self.whole_width_m.is_empty() || y_m <= self.entrance_half_m + (-d_m - clearance_m) {
+        if y_m <= self.entrance_half_m + (-d_m - clearance_m) {
             return f64::INFINITY;
         }
         match self
