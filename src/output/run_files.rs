@@ -88,7 +88,7 @@ pub struct DirectedCrossing {
 
 /// `gates.csv`: the crossings of the first gate; on a two-way fairway with
 /// their direction, in time order.
-fn gates_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
+pub fn gates_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
     if out.directions.is_empty() {
         return csv_bytes(&out.crossings);
     }
@@ -113,7 +113,7 @@ fn gates_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
 /// `ships.csv`: every ship that entered, in order of entry, with its
 /// direction (`"down"` on a one-way fairway; on a two-way one, down first,
 /// ids per direction).
-fn ships_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
+pub fn ships_csv(out: &RunOutput) -> Result<Vec<u8>, csv::Error> {
     let down = crate::scenario::Direction::Down;
     let rows: Vec<ShipRow> = if out.directions.is_empty() {
         out.ships

@@ -82,26 +82,33 @@ pub fn load(
             DEFAULT_SCENARIO_TOML.to_string(),
         ),
     };
+    Ok((load_text(&source, &text, sets)?, source))
+}
+
+/// [`load`] of a scenario `text` read from `source` (its side files beside
+/// it): the `--set` overrides applied to the text, then validated, errors
+/// pointing at the override that gave the bad value.
+pub fn load_text(source: &str, text: &str, sets: &[String]) -> Result<Scenario, LoadError> {
     if sets.is_empty() {
-        let files = SideFiles::beside(&source, &text);
-        return Ok((resolve::parse_with(&source, &text, &files)?, source));
+        let files = SideFiles::beside(source, text);
+        return Ok(resolve::parse_with(source, text, &files)?);
     }
-    let edited = match overrides::apply(&text, sets) {
+    let edited = match overrides::apply(text, sets) {
         Ok(edited) => edited,
         // A file that is not TOML at all: report it against the file.
         Err(e) => {
             return Err(
-                resolve::parse_with(&source, &text, &SideFiles::beside(&source, &text))
+                resolve::parse_with(source, text, &SideFiles::beside(source, text))
                     .err()
                     .map_or(e.into(), Into::into),
             );
         }
     };
     let with_sets = format!("{source} with --set {}", sets.join(" --set "));
-    let files = SideFiles::beside(&source, &edited);
+    let files = SideFiles::beside(source, &edited);
     let scenario = resolve::parse_with(&with_sets, &edited, &files)
-        .map_err(|e| e.placed_after_overrides(&source, &text, sets))?;
-    Ok((scenario, source))
+        .map_err(|e| e.placed_after_overrides(source, text, sets))?;
+    Ok(scenario)
 }
 
 /// A run (or a sweep) estimated to take longer than a laptop user would

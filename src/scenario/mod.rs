@@ -21,7 +21,7 @@ pub mod spec;
 pub use error::ScenarioError;
 pub use load::{
     DEFAULT_SCENARIO_SOURCE, DEFAULT_SCENARIO_TOML, LoadError, MAX_SCENARIO_BYTES, TooLong,
-    check_work, load, read,
+    check_work, load, load_text, read,
 };
 pub use resolved::{ReferenceShip, Scenario, SectionTheory, UP_SEED_OFFSET};
 pub use side_files::SideFiles;

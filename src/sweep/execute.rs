@@ -14,7 +14,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use super::grid::{Sweep, Task};
 use super::record::RunRecord;
 use crate::scenario::Scenario;
-use crate::sim::run::run;
+use crate::sim::run::run_until;
 
 /// Why a sweep could not run.
 #[derive(Debug, thiserror::Error)]
@@ -46,6 +46,20 @@ pub fn run_tasks(
     threads: usize,
     on_done: &(dyn Fn() + Sync),
 ) -> Result<Vec<RunRecord>, ExecuteError> {
+    Ok(run_tasks_until(sweep, tasks, threads, on_done, &|| false)?
+        .expect("a sweep that is never stopped ends"))
+}
+
+/// [`run_tasks`], asking `stop` between tasks and every few hundred steps
+/// of each whether to give up (an interrupt from a caller): `None` when it
+/// did, with nothing kept.
+pub fn run_tasks_until(
+    sweep: &Sweep,
+    tasks: &[Task],
+    threads: usize,
+    on_done: &(dyn Fn() + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<Option<Vec<RunRecord>>, ExecuteError> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -60,13 +74,16 @@ pub fn run_tasks(
         loop {
             let k = next.fetch_add(1, Ordering::SeqCst);
             let Some(&i) = order.get(k) else { break };
-            let out = run(&scenarios[i], &mut |_, _| {});
+            if stop() {
+                break;
+            }
+            let Some((out, _)) = run_until(&scenarios[i], None, &mut |_, _| {}, stop) else {
+                break;
+            };
             let _ = slots[i].set(RunRecord::new(sweep, &tasks[i], &scenarios[i], &out));
             on_done();
         }
     });
-    Ok(slots
-        .into_iter()
-        .map(|s| s.into_inner().expect("every task ran"))
-        .collect())
+    // A task a stop left undone leaves its slot empty.
+    Ok(slots.into_iter().map(OnceLock::into_inner).collect())
 }

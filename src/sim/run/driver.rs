@@ -94,6 +94,19 @@ pub fn run_with_replay(
     replay_interval_s: Option<f64>,
     progress: &mut dyn FnMut(u64, u64),
 ) -> (RunOutput, Vec<ReplayFrame>) {
+    run_until(scenario, replay_interval_s, progress, &|| false)
+        .expect("a run that is never stopped ends")
+}
+
+/// [`run_with_replay`], asking `stop` every few hundred steps whether to
+/// give up (an interrupt from a caller, such as Ctrl-C in Python): `None`
+/// when it did, with nothing kept.
+pub fn run_until(
+    scenario: &Scenario,
+    replay_interval_s: Option<f64>,
+    progress: &mut dyn FnMut(u64, u64),
+    stop: &dyn Fn() -> bool,
+) -> Option<(RunOutput, Vec<ReplayFrame>)> {
     let started = Instant::now();
     let mut world = World::new(scenario);
     let steps = scenario.steps();
@@ -112,6 +125,9 @@ pub fn run_with_replay(
         }
         if step % 256 == 255 {
             progress(step + 1, steps);
+            if stop() {
+                return None;
+            }
         }
     }
     let baseline = (!scenario.crossings.is_empty()).then(|| without_crossings(scenario));
@@ -124,7 +140,7 @@ pub fn run_with_replay(
     let mut out = run_finished(scenario, world, steps, started, progress);
     with_ferries(scenario, &mut out, &ferries, baseline);
     out.final_ferries = final_ferries;
-    (out, frames)
+    Some((out, frames))
 }
 
 /// The main flow of `scenario` run again without its crossings, ships/h,

@@ -10,7 +10,7 @@ mod two_way;
 mod world;
 
 pub use alternation::{OneWaySummary, Turn};
-pub use driver::{DirectionOutput, RunOutput, run, run_with_replay};
+pub use driver::{DirectionOutput, RunOutput, run, run_until, run_with_replay};
 pub use summary::{
     BendSteering, Bottleneck, DirectionSummary, GateSummary, RunSummary, TheoryAlongside,
     WindSummary,
