@@ -28,12 +28,16 @@ from . import _fairway
 from ._fairway import OutputError, ScenarioError
 
 __all__ = [
+    "Fit",
+    "Observation",
     "OutputError",
     "Run",
     "Scenario",
     "ScenarioError",
     "SweepResult",
     "capacity",
+    "fit",
+    "observe",
     "run",
     "sweep",
     "__version__",
@@ -371,3 +375,129 @@ def capacity(
     return json.loads(
         _fairway.capacity_json(lpp_m, width_m, bank_clearance_m, speed_kn, speed_exponent)
     )
+
+
+class Observation:
+    """`fairway observe` of a track CSV, an AIS file or a run folder:
+    `analysis` (dict: the estimate of `r` and `s` with its intervals, the
+    pairs, the observation effort, warnings), `density` (the follower
+    density in the leader's frame, `density.csv`), `density_map()` as
+    arrays, and `write(dir)`."""
+
+    def __init__(self, raw: "_fairway.RawObservation"):
+        self._raw = raw
+        self.analysis: Dict[str, Any] = json.loads(raw.analysis_json())
+
+    def file(self, name: str) -> bytes:
+        """The bytes of the observation folder's `name`."""
+        return bytes(self._raw.file(name))
+
+    @property
+    def density(self) -> Any:
+        """`density.csv`: followers per cell of the leader's bow frame, in
+        leader lengths (`xi_lpp` along, `eta_lpp` across)."""
+        return _table(self.file("density.csv"))
+
+    def density_map(self):
+        """The density as arrays: `(xi_lpp, eta_lpp, counts)`, the cell
+        centres along and across (leader lengths, ascending) and the counts
+        with one row per `eta` and one column per `xi` (numpy arrays with
+        pandas, else lists)."""
+        rows = list(csv.DictReader(io.StringIO(self.file("density.csv").decode("utf-8"))))
+        xi = sorted({float(r["xi_lpp"]) for r in rows})
+        eta = sorted({float(r["eta_lpp"]) for r in rows})
+        at = {(float(r["eta_lpp"]), float(r["xi_lpp"])): float(r["count"]) for r in rows}
+        counts = [[at.get((e, x), 0.0) for x in xi] for e in eta]
+        try:
+            import numpy
+
+            return numpy.array(xi), numpy.array(eta), numpy.array(counts)
+        except ImportError:
+            return xi, eta, counts
+
+    def write(self, dir: PathLike, force: bool = False) -> None:
+        """Writes the observation's folder as `fairway observe --out`."""
+        note = self._raw.write(os.fspath(dir), force)
+        if note:
+            import warnings
+
+            warnings.warn(note, stacklevel=2)
+
+
+class Fit:
+    """`fairway fit`: a fleet fitted to observed ships, `fleet` (dict:
+    the speed regression with its intervals, the length distribution),
+    `fleet_toml` (the `[fleet]` table to paste into a scenario), and
+    `write(dir)`."""
+
+    def __init__(self, raw: "_fairway.RawFit"):
+        self._raw = raw
+        self.fleet: Dict[str, Any] = json.loads(raw.fit_json())
+
+    @property
+    def fleet_toml(self) -> str:
+        """`fleet.toml`: the fitted `[fleet]` table."""
+        return bytes(self._raw.file("fleet.toml")).decode("utf-8")
+
+    def write(self, dir: PathLike, force: bool = False) -> None:
+        """Writes the fit's folder as `fairway fit --out`."""
+        note = self._raw.write(os.fspath(dir), force)
+        if note:
+            import warnings
+
+            warnings.warn(note, stacklevel=2)
+
+
+def observe(
+    path: PathLike,
+    seed: int = 1,
+    estimator: str = "hole",
+    lpp_class: Optional["tuple[float, float]"] = None,
+    speed_class: Optional["tuple[float, float]"] = None,
+    sample_s: float = 30.0,
+    max_gap_s: float = 180.0,
+    min_sog_kn: float = 2.0,
+    ship_types: Optional[List[str]] = None,
+    area: Optional[PathLike] = None,
+    out: Optional[PathLike] = None,
+    force: bool = False,
+) -> Observation:
+    """`fairway observe` of the track CSV, AIS file (MarineCadastre, DMA)
+    or run folder at `path`: follower pairs in the leader's frame, and the
+    estimate of `r` and `s` (`estimator` "hole" or "peaks") with its
+    intervals. `lpp_class` and `speed_class` are `(min, max)` (m, kn);
+    `sample_s`, `max_gap_s`, `min_sog_kn`, `ship_types` and `area` (a
+    GeoJSON polygon file) shape the AIS tracks as the CLI's flags do."""
+    raw = _fairway.observe(
+        os.fspath(path), seed, estimator, lpp_class, speed_class, sample_s, max_gap_s,
+        min_sog_kn, ship_types, None if area is None else os.fspath(area),
+    )
+    result = Observation(raw)
+    if out is not None:
+        result.write(out, force=force)
+    return result
+
+
+def fit(
+    path: PathLike,
+    lpp_class: Optional["tuple[float, float]"] = None,
+    sample_s: float = 30.0,
+    max_gap_s: float = 180.0,
+    min_sog_kn: float = 2.0,
+    ship_types: Optional[List[str]] = None,
+    area: Optional[PathLike] = None,
+    out: Optional[PathLike] = None,
+    force: bool = False,
+) -> Fit:
+    """`fairway fit` of the AIS file or run folder at `path`: the speed
+    regression on length and the length distribution of its ships, with
+    their intervals, as a `[fleet]` table."""
+    raw = _fairway.fit(
+        os.fspath(path), lpp_class, sample_s, max_gap_s, min_sog_kn, ship_types,
+        None if area is None else os.fspath(area),
+    )
+    result = Fit(raw)
+    if out is not None:
+        result.write(out, force=force)
+    return result
+

@@ -1,14 +1,18 @@
 """Type stubs of the Rust extension `fairway._fairway` (see `fairway`)."""
 
-from typing import Callable, List, Optional
+from typing import Callable, List, Optional, Tuple
 
 __all__ = [
     "OutputError",
+    "RawFit",
+    "RawObservation",
     "RawRun",
     "RawScenario",
     "RawSweep",
     "ScenarioError",
     "capacity_json",
+    "fit",
+    "observe",
     "run",
     "sweep",
     "sweep_tasks",
@@ -67,3 +71,35 @@ def capacity_json(
     speed_exponent: float = 0.0,
 ) -> str: ...
 def version() -> str: ...
+
+class RawObservation:
+    def analysis_json(self) -> str: ...
+    def file(self, name: str) -> bytes: ...
+    def write(self, dir: str, force: bool) -> Optional[str]: ...
+
+class RawFit:
+    def fit_json(self) -> str: ...
+    def file(self, name: str) -> bytes: ...
+    def write(self, dir: str, force: bool) -> Optional[str]: ...
+
+def observe(
+    path: str,
+    seed: int = 1,
+    estimator: str = "hole",
+    lpp_class: Optional[Tuple[float, float]] = None,
+    speed_class: Optional[Tuple[float, float]] = None,
+    sample_s: float = 30.0,
+    max_gap_s: float = 180.0,
+    min_sog_kn: float = 2.0,
+    ship_types: Optional[List[str]] = None,
+    area: Optional[str] = None,
+) -> RawObservation: ...
+def fit(
+    path: str,
+    lpp_class: Optional[Tuple[float, float]] = None,
+    sample_s: float = 30.0,
+    max_gap_s: float = 180.0,
+    min_sog_kn: float = 2.0,
+    ship_types: Optional[List[str]] = None,
+    area: Optional[str] = None,
+) -> RawFit: ...

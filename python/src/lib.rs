@@ -282,12 +282,7 @@ impl RawRun {
             run_files(&s.resolved, &self.out, &manifest, None)
                 .map_err(|e| OutputError::new_err(e.to_string()))?
         };
-        py.detach(|| {
-            check_target(&dir, OutputKind::Run, force)?;
-            write_folder(&dir, OutputKind::Run, &files, force)
-        })
-        .map(|replaced| replaced.note(&dir))
-        .map_err(|e| OutputError::new_err(e.to_string()))
+        write_named(py, &dir, OutputKind::Run, &files, force)
     }
 }
 
@@ -333,21 +328,12 @@ impl RawSweep {
     /// The bytes of the sweep folder's `name` (`runs.csv`, `summary.csv`,
     /// …).
     fn file<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyBytes>> {
-        self.files
-            .iter()
-            .find(|(n, _)| *n == name)
-            .map(|(_, bytes)| PyBytes::new(py, bytes))
-            .ok_or_else(|| PyValueError::new_err(format!("a sweep writes no `{name}`")))
+        named(py, &self.files, name)
     }
 
     /// Writes the sweep's folder at `dir` under the command line's rule.
     fn write(&self, py: Python<'_>, dir: PathBuf, force: bool) -> PyResult<Option<String>> {
-        py.detach(|| {
-            check_target(&dir, OutputKind::Sweep, force)?;
-            write_folder(&dir, OutputKind::Sweep, &self.files, force)
-        })
-        .map(|replaced| replaced.note(&dir))
-        .map_err(|e| OutputError::new_err(e.to_string()))
+        write_named(py, &dir, OutputKind::Sweep, &self.files, force)
     }
 }
 
@@ -411,6 +397,223 @@ fn sweep(
     Ok(RawSweep { files })
 }
 
+/// The AIS options of `observe` and `fit`, as the command line's flags.
+#[allow(clippy::too_many_arguments)]
+fn ais_options(
+    sample_s: f64,
+    max_gap_s: f64,
+    min_sog_kn: f64,
+    ship_types: Option<Vec<String>>,
+    area: Option<PathBuf>,
+) -> PyResult<fairway::observe::resample::AisOptions> {
+    use fairway::model::domain;
+    for (name, value, bounds) in [
+        ("sample_s", sample_s, domain::AIS_SAMPLE_S),
+        ("max_gap_s", max_gap_s, domain::AIS_MAX_GAP_S),
+        ("min_sog_kn", min_sog_kn, domain::AIS_MIN_SOG_KN),
+    ] {
+        bounds
+            .check(value)
+            .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))?;
+    }
+    let ship_types = ship_types
+        .map(|types| {
+            types
+                .iter()
+                .map(|t| t.parse::<fairway::observe::ais::ShipType>())
+                .collect::<Result<Vec<_>, _>>()
+        })
+        .transpose()
+        .map_err(|e| PyValueError::new_err(format!("ship_types: {e}")))?;
+    let area = match area {
+        None => None,
+        Some(path) => {
+            let shown = path.display().to_string();
+            let size = std::fs::metadata(&path)
+                .map_err(|e| PyOSError::new_err(format!("cannot read {shown}: {e}")))?
+                .len();
+            if size > fairway::geometry::lonlat::MAX_BYTES {
+                return Err(PyValueError::new_err(format!(
+                    "{shown}: {size} bytes, more than the {} an area may have",
+                    fairway::geometry::lonlat::MAX_BYTES
+                )));
+            }
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| PyOSError::new_err(format!("cannot read {shown}: {e}")))?;
+            Some(
+                fairway::geometry::lonlat::read_area(&text)
+                    .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))?,
+            )
+        }
+    };
+    Ok(fairway::observe::resample::AisOptions {
+        sample_s,
+        max_gap_s,
+        area,
+        min_sog_kn,
+        lpp_class: None,
+        ship_types,
+    })
+}
+
+fn class(name: &str, range: Option<(f64, f64)>) -> PyResult<Option<fairway::observe::Class>> {
+    range
+        .map(|(lo, hi)| {
+            format!("{lo}:{hi}")
+                .parse::<fairway::observe::Class>()
+                .map_err(|e| PyValueError::new_err(format!("{name}: {e}")))
+        })
+        .transpose()
+}
+
+/// An observation's analysis and the files of its folder.
+#[pyclass(module = "fairway._fairway", frozen)]
+struct RawObservation {
+    json: String,
+    files: Vec<NamedFile>,
+}
+
+#[pymethods]
+impl RawObservation {
+    /// The analysis as `fairway observe --json` prints it.
+    fn analysis_json(&self) -> String {
+        self.json.clone()
+    }
+
+    /// The bytes of the folder's `name` (`density.csv`, `ships.csv`, …).
+    fn file<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyBytes>> {
+        named(py, &self.files, name)
+    }
+
+    /// Writes the folder at `dir` under the command line's rule.
+    fn write(&self, py: Python<'_>, dir: PathBuf, force: bool) -> PyResult<Option<String>> {
+        write_named(py, &dir, OutputKind::Observe, &self.files, force)
+    }
+}
+
+fn named<'py>(py: Python<'py>, files: &[NamedFile], name: &str) -> PyResult<Bound<'py, PyBytes>> {
+    files
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, bytes)| PyBytes::new(py, bytes))
+        .ok_or_else(|| PyValueError::new_err(format!("the folder has no `{name}`")))
+}
+
+fn write_named(
+    py: Python<'_>,
+    dir: &std::path::Path,
+    kind: OutputKind,
+    files: &[NamedFile],
+    force: bool,
+) -> PyResult<Option<String>> {
+    py.detach(|| {
+        check_target(dir, kind, force)?;
+        write_folder(dir, kind, files, force)
+    })
+    .map(|replaced| replaced.note(dir))
+    .map_err(|e| OutputError::new_err(e.to_string()))
+}
+
+/// `fairway observe` of the track CSV, AIS file or run folder at `path`.
+#[pyfunction]
+#[pyo3(signature = (path, seed=1, estimator="hole", lpp_class=None, speed_class=None,
+    sample_s=30.0, max_gap_s=180.0, min_sog_kn=2.0, ship_types=None, area=None))]
+#[allow(clippy::too_many_arguments)]
+fn observe(
+    py: Python<'_>,
+    path: PathBuf,
+    seed: u64,
+    estimator: &str,
+    lpp_class: Option<(f64, f64)>,
+    speed_class: Option<(f64, f64)>,
+    sample_s: f64,
+    max_gap_s: f64,
+    min_sog_kn: f64,
+    ship_types: Option<Vec<String>>,
+    area: Option<PathBuf>,
+) -> PyResult<RawObservation> {
+    use fairway::observe::analysis::{AnalysisOptions, analyse};
+    use fairway::observe::estimate::Estimator;
+    let estimator = <Estimator as clap::ValueEnum>::from_str(estimator, true)
+        .map_err(|e| PyValueError::new_err(format!("estimator: {e}")))?;
+    let options = AnalysisOptions {
+        lpp_class: class("lpp_class", lpp_class)?,
+        speed_class: class("speed_class", speed_class)?,
+        estimator,
+        seed,
+        ais: ais_options(sample_s, max_gap_s, min_sog_kn, ship_types, area)?,
+    };
+    let analysis = interruptible(py, None, |_, _| analyse(&path, &options, &mut |_, _| {}))?
+        .map_err(|e| PyValueError::new_err(format!("{e}")))?;
+    let input = path.display().to_string();
+    let files = fairway::output::observe_files::observe_files(&analysis, &input, seed)
+        .map_err(|e| OutputError::new_err(e.to_string()))?;
+    let value =
+        serde_json::to_value(&analysis).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    Ok(RawObservation {
+        json: value.to_string(),
+        files,
+    })
+}
+
+/// A fleet fitted to observed ships, and the files of its folder.
+#[pyclass(module = "fairway._fairway", frozen)]
+struct RawFit {
+    json: String,
+    files: Vec<NamedFile>,
+}
+
+#[pymethods]
+impl RawFit {
+    /// The fit as `fairway fit --json` prints it.
+    fn fit_json(&self) -> String {
+        self.json.clone()
+    }
+
+    /// The bytes of the folder's `name` (`fleet.toml`, `fit.json`).
+    fn file<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyBytes>> {
+        named(py, &self.files, name)
+    }
+
+    /// Writes the folder at `dir` under the command line's rule.
+    fn write(&self, py: Python<'_>, dir: PathBuf, force: bool) -> PyResult<Option<String>> {
+        write_named(py, &dir, OutputKind::Fit, &self.files, force)
+    }
+}
+
+/// `fairway fit` of the AIS file or run folder at `path`.
+#[pyfunction]
+#[pyo3(signature = (path, lpp_class=None, sample_s=30.0, max_gap_s=180.0, min_sog_kn=2.0,
+    ship_types=None, area=None))]
+#[allow(clippy::too_many_arguments)]
+fn fit(
+    py: Python<'_>,
+    path: PathBuf,
+    lpp_class: Option<(f64, f64)>,
+    sample_s: f64,
+    max_gap_s: f64,
+    min_sog_kn: f64,
+    ship_types: Option<Vec<String>>,
+    area: Option<PathBuf>,
+) -> PyResult<RawFit> {
+    use fairway::observe::analysis::read_ships;
+    let mut options = ais_options(sample_s, max_gap_s, min_sog_kn, ship_types, area)?;
+    let lpp_class = class("lpp_class", lpp_class)?;
+    options.lpp_class = lpp_class;
+    let mut ships = interruptible(py, None, |_, _| read_ships(&path, &options, &mut |_, _| {}))?
+        .map_err(|e| PyValueError::new_err(format!("{e}")))?;
+    if let Some(class) = lpp_class {
+        ships.retain(|s| class.contains(s.lpp_m));
+    }
+    let input = path.display().to_string();
+    let fleet = fairway::observe::fit::fit(&ships, &input)
+        .map_err(|e| PyValueError::new_err(format!("{input}: {e}")))?;
+    let files = fairway::output::fit_files::fit_files(&fleet, &input)
+        .map_err(|e| OutputError::new_err(e.to_string()))?;
+    let json = serde_json::to_string(&fleet).map_err(|e| PyValueError::new_err(e.to_string()))?;
+    Ok(RawFit { json, files })
+}
+
 /// Fujii's theory of one case as JSON, as `fairway capacity --json` prints
 /// it.
 #[pyfunction]
@@ -454,6 +657,10 @@ fn _fairway(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_tasks, m)?)?;
     m.add_function(wrap_pyfunction!(capacity_json, m)?)?;
+    m.add_function(wrap_pyfunction!(observe, m)?)?;
+    m.add_function(wrap_pyfunction!(fit, m)?)?;
+    m.add_class::<RawObservation>()?;
+    m.add_class::<RawFit>()?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     m.add("ScenarioError", m.py().get_type::<ScenarioError>())?;
     m.add("OutputError", m.py().get_type::<OutputError>())?;

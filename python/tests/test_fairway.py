@@ -296,3 +296,30 @@ def test_the_width_study_example_plots_the_sweep(tmp_path):
     rows = [l.split() for l in out.stdout.splitlines()[1:6]]
     assert [float(r[1]) for r in rows] == [1.0, 2.0, 3.0, 5.0, 8.0]
     assert all(0 < float(r[2]) < float(r[4]) for r in rows)
+
+
+def test_observe_and_fit_are_the_clis(tmp_path):
+    runs = tmp_path / "run"
+    fairway.run(
+        fairway.Scenario.load(ROOT / "scenarios" / "fairway-1km-mixed.toml").set(
+            "time.measure_h", 0.5
+        ),
+        out=runs,
+    )
+    theirs = json.loads(fairway_cli("observe", str(runs), "--json", "--out", str(tmp_path / "o")).stdout)
+    obs = fairway.observe(runs, out=tmp_path / "py-o")
+    assert json.loads(json.dumps(obs.analysis, sort_keys=True)) == theirs
+    assert obs.file("density.csv") == (tmp_path / "o" / "density.csv").read_bytes()
+    xi, eta, counts = obs.density_map()
+    assert len(counts) == len(eta) and len(counts[0]) == len(xi)
+    total = sum(float(c) for c in obs.density["count"])
+    assert abs(sum(sum(row) for row in counts) - total) < 1e-9
+    assert (tmp_path / "py-o" / "density.csv").exists()
+    theirs = json.loads(fairway_cli("fit", str(runs), "--json").stdout)
+    fitted = fairway.fit(runs)
+    assert fitted.fleet == theirs
+    assert "[fleet]" in fitted.fleet_toml
+    with pytest.raises(ValueError, match="estimator"):
+        fairway.observe(runs, estimator="guess")
+    with pytest.raises(ValueError, match="lpp_class"):
+        fairway.observe(runs, lpp_class=(50.0, 10.0))
