@@ -682,6 +682,11 @@ mod tests {
             [250.0, 150.0, 150.0, 150.0, 250.0]
         );
         assert_eq!(w.divider_stretches_m(), [[0.0, 3000.0], [5000.0, 8000.0]]);
+        // Stretches at the ends leave no empty piece of divider.
+        let ends = w.with_whole_width(&[[0.0, 1000.0], [7000.0, 8000.0]]);
+        assert_eq!(ends.divider_stretches_m(), [[1000.0, 7000.0]]);
+        // The reversed half keeps its divider: 250 m of its own lane.
+        assert_eq!(w.reversed().lane_width_m(1000.0), 250.0);
         // Sailed the other way, the stretches are mirrored, in order.
         let r = w
             .with_whole_width(&[[1000.0, 2000.0], [3000.0, 4500.0]])
