@@ -687,6 +687,41 @@ mod tests {
         assert_eq!(ends.divider_stretches_m(), [[1000.0, 7000.0]]);
         // The reversed half keeps its divider: 250 m of its own lane.
         assert_eq!(w.reversed().lane_width_m(1000.0), 250.0);
+        // Past the stretch a bow is free whatever the stretch ahead of it.
+        assert_eq!(w.bank_bound_m(5100.0, 260.0, 55.0, 1000.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn a_one_way_stretch_binds_at_its_ends_and_off_a_divider_to_starboard() {
+        // 400 m wide, 300 m at the stretch's ends, 200 m inside it; the
+        // divider 20 m to starboard. At an end the half is 150 − 20 = 130 m,
+        // less than the 180 m outside and the 200 m of the whole width
+        // inside.
+        let width = WidthProfile::new(
+            &[
+                [0.0, 400.0],
+                [2800.0, 400.0],
+                [3000.0, 300.0],
+                [3200.0, 200.0],
+                [4800.0, 200.0],
+                [5000.0, 300.0],
+                [5200.0, 400.0],
+            ],
+            8000.0,
+        )
+        .unwrap();
+        let w = Waterway::new(Centreline::straight(8000.0), width)
+            .starboard_half(20.0)
+            .with_whole_width(&[[3000.0, 5000.0]]);
+        assert_eq!(w.narrowest_lane(), (3000.0, 130.0));
+        assert_eq!(w.lane_width_m(4000.0), 200.0);
+        // The divider's edge for a 30 m clearance: y = 200 − 20 − 30 = 150.
+        // A bow beyond it stops at the stretch's end; one on it does not.
+        assert_eq!(
+            w.bank_bound_m(4990.0, 150.5, 30.0, 50.0),
+            5000.0 - BANK_MARGIN_M
+        );
+        assert_eq!(w.bank_bound_m(4990.0, 150.0, 30.0, 50.0), f64::INFINITY);
         // Sailed the other way, the stretches are mirrored, in order.
         let r = w
             .with_whole_width(&[[1000.0, 2000.0], [3000.0, 4500.0]])
