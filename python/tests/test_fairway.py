@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -219,25 +220,24 @@ def test_a_sweep_from_python_is_the_clis_sweep_bit_for_bit(tmp_path):
 
 
 def test_ctrl_c_stops_a_sweep_and_nothing_is_written(tmp_path):
-    scenario = fairway.Scenario.load(TINY_SWEEP).set("time.measure_h", 20.0)
-    timer = threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
+    # Minutes of work uninterrupted; the interrupt comes after 0.3 s.
+    scenario = fairway.Scenario.load(TINY_SWEEP).set("time.measure_h", 400.0)
     out = tmp_path / "out"
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            fairway.sweep(scenario, threads=2, progress=False, out=out)
-    finally:
-        timer.cancel()
-    assert not out.exists()
-    # And a run.
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            fairway.run(fairway.Scenario.default().set("time.measure_h", 200.0), out=out)
-    finally:
-        timer.cancel()
-    assert not out.exists()
+    for work in (
+        lambda: fairway.sweep(scenario, threads=2, progress=False, out=out),
+        lambda: fairway.run(fairway.Scenario.default().set("time.measure_h", 4000.0), out=out),
+    ):
+        timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+        started = time.monotonic()
+        timer.start()
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                work()
+        finally:
+            timer.cancel()
+        # Stopped within a few steps of the interrupt, and nothing written.
+        assert time.monotonic() - started < 5.0
+        assert not out.exists()
 
 
 def test_progress_is_reported_and_a_failing_callback_stops_the_run():
