@@ -41,6 +41,10 @@ impl CrosswiseArea {
     /// assert!(a.contains(10.0, 80.0));   // (−20/50)² + (10/20)² = 0.41
     /// assert!(!a.contains(10.0, 101.0)); // ahead of the bow
     /// assert!(!a.contains(18.0, 70.0));  // (−30/50)² + (18/20)² = 1.17
+    /// assert!(!a.contains(0.0, 50.0));   // on the edge: (−50/50)² = 1
+    /// // Heading −y, at x = 100: behind its bow is +y.
+    /// let b = CrosswiseArea { x_m: 100.0, towards_plus_y: false, ..a };
+    /// assert!(b.contains(110.0, 120.0) && !b.contains(110.0, 80.0));
     /// ```
     pub fn contains(&self, x_m: f64, y_m: f64) -> bool {
         let eta = y_m - self.y_m;
@@ -65,6 +69,14 @@ impl CrosswiseArea {
     /// // All of it ahead of the bow, or too far along the fairway.
     /// assert!(!a.meets_box(-10.0, 10.0, 101.0, 140.0));
     /// assert!(!a.meets_box(-60.0, -21.0, 90.0, 110.0));
+    /// // Too far across (60 m behind the bow), a box of one point inside,
+    /// // and one on the edge.
+    /// assert!(!a.meets_box(-5.0, 5.0, 0.0, 40.0));
+    /// assert!(a.meets_box(10.0, 10.0, 80.0, 80.0));
+    /// assert!(!a.meets_box(0.0, 0.0, 50.0, 50.0));
+    /// // Off the origin along the fairway.
+    /// let b = CrosswiseArea { x_m: 100.0, ..a };
+    /// assert!(b.meets_box(105.0, 115.0, 85.0, 95.0) && !b.meets_box(-15.0, -5.0, 85.0, 95.0));
     /// ```
     pub fn meets_box(&self, x_lo_m: f64, x_hi_m: f64, y_lo_m: f64, y_hi_m: f64) -> bool {
         let (y_lo_m, y_hi_m) = if self.towards_plus_y {
@@ -103,8 +115,14 @@ impl CrosswiseArea {
     /// // area 12 m wide, but may with one 8 m wide.
     /// assert_eq!(a.max_bow_x_m(400.0, 90.0, 12.0), 500.0 - BOUNDARY_MARGIN_M);
     /// assert_eq!(a.max_bow_x_m(400.0, 90.0, 8.0), f64::INFINITY);
-    /// // Past it along the fairway: free.
+    /// assert_eq!(a.max_bow_x_m(400.0, 90.0, 10.0), f64::INFINITY); // |Δy| = s: clear
+    /// // Past it along the fairway: free; inside it: held behind its edge.
     /// assert_eq!(a.max_bow_x_m(517.0, 130.0, 10.0), f64::INFINITY);
+    /// assert!((a.max_bow_x_m(490.0, 130.0, 1.0) - (484.0 - BOUNDARY_MARGIN_M)).abs() < 1e-9);
+    /// // Heading +y, its area is below its bow.
+    /// let up = CrosswiseArea { towards_plus_y: true, ..a };
+    /// assert!((up.max_bow_x_m(400.0, 70.0, 1.0) - (484.0 - BOUNDARY_MARGIN_M)).abs() < 1e-9);
+    /// assert_eq!(up.max_bow_x_m(400.0, 130.0, 1.0), f64::INFINITY);
     /// ```
     pub fn max_bow_x_m(&self, x_bow_m: f64, y_m: f64, own_s_m: f64) -> f64 {
         let eta = y_m - self.y_m;

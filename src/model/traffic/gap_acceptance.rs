@@ -54,9 +54,15 @@ pub fn adams_wait_s(q_per_s: f64, tau_s: f64) -> Option<f64> {
 /// // β → 0 is Adams.
 /// let a = adams_wait_s(0.01, 60.0).unwrap();
 /// assert!((tanner_wait_s(0.01, 60.0, 0.0).unwrap() - a).abs() < 1e-9);
-/// // A main stream at its capacity, or a gap shorter than its headway: none.
+/// // A main stream at its capacity, or a gap shorter than its headway, or
+/// // none at all: none.
 /// assert_eq!(tanner_wait_s(0.05, 60.0, 20.0), None);
 /// assert_eq!(tanner_wait_s(0.01, 10.0, 20.0), None);
+/// assert_eq!(tanner_wait_s(0.0, 60.0, 20.0), None);
+/// // τ = β (a = 0): only the bunch a vessel arrives in, ρβ/(2(1 − ρ)²)
+/// // = 0.2 × 20 / 1.28 = 3.125 s.
+/// let w = tanner_wait_s(0.01, 20.0, 20.0).unwrap();
+/// assert!((w - 3.125).abs() < 1e-9, "{w}");
 /// ```
 pub fn tanner_wait_s(q_per_s: f64, tau_s: f64, min_headway_s: f64) -> Option<f64> {
     let (q, tau, beta) = (q_per_s, tau_s, min_headway_s);
