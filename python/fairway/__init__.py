@@ -73,6 +73,16 @@ def _table(data: bytes) -> Any:
     return columns
 
 
+def _write(raw: Any, dir: PathLike, force: bool) -> None:
+    """Writes `raw`'s folder at `dir` under the command line's rule, with
+    what it replaced, if anything, as a warning."""
+    note = raw.write(os.fspath(dir), force)
+    if note:
+        import warnings
+
+        warnings.warn(note, stacklevel=3)
+
+
 def _toml_value(value: Any) -> str:
     """`value` written as TOML, for `Scenario.set` and `Scenario.from_dict`."""
     if isinstance(value, bool):
@@ -250,11 +260,7 @@ class Run:
         """Writes the run's folder at `dir` under the command line's rule:
         a folder holding anything but a run's own files is refused
         (`OutputError`) unless `force`."""
-        note = self._raw.write(os.fspath(dir), force)
-        if note:
-            import warnings
-
-            warnings.warn(note, stacklevel=2)
+        _write(self._raw, dir, force)
 
     def __repr__(self) -> str:
         s = self.summary
@@ -288,11 +294,7 @@ class SweepResult:
 
     def write(self, dir: PathLike, force: bool = False) -> None:
         """Writes the sweep's folder at `dir` under the command line's rule."""
-        note = self._raw.write(os.fspath(dir), force)
-        if note:
-            import warnings
-
-            warnings.warn(note, stacklevel=2)
+        _write(self._raw, dir, force)
 
 
 def _bar(total: int, unit: str, enabled: bool) -> Optional[Callable[[int], None]]:
@@ -417,11 +419,7 @@ class Observation:
 
     def write(self, dir: PathLike, force: bool = False) -> None:
         """Writes the observation's folder as `fairway observe --out`."""
-        note = self._raw.write(os.fspath(dir), force)
-        if note:
-            import warnings
-
-            warnings.warn(note, stacklevel=2)
+        _write(self._raw, dir, force)
 
 
 class Fit:
@@ -441,11 +439,7 @@ class Fit:
 
     def write(self, dir: PathLike, force: bool = False) -> None:
         """Writes the fit's folder as `fairway fit --out`."""
-        note = self._raw.write(os.fspath(dir), force)
-        if note:
-            import warnings
-
-            warnings.warn(note, stacklevel=2)
+        _write(self._raw, dir, force)
 
 
 def observe(

@@ -336,9 +336,9 @@ impl FerryLine {
     }
 
     fn after_request_s(&mut self, t_s: f64) -> f64 {
-        match self.spec.schedule.clone() {
+        match &self.spec.schedule {
             FerrySchedule::Headway { headway_s } => t_s + headway_s,
-            FerrySchedule::Poisson { ships_per_h } => t_s + self.exponential_s(ships_per_h),
+            FerrySchedule::Poisson { ships_per_h } => t_s + self.exponential_s(*ships_per_h),
             FerrySchedule::Timetable { departures_s } => {
                 self.timetable_next += 1;
                 departures_s
